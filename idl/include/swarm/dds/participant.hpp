@@ -1,0 +1,194 @@
+// A DDS participant and its typed writers and readers, over Fast DDS, Cyclone DDS or the
+// in-process transport, chosen at start-up. Vendor types never appear here.
+//
+// Threads: a reader's data callback runs on the vendor's receive thread; keep it short.
+// Writers and readers may be used from any thread. Writers and readers keep their
+// participant alive (shared ownership), so destruction order does not matter.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "swarm/dds/event.hpp"
+#include "swarm/dds/network_profile.hpp"
+#include "swarm/dds/qos.hpp"
+#include "swarm/dds/topics.hpp"
+#include "swarm/msg/type_support.hpp"
+
+namespace swarm::dds {
+
+enum class Backend { fastdds, cyclonedds, inproc };
+
+// "fast" | "cyclone" | "inproc"; parse throws swarm::Error on anything else.
+std::string_view to_string(Backend b);
+Backend parse_backend(std::string_view s);
+// Backends compiled into this build (the in-process one is always there).
+std::vector<Backend> available_backends();
+
+constexpr int kMaxDomainId = 230;  // RTPS port mapping with 128 participants per host
+
+struct ParticipantOptions {
+  Backend backend = Backend::cyclonedds;
+  int domain_id = 0;
+  NetworkProfile network = loopback_profile();
+  std::string name = "swarm";
+};
+
+struct EndpointOptions {
+  std::optional<Qos> qos;  // default: the topic table's QoS for this topic
+  std::string partition;   // "" is the default partition; teams use "red" / "blue"
+};
+
+struct SampleInfo {
+  std::int64_t source_timestamp_ns = 0;
+};
+
+struct EndpointStats {
+  std::uint64_t samples = 0;     // written, or delivered to the application
+  std::uint64_t malformed = 0;   // dropped because they did not decode
+  std::uint64_t lost = 0;        // the vendor says these never arrived
+  std::uint64_t rejected = 0;    // the vendor dropped these (resource limits)
+};
+
+namespace detail {
+class ParticipantCore;
+class WriterCore;
+class ReaderCore;
+}  // namespace detail
+
+// Writes encoded samples of one type on one topic. Untyped: the recorder/player use it.
+class RawWriter {
+ public:
+  RawWriter() = default;
+  // False (with a logged reason) when the sample cannot be sent.
+  bool write_cdr(std::span<const std::uint8_t> cdr);
+  int matched() const;
+  // Waits until at least `n` readers matched; false on timeout.
+  bool wait_matched(int n, std::chrono::milliseconds timeout) const;
+  EndpointStats stats() const;
+  const std::string& topic() const;
+  const msg::TypeSupport& type() const;
+  explicit operator bool() const { return core_ != nullptr; }
+
+ protected:
+  friend class Participant;
+  explicit RawWriter(std::shared_ptr<detail::WriterCore> c) : core_(std::move(c)) {}
+  bool write_message(const void* msg);
+  std::shared_ptr<detail::WriterCore> core_;
+};
+
+template <class T>
+class Writer : public RawWriter {
+ public:
+  Writer() = default;
+  bool write(const T& msg) { return write_message(&msg); }
+
+ private:
+  friend class Participant;
+  explicit Writer(RawWriter w) : RawWriter(std::move(w)) {}
+};
+
+// Reads encoded samples. Either take()/wait(), or a callback set at creation.
+class RawReader {
+ public:
+  RawReader() = default;
+  // Gets each sample's bytes; returns "" or, for a sample it could not decode, why (the
+  // reader then logs it and counts it as malformed).
+  using BytesCallback =
+      std::function<std::string(std::span<const std::uint8_t>, const SampleInfo&)>;
+  // Next valid sample's bytes, if any.
+  bool take_cdr(std::vector<std::uint8_t>& cdr, SampleInfo* info = nullptr);
+  // True as soon as a sample is ready to take; false after `timeout` without one.
+  bool wait(std::chrono::milliseconds timeout);
+  int matched() const;
+  bool wait_matched(int n, std::chrono::milliseconds timeout) const;
+  EndpointStats stats() const;
+  const std::string& topic() const;
+  const msg::TypeSupport& type() const;
+  explicit operator bool() const { return core_ != nullptr; }
+
+ protected:
+  friend class Participant;
+  explicit RawReader(std::shared_ptr<detail::ReaderCore> c) : core_(std::move(c)) {}
+  bool take_message(void* msg, SampleInfo* info);
+  std::shared_ptr<detail::ReaderCore> core_;
+};
+
+template <class T>
+class Reader : public RawReader {
+ public:
+  using Callback = std::function<void(const T&, const SampleInfo&)>;
+  Reader() = default;
+  // Next valid sample (malformed ones are dropped, logged and counted).
+  std::optional<T> take(SampleInfo* info = nullptr) {
+    T msg;
+    if (take_message(&msg, info)) return msg;
+    return std::nullopt;
+  }
+  // Waits up to `timeout` for a sample and takes it.
+  std::optional<T> take_wait(std::chrono::milliseconds timeout, SampleInfo* info = nullptr) {
+    if (!wait(timeout)) return std::nullopt;
+    return take(info);
+  }
+
+ private:
+  friend class Participant;
+  explicit Reader(RawReader r) : RawReader(std::move(r)) {}
+};
+
+class Participant {
+ public:
+  // Creates the participant with its network profile applied; throws swarm::Error when the
+  // backend is not built, the domain id is out of range or the profile cannot be applied.
+  static Participant create(const ParticipantOptions& options);
+
+  // Typed endpoints. `topic` is looked up in the topic table; a topic that is not there
+  // needs EndpointOptions::qos. Throws swarm::Error when the table's type differs from T.
+  template <class T>
+  Writer<T> writer(std::string_view topic, const EndpointOptions& o = {}) {
+    return Writer<T>(raw_writer(topic, msg::type_support<T>(), o));
+  }
+  template <class T>
+  Reader<T> reader(std::string_view topic, const EndpointOptions& o = {},
+                   typename Reader<T>::Callback on_data = {}) {
+    RawReader::BytesCallback cb;
+    if (on_data) {
+      cb = [f = std::move(on_data)](std::span<const std::uint8_t> cdr, const SampleInfo& info) {
+        T msg;
+        std::string error = msg::type_support<T>().decode(cdr, &msg);
+        if (error.empty()) f(msg, info);
+        return error;
+      };
+    }
+    return Reader<T>(raw_reader(topic, msg::type_support<T>(), o, std::move(cb)));
+  }
+
+  RawWriter raw_writer(std::string_view topic, const msg::TypeSupport& type,
+                       const EndpointOptions& o = {});
+  RawReader raw_reader(std::string_view topic, const msg::TypeSupport& type,
+                       const EndpointOptions& o = {}, RawReader::BytesCallback on_data = {});
+
+  // Called for every event of every endpoint of this participant (after it is logged).
+  void on_event(std::function<void(const Event&)> handler);
+
+  Backend backend() const;
+  int domain_id() const;
+  const NetworkProfile& network() const;
+  // One line for logs: backend, domain, profile, vendor details (locators, config).
+  std::string describe() const;
+
+  Participant() = default;
+
+ private:
+  explicit Participant(std::shared_ptr<detail::ParticipantCore> c) : core_(std::move(c)) {}
+  std::shared_ptr<detail::ParticipantCore> core_;
+};
+
+}  // namespace swarm::dds

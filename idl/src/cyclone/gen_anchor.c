@@ -1,0 +1,1 @@
+/* Empty: lets CMake wrap the idlc-generated sources in a static library. */

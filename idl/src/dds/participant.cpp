@@ -1,0 +1,406 @@
+// The vendor-neutral layer above the backend seam: typing, decoding, waiting, counting and
+// logging, written once for every backend.
+#include "swarm/dds/participant.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "backend.hpp"
+#include "swarm/dds/error.hpp"
+
+namespace swarm::dds {
+
+std::string_view to_string(Backend b) {
+  switch (b) {
+    case Backend::fastdds: return "fast";
+    case Backend::cyclonedds: return "cyclone";
+    case Backend::inproc: return "inproc";
+  }
+  return "?";
+}
+
+Backend parse_backend(std::string_view s) {
+  for (auto b : {Backend::fastdds, Backend::cyclonedds, Backend::inproc})
+    if (s == to_string(b)) return b;
+  throw Error(fmt::format("unknown backend '{}' (choose fast, cyclone or inproc)", s));
+}
+
+std::vector<Backend> available_backends() {
+  std::vector<Backend> v;
+#ifdef SWARM_HAVE_FASTDDS
+  v.push_back(Backend::fastdds);
+#endif
+#ifdef SWARM_HAVE_CYCLONEDDS
+  v.push_back(Backend::cyclonedds);
+#endif
+  v.push_back(Backend::inproc);
+  return v;
+}
+
+namespace detail {
+
+namespace {
+// Log the 1st, 10th, 100th, ... occurrence: a flood stays visible without drowning the log.
+bool worth_logging(int total) {
+  if (total <= 1) return true;
+  while (total % 10 == 0) total /= 10;
+  return total == 1;
+}
+}  // namespace
+
+class ParticipantCore {
+ public:
+  ParticipantOptions options;
+  std::unique_ptr<backend::Participant> impl;
+
+  void set_handler(std::function<void(const Event&)> h) {
+    std::lock_guard lock(m_);
+    handler_ = std::move(h);
+  }
+
+  void report(const Event& e) {
+    switch (e.kind) {
+      case EventKind::publication_matched:
+      case EventKind::subscription_matched:
+      case EventKind::liveliness_changed:
+        spdlog::debug("{}: {} (total {}, change {:+})", e.topic, to_string(e.kind), e.total, e.change);
+        break;
+      case EventKind::offered_incompatible_qos:
+        spdlog::error("INCOMPATIBLE QoS on topic {}: a reader requests {} that this writer does not "
+                      "offer; they will not talk (total {})",
+                      e.topic, e.policy, e.total);
+        break;
+      case EventKind::requested_incompatible_qos:
+        spdlog::error("INCOMPATIBLE QoS on topic {}: a writer offers less {} than this reader "
+                      "requests; they will not talk (total {})",
+                      e.topic, e.policy, e.total);
+        break;
+      case EventKind::offered_deadline_missed:
+      case EventKind::requested_deadline_missed:
+      case EventKind::liveliness_lost:
+      case EventKind::sample_lost:
+      case EventKind::sample_rejected:
+        if (worth_logging(e.total)) spdlog::warn("{}: {} (total {})", e.topic, to_string(e.kind), e.total);
+        break;
+      case EventKind::malformed_sample:
+        if (worth_logging(e.total))
+          spdlog::error("{}: malformed sample dropped: {} (total {})", e.topic, e.detail, e.total);
+        break;
+    }
+    std::function<void(const Event&)> h;
+    {
+      std::lock_guard lock(m_);
+      h = handler_;
+    }
+    if (h) h(e);
+  }
+
+ private:
+  std::mutex m_;
+  std::function<void(const Event&)> handler_;
+};
+
+// What writers and readers share: identity, matching, counters, event routing.
+class EndpointCore : public backend::Listener {
+ public:
+  EndpointCore(std::shared_ptr<ParticipantCore> p, std::string topic, const msg::TypeSupport& t)
+      : participant_(std::move(p)), topic_(std::move(topic)), type_(&t) {}
+
+  void on_event(const Event& e) override {
+    switch (e.kind) {
+      case EventKind::publication_matched:
+      case EventKind::subscription_matched: {
+        std::lock_guard lock(match_m_);
+        match_cv_.notify_all();
+        break;
+      }
+      case EventKind::sample_lost: lost_ += static_cast<std::uint64_t>(std::max(e.change, 0)); break;
+      case EventKind::sample_rejected: rejected_ += static_cast<std::uint64_t>(std::max(e.change, 0)); break;
+      default: break;
+    }
+    participant_->report(e);
+  }
+
+  bool wait_matched(int n, std::chrono::milliseconds timeout, const std::function<int()>& count) {
+    auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::unique_lock lock(match_m_);
+    while (count() < n) {
+      // The vendor's count is the truth; the event only wakes us early.
+      if (match_cv_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() +
+                                                            std::chrono::milliseconds(20))) ==
+              std::cv_status::timeout &&
+          std::chrono::steady_clock::now() >= deadline)
+        return count() >= n;
+    }
+    return true;
+  }
+
+  EndpointStats stats() const {
+    return {samples_.load(), malformed_.load(), lost_.load(), rejected_.load()};
+  }
+  const std::string& topic() const { return topic_; }
+  const msg::TypeSupport& type() const { return *type_; }
+
+ protected:
+  ~EndpointCore() = default;
+  void report_malformed(const std::string& why) {
+    auto total = ++malformed_;
+    participant_->report(Event{EventKind::malformed_sample, topic_, static_cast<int>(total), 1, {}, why});
+  }
+
+  std::shared_ptr<ParticipantCore> participant_;
+  std::string topic_;
+  const msg::TypeSupport* type_;
+  std::atomic<std::uint64_t> samples_{0}, malformed_{0}, lost_{0}, rejected_{0};
+
+ private:
+  std::mutex match_m_;
+  std::condition_variable match_cv_;
+};
+
+class WriterCore final : public EndpointCore {
+ public:
+  using EndpointCore::EndpointCore;
+  ~WriterCore() { impl.reset(); }  // stop vendor callbacks before members go
+
+  void on_data_available() override {}
+
+  bool write_cdr(std::span<const std::uint8_t> cdr) {
+    auto why = impl->write(cdr);
+    if (!why.empty()) {
+      spdlog::error("{}: write failed: {}", topic_, why);
+      return false;
+    }
+    ++samples_;
+    return true;
+  }
+
+  bool write_message(const void* msg) {
+    thread_local std::vector<std::uint8_t> buffer;
+    auto why = type_->encode(msg, buffer);
+    if (!why.empty()) {
+      spdlog::error("{}: sample not written: {}", topic_, why);
+      return false;
+    }
+    return write_cdr(buffer);
+  }
+
+  std::unique_ptr<backend::Writer> impl;
+};
+
+class ReaderCore final : public EndpointCore {
+ public:
+  ReaderCore(std::shared_ptr<ParticipantCore> p, std::string topic, const msg::TypeSupport& t,
+             RawReader::BytesCallback cb)
+      : EndpointCore(std::move(p), std::move(topic), t), callback_(std::move(cb)) {}
+  ~ReaderCore() {
+    ready_ = false;
+    impl.reset();
+  }
+
+  void start(std::unique_ptr<backend::Reader> r) {
+    impl = std::move(r);
+    ready_ = true;
+    if (callback_) drain();  // what arrived while the reader was being created
+  }
+
+  void on_data_available() override {
+    if (!ready_) return;
+    if (callback_) {
+      drain();
+      return;
+    }
+    std::lock_guard lock(m_);
+    ++notifications_;
+    cv_.notify_all();
+  }
+
+  bool take_cdr(std::vector<std::uint8_t>& out, SampleInfo* info) {
+    std::lock_guard lock(m_);
+    if (pending_) {
+      pending_ = false;
+      out.swap(pending_bytes_);
+      if (info) *info = pending_info_;
+      ++samples_;
+      return true;
+    }
+    SampleInfo si;
+    if (!impl->take(out, si)) return false;
+    if (info) *info = si;
+    ++samples_;
+    return true;
+  }
+
+  bool take_message(void* msg, SampleInfo* info) {
+    thread_local std::vector<std::uint8_t> buffer;
+    while (take_cdr(buffer, info)) {
+      auto why = type_->decode(buffer, msg);
+      if (why.empty()) return true;
+      --samples_;
+      report_malformed(why);
+    }
+    return false;
+  }
+
+  bool wait(std::chrono::milliseconds timeout) {
+    auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::unique_lock lock(m_);
+    for (;;) {
+      if (pending_) return true;
+      if (impl->take(pending_bytes_, pending_info_)) {
+        pending_ = true;
+        return true;
+      }
+      auto seen = notifications_;
+      if (!cv_.wait_until(lock, deadline, [&] { return notifications_ != seen; })) {
+        // One last look: a sample may have arrived with the timeout.
+        if (impl->take(pending_bytes_, pending_info_)) {
+          pending_ = true;
+          return true;
+        }
+        return false;
+      }
+    }
+  }
+
+  std::unique_ptr<backend::Reader> impl;
+
+ private:
+  void drain() {
+    std::lock_guard lock(drain_m_);
+    SampleInfo info;
+    while (impl->take(drain_buffer_, info)) {
+      auto why = callback_(drain_buffer_, info);
+      if (why.empty()) {
+        ++samples_;
+      } else {
+        report_malformed(why);
+      }
+    }
+  }
+
+  RawReader::BytesCallback callback_;
+  std::atomic<bool> ready_{false};
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::uint64_t notifications_ = 0;
+  bool pending_ = false;
+  std::vector<std::uint8_t> pending_bytes_;
+  SampleInfo pending_info_;
+  std::mutex drain_m_;
+  std::vector<std::uint8_t> drain_buffer_;
+};
+
+}  // namespace detail
+
+// ---- RawWriter / RawReader ----
+
+bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return core_->write_cdr(cdr); }
+bool RawWriter::write_message(const void* msg) { return core_->write_message(msg); }
+int RawWriter::matched() const { return core_->impl->matched(); }
+bool RawWriter::wait_matched(int n, std::chrono::milliseconds timeout) const {
+  return core_->wait_matched(n, timeout, [this] { return core_->impl->matched(); });
+}
+EndpointStats RawWriter::stats() const { return core_->stats(); }
+const std::string& RawWriter::topic() const { return core_->topic(); }
+const msg::TypeSupport& RawWriter::type() const { return core_->type(); }
+
+bool RawReader::take_cdr(std::vector<std::uint8_t>& cdr, SampleInfo* info) {
+  return core_->take_cdr(cdr, info);
+}
+bool RawReader::take_message(void* msg, SampleInfo* info) { return core_->take_message(msg, info); }
+bool RawReader::wait(std::chrono::milliseconds timeout) { return core_->wait(timeout); }
+int RawReader::matched() const { return core_->impl->matched(); }
+bool RawReader::wait_matched(int n, std::chrono::milliseconds timeout) const {
+  return core_->wait_matched(n, timeout, [this] { return core_->impl->matched(); });
+}
+EndpointStats RawReader::stats() const { return core_->stats(); }
+const std::string& RawReader::topic() const { return core_->topic(); }
+const msg::TypeSupport& RawReader::type() const { return core_->type(); }
+
+// ---- Participant ----
+
+Participant Participant::create(const ParticipantOptions& o) {
+  if (o.domain_id < 0 || o.domain_id > kMaxDomainId)
+    throw Error(fmt::format("domain id {} is out of range 0..{}", o.domain_id, kMaxDomainId));
+  validate(o.network);
+  auto core = std::make_shared<detail::ParticipantCore>();
+  core->options = o;
+  switch (o.backend) {
+    case Backend::inproc: core->impl = backend::create_inproc(o); break;
+    case Backend::fastdds:
+#ifdef SWARM_HAVE_FASTDDS
+      core->impl = backend::create_fastdds(o);
+      break;
+#else
+      throw Error("backend 'fast' is not built in (configure with -DSWARM_WITH_FASTDDS=ON)");
+#endif
+    case Backend::cyclonedds:
+#ifdef SWARM_HAVE_CYCLONEDDS
+      core->impl = backend::create_cyclonedds(o);
+      break;
+#else
+      throw Error("backend 'cyclone' is not built in (configure with -DSWARM_WITH_CYCLONEDDS=ON)");
+#endif
+  }
+  spdlog::debug("participant '{}': {}", o.name, core->impl->describe());
+  return Participant(std::move(core));
+}
+
+namespace {
+backend::EndpointSpec make_spec(std::string_view topic, const msg::TypeSupport& type,
+                                const EndpointOptions& o) {
+  backend::EndpointSpec spec;
+  spec.topic = std::string(topic);
+  spec.type = &type;
+  spec.partition = o.partition;
+  const TopicInfo* info = find_topic(topic);
+  if (info) {
+    if (info->type->name != type.name)
+      throw Error(fmt::format("topic '{}' carries {}, not {}", topic, info->type->name, type.name));
+    if (info->per_team && o.partition.empty())
+      throw Error(fmt::format("topic '{}' is a team topic: give the team's partition (red or blue)",
+                              topic));
+    spec.qos = o.qos.value_or(info->qos);
+  } else if (o.qos) {
+    spec.qos = *o.qos;
+  } else {
+    throw Error(fmt::format("topic '{}' is not in the topic table (swarm topics lists it); give "
+                            "its QoS explicitly",
+                            topic));
+  }
+  if (topic.empty()) throw Error("empty topic name");
+  return spec;
+}
+}  // namespace
+
+RawWriter Participant::raw_writer(std::string_view topic, const msg::TypeSupport& type,
+                                  const EndpointOptions& o) {
+  auto spec = make_spec(topic, type, o);
+  auto w = std::make_shared<detail::WriterCore>(core_, spec.topic, type);
+  w->impl = core_->impl->create_writer(spec, *w);
+  return RawWriter(std::move(w));
+}
+
+RawReader Participant::raw_reader(std::string_view topic, const msg::TypeSupport& type,
+                                  const EndpointOptions& o, RawReader::BytesCallback on_data) {
+  auto spec = make_spec(topic, type, o);
+  auto r = std::make_shared<detail::ReaderCore>(core_, spec.topic, type, std::move(on_data));
+  r->start(core_->impl->create_reader(spec, *r));
+  return RawReader(std::move(r));
+}
+
+void Participant::on_event(std::function<void(const Event&)> handler) {
+  core_->set_handler(std::move(handler));
+}
+Backend Participant::backend() const { return core_->options.backend; }
+int Participant::domain_id() const { return core_->options.domain_id; }
+const NetworkProfile& Participant::network() const { return core_->options.network; }
+std::string Participant::describe() const { return core_->impl->describe(); }
+
+}  // namespace swarm::dds
