@@ -1,1 +1,14 @@
+# deploy/: the `swarm` command family, network profiles and (later) manifests and launch.
+add_library(swarm_cli STATIC cli/cli.cpp)
+target_include_directories(swarm_cli PUBLIC cli/include)
+target_link_libraries(swarm_cli PUBLIC swarm_dds CLI11::CLI11 PRIVATE spdlog::spdlog fmt::fmt)
+target_compile_definitions(swarm_cli PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+swarm_warnings(swarm_cli)
 
+add_executable(swarm cli/swarm_main.cpp)
+target_compile_definitions(swarm PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
+swarm_warnings(swarm)
+
+swarm_command(topics SOURCES cli/topics_main.cpp LIBS swarm_cli)
+swarm_command(echo SOURCES cli/echo_main.cpp LIBS swarm_cli spdlog::spdlog)
+swarm_command(demo SOURCES cli/demo_main.cpp LIBS swarm_cli spdlog::spdlog)

@@ -1,1 +1,27 @@
+# tests/: unit tests (no sockets: the in-process transport) and integration tests
+# (label "integration": DDS on loopback only). Each DDS test binary uses its own domain
+# ids and runs as one ctest test, so parallel ctest jobs never share a domain.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(swarm_test name)
+  cmake_parse_arguments(ARG "INTEGRATION" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  swarm_warnings(${name})
+  if(ARG_INTEGRATION)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 240)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS unit TIMEOUT 60)
+  endif()
+endfunction()
+
+swarm_test(cdr_test SOURCES idl/cdr_test.cpp LIBS swarm_msg)
+swarm_test(idl_drift_test SOURCES idl/idl_drift_test.cpp LIBS swarm_msg)
+if(SWARM_WITH_FASTDDS)
+  target_link_libraries(idl_drift_test PRIVATE swarm_idl_fastdds_gen)
+  target_compile_definitions(idl_drift_test PRIVATE SWARM_HAVE_FASTDDS_GEN)
+endif()

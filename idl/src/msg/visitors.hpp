@@ -182,7 +182,9 @@ struct IdlEmitter {
         line("", "string<" + std::to_string(b.max) + ">", n, "");
       } else {
         using E = typename T::value_type;
-        line("", "sequence<" + e.type_name<E>() + ", " + std::to_string(b.max) + ">", n, "");
+        // A byte blob is a sequence of octet (IDL's byte type); a lone small number is uint8.
+        std::string element = std::is_same_v<E, std::uint8_t> ? "octet" : e.type_name<E>();
+        line("", "sequence<" + element + ", " + std::to_string(b.max) + ">", n, "");
       }
     }
     template <class T>

@@ -1,0 +1,46 @@
+// What every `swarm-*` command shares: the DDS options (backend, domain, network profile),
+// logging, signal handling, and the one seam where set-up errors become exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "swarm/dds/participant.hpp"
+
+namespace swarm::cli {
+
+// Exit codes every command uses.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;     // ran, but did not get what it needed (e.g. timeout)
+inline constexpr int kExitUsage = 2;      // bad flag, bad file, bad profile: nothing ran
+
+struct DdsFlags {
+  std::string backend = "cyclone";
+  int domain = 0;
+  std::string network = "loopback";
+  // The participant options these flags describe; throws swarm::Error on bad values.
+  dds::ParticipantOptions options(const std::string& participant_name) const;
+};
+
+// Adds --backend, --domain, --network to `app`.
+void add_dds_flags(CLI::App& app, DdsFlags& flags);
+
+// Adds --log-level; call before parsing. SWARM_LOG_LEVEL is the default.
+void add_log_flag(CLI::App& app, std::string& level);
+void setup_logging(const std::string& level);
+
+// Folders searched for named network profiles: ./deploy/profiles, then the source tree's.
+std::vector<std::string> profile_dirs();
+
+// SIGINT/SIGTERM set this; long-running commands poll it.
+extern std::atomic<bool> g_stop;
+void install_signal_handlers();
+
+// Parses and runs `body`, turning CLI11 errors and swarm::Error into a message on stderr
+// and exit code 2. `name` is the command as the user typed it ("swarm echo").
+int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+}  // namespace swarm::cli

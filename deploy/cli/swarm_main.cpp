@@ -1,0 +1,69 @@
+// `swarm`: the umbrella command. Like git, `swarm VERB ARGS...` runs the program
+// swarm-VERB from the same folder, so each node links only what it needs.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Verb {
+  const char* name;
+  const char* help;
+};
+
+// Known verbs, in the order `swarm --help` shows them. Later nodes add theirs here.
+constexpr Verb kVerbs[] = {
+    {"demo", "two participants on different DDS vendors talking (the quick check)"},
+    {"topics", "list the topics, their types and QoS"},
+    {"echo", "print the samples of a topic as text"},
+    {"bench", "benchmarks (bench latency: round trip per vendor pair)"},
+};
+
+std::filesystem::path self_dir() {
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path(".") : p.parent_path();
+}
+
+void usage(FILE* out) {
+  std::fprintf(out,
+               "usage: swarm <command> [options]\n\n"
+               "Swarm confrontation middleware on DDS (Fast DDS and Cyclone DDS).\n\ncommands:\n");
+  for (const auto& v : kVerbs) std::fprintf(out, "  %-10s %s\n", v.name, v.help);
+  std::fprintf(out,
+               "\n`swarm <command> --help` describes a command. Every DDS command takes\n"
+               "--backend fast|cyclone|inproc, --domain N and --network PROFILE (default: loopback).\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+      !std::strcmp(argv[1], "help")) {
+    usage(stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("swarm %s\n", SWARM_VERSION);
+    return 0;
+  }
+  std::string verb = argv[1];
+  auto program = self_dir() / ("swarm-" + verb);
+  if (verb.find('/') != std::string::npos || !std::filesystem::exists(program)) {
+    std::fprintf(stderr, "swarm: '%s' is not a swarm command (looked for %s). See 'swarm --help'.\n",
+                 verb.c_str(), program.c_str());
+    return 2;
+  }
+  std::vector<char*> args;
+  std::string name = "swarm " + verb;
+  args.push_back(name.data());
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(program.c_str(), args.data());
+  std::fprintf(stderr, "swarm: cannot run %s: %s\n", program.c_str(), std::strerror(errno));
+  return 126;
+}
