@@ -25,3 +25,9 @@ if(SWARM_WITH_FASTDDS)
   target_link_libraries(idl_drift_test PRIVATE swarm_idl_fastdds_gen)
   target_compile_definitions(idl_drift_test PRIVATE SWARM_HAVE_FASTDDS_GEN)
 endif()
+
+swarm_test(contract_test INTEGRATION SOURCES dds/contract_test.cpp LIBS swarm_dds)
+# The in-process instance is a unit test (no sockets); the vendor instances are integration.
+add_test(NAME contract_inproc COMMAND contract_test --gtest_filter=*/Contract.*/inproc)
+set_tests_properties(contract_inproc PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(contract_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-*/Contract.*/inproc")

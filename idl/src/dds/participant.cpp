@@ -112,6 +112,11 @@ class EndpointCore : public backend::Listener {
       : participant_(std::move(p)), topic_(std::move(topic)), type_(&t) {}
 
   void on_event(const Event& e) override {
+    // Cyclone reports a partition mismatch as incompatible QoS; DDS does not call it that,
+    // and red and blue endpoints differ in partition by design.
+    if ((e.kind == EventKind::offered_incompatible_qos || e.kind == EventKind::requested_incompatible_qos) &&
+        e.policy == "PARTITION")
+      return;
     switch (e.kind) {
       case EventKind::publication_matched:
       case EventKind::subscription_matched: {

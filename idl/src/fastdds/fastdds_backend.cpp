@@ -98,6 +98,12 @@ void apply(const Qos& q, std::uint32_t max_bytes, EndpointQos& e) {
   } else {
     e.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
   }
+  // Fast DDS defaults to 10 instances of 400 samples: a swarm has more vehicles than that.
+  constexpr std::int32_t kMaxInstances = 1024, kMaxKeepAll = 5000;
+  e.resource_limits().max_instances = kMaxInstances;
+  e.resource_limits().max_samples_per_instance = q.depth > 0 ? q.depth : kMaxKeepAll;
+  e.resource_limits().max_samples = kMaxInstances * e.resource_limits().max_samples_per_instance;
+  e.resource_limits().allocated_samples = 16;
   e.deadline().period = duration(q.deadline_s);
   e.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
   e.liveliness().lease_duration = duration(q.liveliness_lease_s);

@@ -1,0 +1,224 @@
+// One contract, three backends: every DDS behaviour the layer promises, run against the
+// in-process transport (unit), Fast DDS and Cyclone DDS (integration, loopback only).
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "../support/dds_helpers.hpp"
+#include "../support/fill.hpp"
+#include "swarm/dds/error.hpp"
+#include "swarm/msg/cdr.hpp"
+#include "swarm/msg/messages.hpp"
+
+namespace swarm::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using msg::AgentState;
+using msg::CameraFrame;
+using msg::VehiclePose;
+using test::filled;
+
+Qos reliable_keep_all() {
+  Qos q = qos::command();
+  return q;
+}
+
+class Contract : public ::testing::TestWithParam<Backend> {
+ protected:
+  void SetUp() override {
+    domain_ = test::fresh_domain(GetParam() == Backend::inproc ? 1 : GetParam() == Backend::fastdds ? 10 : 60);
+    a_ = Participant::create(test::options(GetParam(), domain_, "a"));
+    b_ = Participant::create(test::options(GetParam(), domain_, "b"));
+    events_.attach(a_);
+    events_b_.attach(b_);
+  }
+  EndpointOptions with(Qos q, std::string partition = {}) {
+    EndpointOptions o;
+    o.qos = q;
+    o.partition = std::move(partition);
+    return o;
+  }
+  int domain_ = 0;
+  Participant a_, b_;
+  test::EventLog events_, events_b_;
+};
+
+TEST_P(Contract, WriteThenTakeInOrder) {
+  auto w = a_.writer<AgentState>("test/state", with(reliable_keep_all()));
+  auto r = b_.reader<AgentState>("test/state", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  ASSERT_TRUE(r.wait_matched(1, 10s));
+  for (unsigned i = 1; i <= 3; ++i) ASSERT_TRUE(w.write(filled<AgentState>(i)));
+  for (unsigned i = 1; i <= 3; ++i) {
+    auto got = r.take_wait(5s);
+    ASSERT_TRUE(got) << "sample " << i;
+    EXPECT_EQ(*got, filled<AgentState>(i));
+  }
+  EXPECT_FALSE(r.take());
+  EXPECT_EQ(w.stats().samples, 3u);
+  EXPECT_EQ(r.stats().samples, 3u);
+}
+
+TEST_P(Contract, CallbackGetsEverySample) {
+  std::atomic<int> n{0};
+  std::atomic<bool> equal{true};
+  auto r = b_.reader<AgentState>("test/cb", with(reliable_keep_all()),
+                                 [&](const AgentState& s, const SampleInfo& info) {
+                                   equal = equal && s == filled<AgentState>(static_cast<unsigned>(n + 1)) &&
+                                           info.source_timestamp_ns > 0;
+                                   ++n;
+                                 });
+  auto w = a_.writer<AgentState>("test/cb", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  for (unsigned i = 1; i <= 20; ++i) w.write(filled<AgentState>(i));
+  EXPECT_TRUE(test::eventually([&] { return n == 20; }));
+  EXPECT_TRUE(equal);
+}
+
+TEST_P(Contract, WaitTimesOutWithoutData) {
+  auto r = b_.reader<AgentState>("test/quiet", with(reliable_keep_all()));
+  auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(r.wait(150ms));
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 140ms);
+}
+
+TEST_P(Contract, KeepLastKeepsTheNewestOfEachInstance) {
+  Qos q = qos::state();
+  q.durability = Qos::Durability::volatile_;
+  auto w = a_.writer<VehiclePose>("test/keyed", with(q));
+  auto r = b_.reader<VehiclePose>("test/keyed", with(q));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  for (int round = 0; round < 3; ++round)
+    for (std::uint16_t id : {1, 2}) {
+      VehiclePose p;
+      p.vehicle_id = id;
+      p.stamp_ns = round;
+      w.write(p);
+    }
+  std::this_thread::sleep_for(400ms);
+  std::map<int, std::int64_t> latest;
+  int n = 0;
+  while (auto p = r.take()) {
+    latest[p->vehicle_id] = p->stamp_ns;
+    ++n;
+  }
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(latest[1], 2);
+  EXPECT_EQ(latest[2], 2);
+}
+
+TEST_P(Contract, TransientLocalReachesLateJoiners) {
+  auto w = a_.writer<VehiclePose>("test/tl", with(qos::state()));
+  for (std::uint16_t id : {7, 8}) {
+    VehiclePose p;
+    p.vehicle_id = id;
+    w.write(p);
+  }
+  auto r = b_.reader<VehiclePose>("test/tl", with(qos::state()));
+  std::set<int> ids;
+  EXPECT_TRUE(test::eventually([&] {
+    while (auto p = r.take()) ids.insert(p->vehicle_id);
+    return ids.size() == 2;
+  }));
+  EXPECT_EQ(ids, (std::set<int>{7, 8}));
+}
+
+TEST_P(Contract, PartitionsSeparateTeams) {
+  auto red_reader = b_.reader<AgentState>("test/team", with(reliable_keep_all(), "red"));
+  auto blue_reader = b_.reader<AgentState>("test/team", with(reliable_keep_all(), "blue"));
+  auto red_writer = a_.writer<AgentState>("test/team", with(reliable_keep_all(), "red"));
+  ASSERT_TRUE(red_writer.wait_matched(1, 10s));
+  red_writer.write(filled<AgentState>());
+  EXPECT_TRUE(red_reader.take_wait(5s));
+  EXPECT_FALSE(blue_reader.take_wait(300ms));
+  EXPECT_EQ(red_writer.matched(), 1);
+  EXPECT_EQ(blue_reader.matched(), 0);
+}
+
+TEST_P(Contract, IncompatibleQosIsReportedWithThePolicy) {
+  auto w = a_.writer<AgentState>("test/incompatible", with(qos::telemetry()));
+  auto r = b_.reader<AgentState>("test/incompatible", with(reliable_keep_all()));
+  auto offered = events_.wait_for(EventKind::offered_incompatible_qos, 10s, "test/incompatible");
+  auto requested = events_b_.wait_for(EventKind::requested_incompatible_qos, 10s, "test/incompatible");
+  ASSERT_TRUE(offered);
+  ASSERT_TRUE(requested);
+  EXPECT_EQ(offered->policy, "RELIABILITY");
+  EXPECT_EQ(requested->policy, "RELIABILITY");
+  EXPECT_EQ(w.matched(), 0);
+}
+
+TEST_P(Contract, DeadlineMissIsReportedOnBothSides) {
+  Qos q = qos::with_deadline(qos::telemetry(), 0.1);
+  auto w = a_.writer<VehiclePose>("test/deadline", with(q));
+  auto r = b_.reader<VehiclePose>("test/deadline", with(q));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  ASSERT_TRUE(r.wait_matched(1, 10s));
+  w.write(VehiclePose{});
+  EXPECT_TRUE(r.take_wait(5s));
+  EXPECT_TRUE(events_b_.wait_for(EventKind::requested_deadline_missed, 5s, "test/deadline"));
+  EXPECT_TRUE(events_.wait_for(EventKind::offered_deadline_missed, 5s, "test/deadline"));
+}
+
+TEST_P(Contract, MalformedSamplesAreCountedAndDropped) {
+  auto w = a_.raw_writer("test/malformed", msg::type_support<VehiclePose>(), with(reliable_keep_all()));
+  auto r = b_.reader<VehiclePose>("test/malformed", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  std::vector<std::uint8_t> bytes;
+  VehiclePose good;
+  good.vehicle_id = 3;
+  ASSERT_EQ(msg::cdr::encode(good, bytes), "");
+  auto bad = bytes;
+  bad[4 + 4] = 42;  // team enum out of range
+  ASSERT_TRUE(w.write_cdr(bad));
+  ASSERT_TRUE(w.write_cdr(bytes));
+  std::optional<VehiclePose> got;
+  EXPECT_TRUE(test::eventually([&] { return (got = r.take()).has_value(); }));
+  EXPECT_EQ(got, good);
+  EXPECT_EQ(r.stats().malformed, 1u);
+  auto e = events_b_.wait_for(EventKind::malformed_sample, 1s);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->detail, "field 'team': enum value 42 out of range");
+}
+
+TEST_P(Contract, LargeSamplesArriveWhole) {
+  auto w = a_.writer<CameraFrame>("test/image", with(reliable_keep_all()));
+  auto r = b_.reader<CameraFrame>("test/image", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  CameraFrame f;
+  f.width_px = 640;
+  f.height_px = 480;
+  f.format = msg::PixelFormat::bgr8;
+  f.data.resize(640 * 480 * 3);
+  for (std::size_t i = 0; i < f.data.size(); ++i) f.data[i] = static_cast<std::uint8_t>(i * 7);
+  ASSERT_TRUE(w.write(f));
+  auto got = r.take_wait(10s);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(*got, f);
+}
+
+TEST_P(Contract, MatchedCountsFollowReaders) {
+  auto w = a_.writer<AgentState>("test/matched", with(reliable_keep_all()));
+  {
+    auto r1 = b_.reader<AgentState>("test/matched", with(reliable_keep_all()));
+    auto r2 = b_.reader<AgentState>("test/matched", with(reliable_keep_all()));
+    EXPECT_TRUE(w.wait_matched(2, 10s));
+  }
+  EXPECT_TRUE(test::eventually([&] { return w.matched() == 0; }));
+  EXPECT_TRUE(events_.wait_for(EventKind::publication_matched, 1s));
+}
+
+TEST_P(Contract, TableTopicsCheckTypeAndTeam) {
+  EXPECT_THROW(a_.writer<AgentState>(topic::kMocapPose), Error);
+  EXPECT_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition), Error);  // no partition
+  EXPECT_THROW(a_.writer<AgentState>("test/unknown-without-qos"), Error);
+  EndpointOptions red;
+  red.partition = "red";
+  EXPECT_NO_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition, red));
+}
+
+INSTANTIATE_TEST_SUITE_P(, Contract, ::testing::ValuesIn(available_backends()),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+}  // namespace
+}  // namespace swarm::dds

@@ -1,0 +1,72 @@
+// Test helpers for DDS: a fresh domain id per test, an event recorder, and polling.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "swarm/dds/participant.hpp"
+
+namespace swarm::test {
+
+using namespace std::chrono_literals;
+
+// Each test gets its own domain, so leftovers of one test never reach the next.
+// `base` separates test binaries that ctest may run at the same time.
+inline int fresh_domain(int base) {
+  static int next = 0;
+  return base + next++;
+}
+
+inline dds::ParticipantOptions options(dds::Backend b, int domain, const char* name = "test") {
+  dds::ParticipantOptions o;
+  o.backend = b;
+  o.domain_id = domain;
+  o.name = name;
+  return o;
+}
+
+class EventLog {
+ public:
+  void attach(dds::Participant& p) {
+    p.on_event([this](const dds::Event& e) {
+      std::lock_guard lock(m_);
+      events_.push_back(e);
+      cv_.notify_all();
+    });
+  }
+  // The first event of `kind` (optionally on `topic`) within `timeout`.
+  std::optional<dds::Event> wait_for(dds::EventKind kind, std::chrono::milliseconds timeout,
+                                     const std::string& topic = {}) {
+    std::unique_lock lock(m_);
+    std::optional<dds::Event> found;
+    cv_.wait_for(lock, timeout, [&] {
+      for (const auto& e : events_)
+        if (e.kind == kind && (topic.empty() || e.topic == topic)) {
+          found = e;
+          return true;
+        }
+      return false;
+    });
+    return found;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<dds::Event> events_;
+};
+
+inline bool eventually(const std::function<bool()>& f, std::chrono::milliseconds timeout = 5s) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (f()) return true;
+    std::this_thread::sleep_for(5ms);
+  }
+  return f();
+}
+
+}  // namespace swarm::test
