@@ -1,8 +1,8 @@
 # Warnings for the project's own targets (never for generated vendor code).
+set(SWARM_CXX_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Wunused -Woverloaded-virtual -Wimplicit-fallthrough)
 function(swarm_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                                           -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
-                                           -Wimplicit-fallthrough)
+  target_compile_options(${target} PRIVATE "$<$<COMPILE_LANGUAGE:CXX>:${SWARM_CXX_WARNINGS}>")
   if(SWARM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -42,7 +42,8 @@ if(SWARM_WITH_CYCLONEDDS)
                 INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/msg)
   # idlc_generate() makes an INTERFACE library; wrap it in a static one.
   add_library(swarm_idl_cyclone_gen STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cyclone/gen_anchor.c)
-  target_link_libraries(swarm_idl_cyclone_gen PUBLIC swarm_idl_cyclone_gen_if CycloneDDS::ddsc)
+  target_link_libraries(swarm_idl_cyclone_gen PRIVATE swarm_idl_cyclone_gen_if PUBLIC CycloneDDS::ddsc)
+  target_include_directories(swarm_idl_cyclone_gen SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
 # --- the DDS layer ---

@@ -31,3 +31,9 @@ swarm_test(contract_test INTEGRATION SOURCES dds/contract_test.cpp LIBS swarm_dd
 add_test(NAME contract_inproc COMMAND contract_test --gtest_filter=*/Contract.*/inproc)
 set_tests_properties(contract_inproc PROPERTIES LABELS unit TIMEOUT 60)
 set_tests_properties(contract_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-*/Contract.*/inproc")
+
+if(SWARM_WITH_FASTDDS AND SWARM_WITH_CYCLONEDDS)
+  swarm_test(interop_test INTEGRATION SOURCES dds/interop_test.cpp LIBS swarm_dds swarm_idl_cyclone_gen)
+endif()
+
+swarm_test(profile_test INTEGRATION SOURCES dds/profile_test.cpp LIBS swarm_dds)

@@ -211,7 +211,7 @@ TEST_P(Contract, MatchedCountsFollowReaders) {
 TEST_P(Contract, TableTopicsCheckTypeAndTeam) {
   EXPECT_THROW(a_.writer<AgentState>(topic::kMocapPose), Error);
   EXPECT_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition), Error);  // no partition
-  EXPECT_THROW(a_.writer<AgentState>("test/unknown-without-qos"), Error);
+  EXPECT_THROW(a_.writer<AgentState>("test/unknown_without_qos"), Error);
   EndpointOptions red;
   red.partition = "red";
   EXPECT_NO_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition, red));

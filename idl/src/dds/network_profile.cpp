@@ -177,6 +177,11 @@ void validate(const NetworkProfile& p) {
                   "start rather than fall back to another interface");
     return;
   }
+  if (p.interface_name.empty())
+    throw Error(fmt::format("network profile {} ({}): a lan profile needs an interface", p.name, p.source));
+  if (!p.multicast && p.peers.empty())
+    throw Error(fmt::format("network profile {} ({}): a lan profile needs multicast discovery or peers",
+                            p.name, p.source));
   if (if_nametoindex(p.interface_name.c_str()) == 0)
     throw Error(fmt::format("network profile {} ({}): interface '{}' does not exist on this host",
                             p.name, p.source, p.interface_name));

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cctype>
 #include <condition_variable>
 #include <mutex>
 
@@ -360,6 +361,13 @@ Participant Participant::create(const ParticipantOptions& o) {
 namespace {
 backend::EndpointSpec make_spec(std::string_view topic, const msg::TypeSupport& type,
                                 const EndpointOptions& o) {
+  // The characters both vendors accept (Cyclone is the stricter one).
+  bool valid = !topic.empty() && topic.front() != '/' && topic.back() != '/';
+  for (char c : topic) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/');
+  if (!valid)
+    throw Error(fmt::format("topic name '{}' is not valid: use letters, digits, '_' and '/' "
+                            "(not first or last)",
+                            topic));
   backend::EndpointSpec spec;
   spec.topic = std::string(topic);
   spec.type = &type;
@@ -379,7 +387,6 @@ backend::EndpointSpec make_spec(std::string_view topic, const msg::TypeSupport& 
                             "its QoS explicitly",
                             topic));
   }
-  if (topic.empty()) throw Error("empty topic name");
   return spec;
 }
 }  // namespace

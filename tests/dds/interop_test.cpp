@@ -1,0 +1,160 @@
+// Fast DDS <-> Cyclone DDS: every message type, both directions, every field intact; and
+// every type through idlc's generated C code, which checks the structs against the IDL
+// from Cyclone's side (its deserialiser validates our bytes against the IDL's ops).
+#include <gtest/gtest.h>
+
+#include <dds/dds.h>
+
+#include "../support/dds_helpers.hpp"
+#include "../support/fill.hpp"
+#include "Agent.h"
+#include "Camera.h"
+#include "Command.h"
+#include "Sensing.h"
+#include "World.h"
+#include "swarm/msg/messages.hpp"
+
+namespace swarm::dds {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr int kDomainBase = 110;
+
+EndpointOptions reliable() {
+  EndpointOptions o;
+  o.qos = qos::command();
+  return o;
+}
+
+template <class T>
+void exchange(Participant& from, Participant& to, const std::string& topic, unsigned seed) {
+  auto w = from.writer<T>(topic, reliable());
+  auto r = to.reader<T>(topic, reliable());
+  ASSERT_TRUE(w.wait_matched(1, 10s)) << topic;
+  ASSERT_TRUE(r.wait_matched(1, 10s)) << topic;
+  const T in = test::filled<T>(seed);
+  ASSERT_TRUE(w.write(in));
+  auto out = r.take_wait(10s);
+  ASSERT_TRUE(out) << topic << ": nothing arrived";
+  EXPECT_EQ(*out, in) << topic;
+}
+
+TEST(Interop, EveryTypeBothWaysWithEveryField) {
+  int domain = test::fresh_domain(kDomainBase);
+  auto fast = Participant::create(test::options(Backend::fastdds, domain, "fast"));
+  auto cyclone = Participant::create(test::options(Backend::cyclonedds, domain, "cyclone"));
+  test::for_each_type<msg::AllMessages>([&]<class T>() {
+    std::string name(msg::type_support<T>().name.substr(11));  // after "swarm_idl::"
+    exchange<T>(fast, cyclone, "interop/fast_to_cyclone/" + name, 3);
+    exchange<T>(cyclone, fast, "interop/cyclone_to_fast/" + name, 5);
+  });
+}
+
+TEST(Interop, TableTopicsWithTheirOwnQos) {
+  int domain = test::fresh_domain(kDomainBase);
+  auto fast = Participant::create(test::options(Backend::fastdds, domain, "fast"));
+  auto cyclone = Participant::create(test::options(Backend::cyclonedds, domain, "cyclone"));
+  // transient local: the late Cyclone reader still gets the Fast DDS writer's last state
+  auto w = fast.writer<msg::AgentState>(topic::kAgentState);
+  auto in = test::filled<msg::AgentState>();
+  w.write(in);
+  auto r = cyclone.reader<msg::AgentState>(topic::kAgentState);
+  auto out = r.take_wait(10s);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(*out, in);
+  // keyed best-effort telemetry, Cyclone to Fast DDS
+  auto pw = cyclone.writer<msg::VehiclePose>(topic::kMocapPose);
+  auto pr = fast.reader<msg::VehiclePose>(topic::kMocapPose);
+  ASSERT_TRUE(pw.wait_matched(1, 10s));
+  ASSERT_TRUE(pr.wait_matched(1, 10s));
+  std::optional<msg::VehiclePose> pose;
+  ASSERT_TRUE(test::eventually([&] {
+    pw.write(test::filled<msg::VehiclePose>());
+    return (pose = pr.take_wait(50ms)).has_value();
+  }));
+  EXPECT_EQ(*pose, test::filled<msg::VehiclePose>());
+}
+
+// ---- through idlc's generated code ----
+
+template <class T>
+const dds_topic_descriptor_t* descriptor();
+#define SWARM_GEN(T) \
+  template <>        \
+  const dds_topic_descriptor_t* descriptor<msg::T>() { return &swarm_idl_##T##_desc; }
+SWARM_GEN(VehiclePose)
+SWARM_GEN(Detections)
+SWARM_GEN(VelocityCommand)
+SWARM_GEN(FireCommand)
+SWARM_GEN(AgentState)
+SWARM_GEN(Observation)
+SWARM_GEN(TeamSignal)
+SWARM_GEN(TransitionMatrix)
+SWARM_GEN(MatchStatus)
+SWARM_GEN(CombatEvent)
+SWARM_GEN(SimClock)
+SWARM_GEN(CameraFrame)
+#undef SWARM_GEN
+
+// A plain Cyclone program built on the generated C types: takes each sample and writes it back.
+class GeneratedEcho {
+ public:
+  GeneratedEcho(int domain, const dds_topic_descriptor_t* desc, const std::string& in, const std::string& out) {
+    pp_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+    qos_ = dds_create_qos();
+    dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);
+    dds_data_representation_id_t rep[] = {DDS_DATA_REPRESENTATION_XCDR1};
+    dds_qset_data_representation(qos_, 1, rep);
+    auto tin = dds_create_topic(pp_, desc, in.c_str(), nullptr, nullptr);
+    auto tout = dds_create_topic(pp_, desc, out.c_str(), nullptr, nullptr);
+    reader_ = dds_create_reader(pp_, tin, qos_, nullptr);
+    writer_ = dds_create_writer(pp_, tout, qos_, nullptr);
+  }
+  ~GeneratedEcho() {
+    dds_delete(pp_);
+    dds_delete_qos(qos_);
+  }
+  bool ok() const { return pp_ > 0 && reader_ > 0 && writer_ > 0; }
+  // Echoes what has arrived; returns how many samples it echoed.
+  int pump() {
+    void* samples[1] = {nullptr};
+    dds_sample_info_t info[1];
+    int n = 0;
+    while (dds_take(reader_, samples, info, 1, 1) > 0) {
+      if (info[0].valid_data && dds_write(writer_, samples[0]) == 0) ++n;
+      dds_return_loan(reader_, samples, 1);
+    }
+    return n;
+  }
+
+ private:
+  dds_entity_t pp_ = 0, reader_ = 0, writer_ = 0;
+  dds_qos_t* qos_ = nullptr;
+};
+
+TEST(Interop, EveryTypeThroughIdlcGeneratedCode) {
+  int domain = test::fresh_domain(kDomainBase);
+  auto ours = Participant::create(test::options(Backend::cyclonedds, domain, "ours"));
+  test::for_each_type<msg::AllMessages>([&]<class T>() {
+    std::string name(msg::type_support<T>().name.substr(11));
+    SCOPED_TRACE(name);
+    GeneratedEcho echo(domain, descriptor<T>(), "gen/" + name, "gen/" + name + "/back");
+    ASSERT_TRUE(echo.ok());
+    auto w = ours.writer<T>("gen/" + name, reliable());
+    auto r = ours.reader<T>("gen/" + name + "/back", reliable());
+    ASSERT_TRUE(w.wait_matched(1, 10s));
+    ASSERT_TRUE(r.wait_matched(1, 10s));
+    const T in = test::filled<T>(9);
+    ASSERT_TRUE(w.write(in));
+    std::optional<T> out;
+    ASSERT_TRUE(test::eventually([&] {
+      echo.pump();
+      return (out = r.take()).has_value();
+    })) << "the generated code did not echo " << name;
+    EXPECT_EQ(*out, in);
+  });
+}
+
+}  // namespace
+}  // namespace swarm::dds
