@@ -32,7 +32,8 @@ if(SWARM_WITH_FASTDDS)
     DEPENDS ${SWARM_IDL_PATHS}
     COMMENT "fastddsgen: generating Fast DDS types from idl/msg/*.idl")
   add_library(swarm_idl_fastdds_gen STATIC ${outputs})
-  target_include_directories(swarm_idl_fastdds_gen SYSTEM PUBLIC ${gen})
+  # Consumers include "fastdds/XPubSubTypes.h": idlc's C headers have the same names.
+  target_include_directories(swarm_idl_fastdds_gen SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen)
   target_link_libraries(swarm_idl_fastdds_gen PUBLIC fastrtps fastcdr)
 endif()
 

@@ -15,11 +15,11 @@
 #include "swarm/msg/type_support.hpp"
 
 #ifdef SWARM_HAVE_FASTDDS_GEN
-#include "AgentPubSubTypes.h"
-#include "CameraPubSubTypes.h"
-#include "CommandPubSubTypes.h"
-#include "SensingPubSubTypes.h"
-#include "WorldPubSubTypes.h"
+#include "fastdds/AgentPubSubTypes.h"
+#include "fastdds/CameraPubSubTypes.h"
+#include "fastdds/CommandPubSubTypes.h"
+#include "fastdds/SensingPubSubTypes.h"
+#include "fastdds/WorldPubSubTypes.h"
 #endif
 
 namespace swarm::msg {

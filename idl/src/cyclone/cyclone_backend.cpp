@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 
 #include "../dds/backend.hpp"
+#include "cyclone_config.hpp"
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/cdr.hpp"
 
@@ -247,8 +248,9 @@ const ddsi_sertype_ops kSertypeOps = [] {
   return o;
 }();
 
-// ---------- domains: one per domain id per process, configured from the profile ----------
+}  // namespace
 
+namespace cyclone_config {
 std::string domain_config(const ParticipantOptions& o) {
   const auto& p = o.network;
   std::string iface = p.kind == NetworkProfile::Kind::loopback ? "lo" : p.interface_name;
@@ -271,6 +273,34 @@ std::string domain_config(const ParticipantOptions& o) {
       iface, multicast ? "true" : "false", p.max_participants_per_host - 1,
       peers.empty() ? "" : "<Peers>" + peers + "</Peers>");
 }
+
+void set_qos(dds_qos_t* q, const Qos& s) {
+  dds_qset_reliability(q, s.reliability == Qos::Reliability::reliable ? DDS_RELIABILITY_RELIABLE
+                                                                      : DDS_RELIABILITY_BEST_EFFORT,
+                       DDS_MSECS(100));
+  dds_qset_durability(q, s.durability == Qos::Durability::transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                         : DDS_DURABILITY_VOLATILE);
+  if (s.depth > 0) {
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, s.depth);
+  } else {
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  }
+  dds_qset_deadline(q, s.deadline_s > 0 ? static_cast<dds_duration_t>(s.deadline_s * 1e9) : DDS_INFINITY);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC,
+                      s.liveliness_lease_s > 0 ? static_cast<dds_duration_t>(s.liveliness_lease_s * 1e9)
+                                               : DDS_INFINITY);
+  // Fast CDR 1.0 speaks XCDR1 only: say so explicitly.
+  dds_data_representation_id_t rep[] = {DDS_DATA_REPRESENTATION_XCDR1};
+  dds_qset_data_representation(q, 1, rep);
+}
+
+}  // namespace cyclone_config
+
+namespace {
+using cyclone_config::domain_config;
+using cyclone_config::set_qos;
+
+// ---------- domains: one per domain id per process, configured from the profile ----------
 
 struct DomainRegistry {
   struct Entry {
@@ -317,26 +347,6 @@ struct DomainRegistry {
 };
 
 // ---------- endpoints ----------
-
-void set_qos(dds_qos_t* q, const Qos& s) {
-  dds_qset_reliability(q, s.reliability == Qos::Reliability::reliable ? DDS_RELIABILITY_RELIABLE
-                                                                      : DDS_RELIABILITY_BEST_EFFORT,
-                       DDS_MSECS(100));
-  dds_qset_durability(q, s.durability == Qos::Durability::transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
-                                                                         : DDS_DURABILITY_VOLATILE);
-  if (s.depth > 0) {
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, s.depth);
-  } else {
-    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
-  }
-  dds_qset_deadline(q, s.deadline_s > 0 ? static_cast<dds_duration_t>(s.deadline_s * 1e9) : DDS_INFINITY);
-  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC,
-                      s.liveliness_lease_s > 0 ? static_cast<dds_duration_t>(s.liveliness_lease_s * 1e9)
-                                               : DDS_INFINITY);
-  // Fast CDR 1.0 speaks XCDR1 only: say so explicitly.
-  dds_data_representation_id_t rep[] = {DDS_DATA_REPRESENTATION_XCDR1};
-  dds_qset_data_representation(q, 1, rep);
-}
 
 struct QosHolder {
   dds_qos_t* q = dds_create_qos();

@@ -26,6 +26,7 @@
 #include <fmt/format.h>
 
 #include "../dds/backend.hpp"
+#include "fastdds_config.hpp"
 #include "swarm/dds/error.hpp"
 
 namespace swarm::dds::backend {
@@ -81,6 +82,10 @@ class RawType final : public fdds::TopicDataType {
   const msg::TypeSupport& support_;
 };
 
+}  // namespace
+
+namespace fastdds_config {
+namespace {
 eprosima::fastrtps::Duration_t duration(double s) {
   return s <= 0 ? eprosima::fastrtps::c_TimeInfinite : eprosima::fastrtps::Duration_t(s);
 }
@@ -112,6 +117,24 @@ void apply(const Qos& q, std::uint32_t max_bytes, EndpointQos& e) {
     e.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
 }
 
+}  // namespace
+
+fdds::DataWriterQos writer_qos(const Qos& q, std::uint32_t max_bytes) {
+  fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
+  apply(q, max_bytes, wq);
+  // The defaults (3 s heartbeats) stall a reliable burst; answer NACKs promptly.
+  wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  wq.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+  return wq;
+}
+
+fdds::DataReaderQos reader_qos(const Qos& q, std::uint32_t max_bytes) {
+  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
+  apply(q, max_bytes, rq);
+  return rq;
+}
+
+namespace {
 Locator_t udp_locator(const std::string& address) {
   Locator_t l;
   l.kind = LOCATOR_KIND_UDPv4;
@@ -120,6 +143,55 @@ Locator_t udp_locator(const std::string& address) {
   return l;
 }
 
+}  // namespace
+
+fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, std::string& address) {
+  fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
+  pq.name(o.name.c_str());
+  pq.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  auto& wp = pq.wire_protocol();
+  auto& b = wp.builtin;
+  b.discovery_config.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SIMPLE;
+  b.initialPeersList.clear();
+  b.metatrafficUnicastLocatorList.clear();
+  b.metatrafficMulticastLocatorList.clear();
+  wp.default_unicast_locator_list.clear();
+  wp.default_multicast_locator_list.clear();
+  wp.builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
+  wp.builtin.discovery_config.initial_announcements.count = 5;
+  wp.builtin.discovery_config.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 50'000'000);
+  b.avoid_builtin_multicast = true;
+
+  address = o.network.kind == NetworkProfile::Kind::loopback
+                            ? "127.0.0.1"
+                            : interface_ipv4(o.network.interface_name);
+  udp->interfaceWhiteList.push_back(address);
+  pq.transport().user_transports.push_back(udp);
+  // Explicit unicast locators on the one address: no default (all-interface) locators.
+  b.metatrafficUnicastLocatorList.push_back(udp_locator(address));
+  wp.default_unicast_locator_list.push_back(udp_locator(address));
+  if (o.network.kind == NetworkProfile::Kind::loopback) {
+    b.initialPeersList.push_back(udp_locator("127.0.0.1"));
+  } else {
+    for (const auto& peer : o.network.peers) b.initialPeersList.push_back(udp_locator(peer));
+    if (o.network.multicast) {
+      Locator_t m = udp_locator("239.255.0.1");
+      b.metatrafficMulticastLocatorList.push_back(m);
+      b.initialPeersList.push_back(m);
+    }
+  }
+  wp.participant_id = -1;
+  pq.transport().send_socket_buffer_size = 1 << 20;
+  pq.transport().listen_socket_buffer_size = 1 << 20;
+  // Probe this many participant ids on each peer: at least 128 on one host.
+  udp->maxInitialPeersRange = static_cast<std::uint32_t>(o.network.max_participants_per_host);
+  return pq;
+}
+
+}  // namespace fastdds_config
+
+namespace {
 class FastWriter final : public Writer, public fdds::DataWriterListener {
  public:
   FastWriter(fdds::DomainParticipant* p, fdds::Topic* topic, const EndpointSpec& spec, Listener& l)
@@ -128,11 +200,7 @@ class FastWriter final : public Writer, public fdds::DataWriterListener {
     if (!spec.partition.empty()) pq.partition().push_back(spec.partition.c_str());
     publisher_ = p->create_publisher(pq);
     if (!publisher_) throw Error(fmt::format("{}: Fast DDS could not create a publisher", spec.topic));
-    fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
-    apply(spec.qos, spec.type->max_cdr_bytes, wq);
-    // The defaults (3 s heartbeats) stall a reliable burst; answer NACKs promptly.
-    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
-    wq.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+    auto wq = fastdds_config::writer_qos(spec.qos, spec.type->max_cdr_bytes);
     writer_ = publisher_->create_datawriter(topic, wq, this, fdds::StatusMask::all());
     if (!writer_) {
       p->delete_publisher(publisher_);
@@ -189,8 +257,7 @@ class FastReader final : public Reader, public fdds::DataReaderListener {
     if (!spec.partition.empty()) sq.partition().push_back(spec.partition.c_str());
     subscriber_ = p->create_subscriber(sq);
     if (!subscriber_) throw Error(fmt::format("{}: Fast DDS could not create a subscriber", spec.topic));
-    fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
-    apply(spec.qos, spec.type->max_cdr_bytes, rq);
+    auto rq = fastdds_config::reader_qos(spec.qos, spec.type->max_cdr_bytes);
     reader_ = subscriber_->create_datareader(topic, rq, this, fdds::StatusMask::all());
     if (!reader_) {
       p->delete_subscriber(subscriber_);
@@ -267,47 +334,8 @@ class FastParticipant final : public Participant {
       throw Error("Fast DDS: ROS_DISCOVERY_SERVER is set; it would replace the network profile's "
                   "discovery. Unset it (a discovery server is a LAN profile option)");
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
-    pq.name(o.name.c_str());
-    pq.transport().use_builtin_transports = false;
-    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    auto& wp = pq.wire_protocol();
-    auto& b = wp.builtin;
-    b.discovery_config.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SIMPLE;
-    b.initialPeersList.clear();
-    b.metatrafficUnicastLocatorList.clear();
-    b.metatrafficMulticastLocatorList.clear();
-    wp.default_unicast_locator_list.clear();
-    wp.default_multicast_locator_list.clear();
-    wp.builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
-    wp.builtin.discovery_config.initial_announcements.count = 5;
-    wp.builtin.discovery_config.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 50'000'000);
-    b.avoid_builtin_multicast = true;
-
-    std::string address = o.network.kind == NetworkProfile::Kind::loopback
-                              ? "127.0.0.1"
-                              : interface_ipv4(o.network.interface_name);
-    udp->interfaceWhiteList.push_back(address);
-    pq.transport().user_transports.push_back(udp);
-    // Explicit unicast locators on the one address: no default (all-interface) locators.
-    b.metatrafficUnicastLocatorList.push_back(udp_locator(address));
-    wp.default_unicast_locator_list.push_back(udp_locator(address));
-    if (o.network.kind == NetworkProfile::Kind::loopback) {
-      b.initialPeersList.push_back(udp_locator("127.0.0.1"));
-    } else {
-      for (const auto& peer : o.network.peers) b.initialPeersList.push_back(udp_locator(peer));
-      if (o.network.multicast) {
-        Locator_t m = udp_locator("239.255.0.1");
-        b.metatrafficMulticastLocatorList.push_back(m);
-        b.initialPeersList.push_back(m);
-      }
-    }
-    wp.participant_id = -1;
-    pq.transport().send_socket_buffer_size = 1 << 20;
-    pq.transport().listen_socket_buffer_size = 1 << 20;
-    // Probe this many participant ids on each peer: at least 128 on one host.
-    udp->maxInitialPeersRange = static_cast<std::uint32_t>(o.network.max_participants_per_host);
-
+    std::string address;
+    auto pq = fastdds_config::participant_qos(o, address);
     participant_ = factory->create_participant(o.domain_id, pq);
     if (!participant_)
       throw Error(fmt::format("Fast DDS could not create a participant on domain {} with network "

@@ -1,0 +1,481 @@
+// `swarm bench latency`: round trip of a small sample, ping and pong in separate processes
+// on loopback, pong answering from its data callback. Pairs: plain UDP (the floor), each
+// vendor's own API with its generated types (the baseline), our layer on each vendor, and
+// our layer across vendors. Prints median, p99 and mean in microseconds. A benchmark, not a
+// test: it reports figures and the targets, and exits 0 whenever it could measure.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include <dds/dds.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fmt/format.h>
+
+#include "Command.h"                // idlc (Cyclone) generated
+#include "fastdds/CommandPubSubTypes.h"     // fastddsgen generated
+#include "cyclone/cyclone_config.hpp"
+#include "fastdds/fastdds_config.hpp"
+#include "swarm/cli/cli.hpp"
+#include "swarm/dds/error.hpp"
+#include "swarm/msg/command.hpp"
+
+extern char** environ;
+
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+namespace fdds = eprosima::fastdds::dds;
+namespace sd = swarm::dds;
+
+constexpr const char* kPingTopic = "bench/ping";
+constexpr const char* kPongTopic = "bench/pong";
+
+sd::Qos bench_qos() { return sd::qos::command(); }  // reliable, keep all: as fire commands
+
+// One reply slot: the ping side's data callback fills it, the ping loop waits on it.
+struct Reply {
+  std::mutex m;
+  std::condition_variable cv;
+  std::uint64_t seq = 0;
+  void arrived() {
+    std::lock_guard lock(m);
+    ++seq;
+    cv.notify_one();
+  }
+  bool wait_past(std::uint64_t seen, std::chrono::milliseconds timeout) {
+    std::unique_lock lock(m);
+    return cv.wait_for(lock, timeout, [&] { return seq > seen; });
+  }
+};
+
+// ---------- the pingers and ponger for each kind ----------
+
+// A pinger sends sample `i` and returns once the answer is back (false on timeout).
+struct Pinger {
+  virtual ~Pinger() = default;
+  virtual bool ready(std::chrono::milliseconds timeout) = 0;
+  virtual bool ping(std::uint32_t i) = 0;
+};
+
+class LayerPinger final : public Pinger {
+ public:
+  LayerPinger(sd::Backend b, int domain) : p_(sd::Participant::create(options(b, domain, "bench-ping"))) {
+    sd::EndpointOptions eo;
+    eo.qos = bench_qos();
+    w_ = p_.writer<swarm::msg::FireCommand>(kPingTopic, eo);
+    r_ = p_.reader<swarm::msg::FireCommand>(kPongTopic, eo, [this](const swarm::msg::FireCommand&, const sd::SampleInfo&) { reply_.arrived(); });
+  }
+  static sd::ParticipantOptions options(sd::Backend b, int domain, const char* name) {
+    sd::ParticipantOptions o;
+    o.backend = b;
+    o.domain_id = domain;
+    o.name = name;
+    return o;
+  }
+  bool ready(std::chrono::milliseconds t) override { return w_.wait_matched(1, t) && r_.wait_matched(1, t); }
+  bool ping(std::uint32_t i) override {
+    swarm::msg::FireCommand c;
+    c.tick = i;
+    auto seen = reply_.seq;
+    w_.write(c);
+    return reply_.wait_past(seen, 1s);
+  }
+
+ private:
+  sd::Participant p_;
+  sd::Writer<swarm::msg::FireCommand> w_;
+  sd::Reader<swarm::msg::FireCommand> r_;
+  Reply reply_;
+};
+
+void layer_pong(sd::Backend b, int domain) {
+  auto p = sd::Participant::create(LayerPinger::options(b, domain, "bench-pong"));
+  sd::EndpointOptions eo;
+  eo.qos = bench_qos();
+  auto w = p.writer<swarm::msg::FireCommand>(kPongTopic, eo);
+  auto r = p.reader<swarm::msg::FireCommand>(kPingTopic, eo,
+                                             [&w](const swarm::msg::FireCommand& c, const sd::SampleInfo&) { w.write(c); });
+  while (!swarm::cli::g_stop) std::this_thread::sleep_for(20ms);
+}
+
+// Fast DDS through its own API and fastddsgen's types, under the backend's configuration.
+class FastRaw : public fdds::DataReaderListener {
+ public:
+  FastRaw(int domain, const char* out_topic, const char* in_topic, std::function<void(swarm_idl::FireCommand&)> on) : on_(std::move(on)) {
+    std::string address;
+    auto o = LayerPinger::options(sd::Backend::fastdds, domain, "bench-fast-raw");
+    pp_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
+        domain, swarm::dds::backend::fastdds_config::participant_qos(o, address));
+    if (!pp_) throw swarm::Error("Fast DDS: no participant");
+    fdds::TypeSupport ts(new swarm_idl::FireCommandPubSubType());
+    ts.register_type(pp_);
+    auto* tout = pp_->create_topic(out_topic, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto* tin = pp_->create_topic(in_topic, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto max = swarm::msg::type_support<swarm::msg::FireCommand>().max_cdr_bytes;
+    writer_ = pp_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)
+                  ->create_datawriter(tout, swarm::dds::backend::fastdds_config::writer_qos(bench_qos(), max));
+    reader_ = pp_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)
+                  ->create_datareader(tin, swarm::dds::backend::fastdds_config::reader_qos(bench_qos(), max), this);
+  }
+  ~FastRaw() override {
+    reader_->set_listener(nullptr);
+    pp_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(pp_);
+  }
+  void on_data_available(fdds::DataReader* r) override {
+    swarm_idl::FireCommand c;
+    fdds::SampleInfo info;
+    while (r->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) on_(c);
+  }
+  void write(swarm_idl::FireCommand& c) { writer_->write(&c); }
+  bool matched() {
+    fdds::PublicationMatchedStatus a;
+    fdds::SubscriptionMatchedStatus b;
+    writer_->get_publication_matched_status(a);
+    reader_->get_subscription_matched_status(b);
+    return a.current_count > 0 && b.current_count > 0;
+  }
+
+ private:
+  std::function<void(swarm_idl::FireCommand&)> on_;
+  fdds::DomainParticipant* pp_ = nullptr;
+  fdds::DataWriter* writer_ = nullptr;
+  fdds::DataReader* reader_ = nullptr;
+};
+
+bool poll_until(const std::function<bool()>& f, std::chrono::milliseconds t) {
+  auto end = Clock::now() + t;
+  while (Clock::now() < end) {
+    if (f()) return true;
+    std::this_thread::sleep_for(5ms);
+  }
+  return f();
+}
+
+class FastRawPinger final : public Pinger {
+ public:
+  explicit FastRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl::FireCommand&) { reply_.arrived(); }) {}
+  bool ready(std::chrono::milliseconds t) override { return poll_until([&] { return dds_.matched(); }, t); }
+  bool ping(std::uint32_t i) override {
+    swarm_idl::FireCommand c;
+    c.tick(i);
+    auto seen = reply_.seq;
+    dds_.write(c);
+    return reply_.wait_past(seen, 1s);
+  }
+
+ private:
+  Reply reply_;
+  FastRaw dds_;
+};
+
+void fast_raw_pong(int domain) {
+  FastRaw* self = nullptr;
+  FastRaw dds(domain, kPongTopic, kPingTopic, [&self](swarm_idl::FireCommand& c) { self->write(c); });
+  self = &dds;
+  while (!swarm::cli::g_stop) std::this_thread::sleep_for(20ms);
+}
+
+// Cyclone DDS through its C API and idlc's types, under the backend's configuration.
+class CycloneRaw {
+ public:
+  CycloneRaw(int domain, const char* out_topic, const char* in_topic, std::function<void(swarm_idl_FireCommand&)> on)
+      : on_(std::move(on)) {
+    auto o = LayerPinger::options(sd::Backend::cyclonedds, domain, "bench-cyclone-raw");
+    domain_ = dds_create_domain(static_cast<dds_domainid_t>(domain),
+                                swarm::dds::backend::cyclone_config::domain_config(o).c_str());
+    pp_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+    if (domain_ < 0 || pp_ < 0) throw swarm::Error("Cyclone: no participant");
+    dds_qos_t* q = dds_create_qos();
+    swarm::dds::backend::cyclone_config::set_qos(q, bench_qos());
+    auto tout = dds_create_topic(pp_, &swarm_idl_FireCommand_desc, out_topic, nullptr, nullptr);
+    auto tin = dds_create_topic(pp_, &swarm_idl_FireCommand_desc, in_topic, nullptr, nullptr);
+    writer_ = dds_create_writer(pp_, tout, q, nullptr);
+    dds_listener_t* l = dds_create_listener(this);
+    dds_lset_data_available(l, [](dds_entity_t rd, void* arg) {
+      auto* self = static_cast<CycloneRaw*>(arg);
+      swarm_idl_FireCommand c;
+      void* samples[1] = {&c};
+      dds_sample_info_t info;
+      while (dds_take(rd, samples, &info, 1, 1) > 0)
+        if (info.valid_data) self->on_(c);
+    });
+    reader_ = dds_create_reader(pp_, tin, q, l);
+    dds_delete_listener(l);
+    dds_delete_qos(q);
+  }
+  ~CycloneRaw() { dds_delete(domain_); }
+  void write(const swarm_idl_FireCommand& c) { dds_write(writer_, &c); }
+  bool matched() {
+    dds_publication_matched_status_t a{};
+    dds_subscription_matched_status_t b{};
+    dds_get_publication_matched_status(writer_, &a);
+    dds_get_subscription_matched_status(reader_, &b);
+    return a.current_count > 0 && b.current_count > 0;
+  }
+
+ private:
+  std::function<void(swarm_idl_FireCommand&)> on_;
+  dds_entity_t domain_ = 0, pp_ = 0, writer_ = 0, reader_ = 0;
+};
+
+class CycloneRawPinger final : public Pinger {
+ public:
+  explicit CycloneRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl_FireCommand&) { reply_.arrived(); }) {}
+  bool ready(std::chrono::milliseconds t) override { return poll_until([&] { return dds_.matched(); }, t); }
+  bool ping(std::uint32_t i) override {
+    swarm_idl_FireCommand c{};
+    c.tick = i;
+    auto seen = reply_.seq;
+    dds_.write(c);
+    return reply_.wait_past(seen, 1s);
+  }
+
+ private:
+  Reply reply_;
+  CycloneRaw dds_;
+};
+
+void cyclone_raw_pong(int domain) {
+  CycloneRaw* self = nullptr;
+  CycloneRaw dds(domain, kPongTopic, kPingTopic, [&self](swarm_idl_FireCommand& c) { self->write(c); });
+  self = &dds;
+  while (!swarm::cli::g_stop) std::this_thread::sleep_for(20ms);
+}
+
+// Plain UDP on loopback: the floor. The pong learns the ping's port from its first datagram.
+class UdpPinger final : public Pinger {
+ public:
+  UdpPinger() {
+    fd_ = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t n = sizeof a;
+    getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n);
+    port_ = ntohs(a.sin_port);
+    timeval tv{1, 0};
+    setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~UdpPinger() override { close(fd_); }
+  int port() const { return port_; }
+  bool ready(std::chrono::milliseconds) override {
+    char buf[16];
+    socklen_t n = sizeof peer_;
+    return recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&peer_), &n) > 0;  // the pong's hello
+  }
+  bool ping(std::uint32_t i) override {
+    char buf[16]{};
+    std::memcpy(buf, &i, sizeof i);
+    sendto(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&peer_), sizeof peer_);
+    return recv(fd_, buf, sizeof buf, 0) == sizeof buf;
+  }
+
+ private:
+  int fd_ = -1;
+  int port_ = 0;
+  sockaddr_in peer_{};
+};
+
+void udp_pong(int ping_port) {
+  int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  to.sin_port = htons(static_cast<std::uint16_t>(ping_port));
+  timeval tv{0, 100'000};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  char buf[16]{};
+  sendto(fd, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+  while (!swarm::cli::g_stop) {
+    auto n = recv(fd, buf, sizeof buf, 0);
+    if (n > 0) sendto(fd, buf, static_cast<std::size_t>(n), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+  }
+  close(fd);
+}
+
+// ---------- the driver ----------
+
+struct Stats {
+  double median = 0, p99 = 0, mean = 0;
+  int lost = 0;
+};
+
+Stats measure(Pinger& p, int samples, int warmup) {
+  Stats s;
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(samples));
+  for (int i = 0; i < warmup + samples; ++i) {
+    auto t0 = Clock::now();
+    bool ok = p.ping(static_cast<std::uint32_t>(i));
+    auto dt = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    if (!ok) {
+      ++s.lost;
+      continue;
+    }
+    if (i >= warmup) us.push_back(dt);
+  }
+  if (us.empty()) return s;
+  std::sort(us.begin(), us.end());
+  s.median = us[us.size() / 2];
+  s.p99 = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  double sum = 0;
+  for (double v : us) sum += v;
+  s.mean = sum / static_cast<double>(us.size());
+  return s;
+}
+
+pid_t spawn_pong(const std::vector<std::string>& args) {
+  std::error_code ec;
+  auto self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  std::vector<std::string> all{self, "pong"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) throw swarm::Error("cannot start the pong process");
+  return pid;
+}
+
+void stop(pid_t pid) {
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+}
+
+struct Row {
+  std::string name;
+  Stats stats;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmarks of the DDS layer.", "swarm bench"};
+  std::string log_level = "warn";
+  swarm::cli::add_log_flag(app, log_level);
+  auto* latency = app.add_subcommand("latency", "round trip of a 16-byte sample for each vendor pair, with UDP and vendor baselines");
+  int samples = 10000, warmup = 500, domain = 200;
+  latency->add_option("--samples", samples, "round trips measured per pair")->capture_default_str();
+  latency->add_option("--warmup", warmup, "round trips discarded first")->capture_default_str();
+  latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
+  auto* pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
+  pong->group("");
+  std::string kind;
+  int arg = 0;
+  std::string backend;
+  pong->add_option("kind", kind)->required();
+  pong->add_option("arg", arg)->required();
+  pong->add_option("--backend", backend);
+  app.require_subcommand(1);
+  return swarm::cli::run(app, argc, argv, [&]() -> int {
+    swarm::cli::setup_logging(log_level);
+    if (*pong) {
+      if (kind == "udp") udp_pong(arg);
+      else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);
+      else if (kind == "fast-raw") fast_raw_pong(arg);
+      else if (kind == "cyclone-raw") cyclone_raw_pong(arg);
+      return 0;
+    }
+    std::printf("swarm bench latency: round trip of a 16-byte sample (swarm_idl::FireCommand), reliable keep-all,\n"
+                "loopback UDP; ping and pong in separate processes, pong answers from its data callback;\n"
+                "%d round trips per pair after %d warm-up. Figures in microseconds.\n\n",
+                samples, warmup);
+    std::printf("%-36s %10s %10s %10s %6s\n", "pair (ping -> pong)", "median", "p99", "mean", "lost");
+    std::vector<Row> rows;
+    auto run_pair = [&](const std::string& name, Pinger& p, const std::vector<std::string>& pong_args) {
+      pid_t child = spawn_pong(pong_args);
+      Stats s;
+      // Matched on this side does not mean matched on the other: ping until one answer.
+      auto primed = [&] {
+        auto end = Clock::now() + 15s;
+        for (std::uint32_t i = 0; Clock::now() < end; ++i)
+          if (p.ping(i)) return true;
+        return false;
+      };
+      if (p.ready(15s) && primed()) {
+        s = measure(p, samples, warmup);
+      } else {
+        s.lost = -1;
+      }
+      stop(child);
+      if (s.lost < 0) std::printf("%-36s %s\n", name.c_str(), "did not match within 15 s");
+      else std::printf("%-36s %10.1f %10.1f %10.1f %6d\n", name.c_str(), s.median, s.p99, s.mean, s.lost);
+      std::fflush(stdout);
+      rows.push_back({name, s});
+    };
+    int d = domain;
+    {
+      UdpPinger p;
+      run_pair("udp (floor)", p, {"udp", std::to_string(p.port())});
+    }
+    {
+      FastRawPinger p(d);
+      run_pair("fast -> fast (Fast DDS API)", p, {"fast-raw", std::to_string(d)});
+    }
+    ++d;
+    {
+      LayerPinger p(sd::Backend::fastdds, d);
+      run_pair("fast -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
+    }
+    ++d;
+    {
+      CycloneRawPinger p(d);
+      run_pair("cyclone -> cyclone (Cyclone C API)", p, {"cyclone-raw", std::to_string(d)});
+    }
+    ++d;
+    {
+      LayerPinger p(sd::Backend::cyclonedds, d);
+      run_pair("cyclone -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
+    }
+    ++d;
+    {
+      LayerPinger p(sd::Backend::fastdds, d);
+      run_pair("fast -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
+    }
+    ++d;
+    {
+      LayerPinger p(sd::Backend::cyclonedds, d);
+      run_pair("cyclone -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
+    }
+    auto median = [&](const std::string& n) {
+      for (auto& r : rows)
+        if (r.name == n) return r.stats.median;
+      return 0.0;
+    };
+    auto overhead = [&](const char* layer, const char* raw) {
+      double l = median(layer), r = median(raw);
+      return r > 0 ? 100.0 * (l - r) / r : 0.0;
+    };
+    double fast_over = overhead("fast -> fast (swarm layer)", "fast -> fast (Fast DDS API)");
+    double cyc_over = overhead("cyclone -> cyclone (swarm layer)", "cyclone -> cyclone (Cyclone C API)");
+    double floor_ratio = median("udp (floor)") > 0 ? median("cyclone -> cyclone (swarm layer)") / median("udp (floor)") : 0;
+    std::printf("\nlayer overhead on the median: Fast DDS %+.1f%%, Cyclone DDS %+.1f%% (target: at most +10%%)\n",
+                fast_over, cyc_over);
+    std::printf("Cyclone through the layer: %.2fx the UDP floor (target: within 2x)\n", floor_ratio);
+    return 0;
+  });
+}

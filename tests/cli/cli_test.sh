@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The `swarm` commands as a user runs them: help, exit codes, and clear errors for bad input.
+# Usage: cli_test.sh BIN_DIR SOURCE_DIR
+set -u
+bin=$1
+src=$2
+failures=0
+passes=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# expect CODE TEXT -- COMMAND...: COMMAND exits with CODE and prints TEXT (stdout or stderr).
+expect() {
+  local code=$1 text=$2
+  shift 3
+  local out rc
+  out=$(timeout 60 "$@" 2>&1)
+  rc=$?
+  if [[ $rc -ne $code ]] || ! grep -qF -- "$text" <<<"$out"; then
+    echo "FAIL: $* -> exit $rc (want $code), output:"
+    sed 's/^/    /' <<<"$out" | head -20
+    echo "    (wanted: $text)"
+    failures=$((failures + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+
+cd "$src" || exit 1
+expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
+expect 2 "usage: swarm <command>" -- "$bin/swarm"
+expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
+for c in topics echo demo bench; do
+  expect 0 "Usage" -- "$bin/swarm" $c --help
+done
+expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
+expect 0 "@final struct Motion2D" -- "$bin/swarm" topics swarm/mocap/pose --idl
+expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" topics swarm/nope
+expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" echo swarm/nope
+expect 2 "unknown backend 'opendds'" -- "$bin/swarm" echo swarm/mocap/pose --backend opendds
+expect 2 "domain id 999 is out of range" -- "$bin/swarm" echo swarm/mocap/pose --domain 999
+expect 2 "refused: a vendor's default configuration" -- "$bin/swarm" echo swarm/mocap/pose --network vendor-default
+printf 'kind: lan\ninterface: eth0\ndiscovery: [multicast\n' > "$tmp/bad.yaml"
+expect 2 "$tmp/bad.yaml:4:1: malformed YAML" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/bad.yaml"
+printf 'kind: lan\ninterface: nope0\ndiscovery: multicast\n' > "$tmp/nope.yaml"
+expect 2 "interface 'nope0' does not exist" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/nope.yaml"
+expect 2 "team topic: give the team's partition" -- "$bin/swarm" echo swarm/decision/transition
+expect 2 "--log-level: unknown level 'loud'" -- "$bin/swarm" echo swarm/mocap/pose --log-level loud
+expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --count 1 --timeout 0.2
+# Two processes, two vendors: echo on one prints what the demo talker on the other writes.
+expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone
+expect 0 "received 3 samples from the cyclone talker" -- "$bin/swarm" demo --count 3 --talker cyclone --listener fast
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
