@@ -52,19 +52,20 @@ constexpr const char* kPongTopic = "bench/pong";
 
 sd::Qos bench_qos() { return sd::qos::command(); }  // reliable, keep all: as fire commands
 
-// One reply slot: the ping side's data callback fills it, the ping loop waits on it.
+// One reply slot: the ping side's data callback fills it, the ping loop waits on it. Replies
+// carry the ping's number, so a late answer to an earlier ping never ends a later wait.
 struct Reply {
   std::mutex m;
   std::condition_variable cv;
-  std::uint64_t seq = 0;
-  void arrived() {
+  std::int64_t last = -1;
+  void arrived(std::uint32_t tick) {
     std::lock_guard lock(m);
-    ++seq;
+    last = tick;
     cv.notify_one();
   }
-  bool wait_past(std::uint64_t seen, std::chrono::milliseconds timeout) {
+  bool wait_for(std::uint32_t tick, std::chrono::milliseconds timeout) {
     std::unique_lock lock(m);
-    return cv.wait_for(lock, timeout, [&] { return seq > seen; });
+    return cv.wait_for(lock, timeout, [&] { return last == tick; });
   }
 };
 
@@ -83,7 +84,7 @@ class LayerPinger final : public Pinger {
     sd::EndpointOptions eo;
     eo.qos = bench_qos();
     w_ = p_.writer<swarm::msg::FireCommand>(kPingTopic, eo);
-    r_ = p_.reader<swarm::msg::FireCommand>(kPongTopic, eo, [this](const swarm::msg::FireCommand&, const sd::SampleInfo&) { reply_.arrived(); });
+    r_ = p_.reader<swarm::msg::FireCommand>(kPongTopic, eo, [this](const swarm::msg::FireCommand& c, const sd::SampleInfo&) { reply_.arrived(c.tick); });
   }
   static sd::ParticipantOptions options(sd::Backend b, int domain, const char* name) {
     sd::ParticipantOptions o;
@@ -96,9 +97,8 @@ class LayerPinger final : public Pinger {
   bool ping(std::uint32_t i) override {
     swarm::msg::FireCommand c;
     c.tick = i;
-    auto seen = reply_.seq;
     w_.write(c);
-    return reply_.wait_past(seen, 1s);
+    return reply_.wait_for(i, 1s);
   }
 
  private:
@@ -132,10 +132,14 @@ class FastRaw : public fdds::DataReaderListener {
     auto* tout = pp_->create_topic(out_topic, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     auto* tin = pp_->create_topic(in_topic, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     auto max = swarm::msg::type_support<swarm::msg::FireCommand>().max_cdr_bytes;
-    writer_ = pp_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)
-                  ->create_datawriter(tout, swarm::dds::backend::fastdds_config::writer_qos(bench_qos(), max));
-    reader_ = pp_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)
-                  ->create_datareader(tin, swarm::dds::backend::fastdds_config::reader_qos(bench_qos(), max), this);
+    auto wq = swarm::dds::backend::fastdds_config::writer_qos(bench_qos(), max);
+    auto rq = swarm::dds::backend::fastdds_config::reader_qos(bench_qos(), max);
+    // fastddsgen marks fixed-size types "plain", which turns on Fast DDS data sharing
+    // (shared memory) where the layer's byte type goes through UDP. Compare like with like.
+    wq.data_sharing().off();
+    rq.data_sharing().off();
+    writer_ = pp_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(tout, wq);
+    reader_ = pp_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(tin, rq, this);
   }
   ~FastRaw() override {
     reader_->set_listener(nullptr);
@@ -175,14 +179,13 @@ bool poll_until(const std::function<bool()>& f, std::chrono::milliseconds t) {
 
 class FastRawPinger final : public Pinger {
  public:
-  explicit FastRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl::FireCommand&) { reply_.arrived(); }) {}
+  explicit FastRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl::FireCommand& c) { reply_.arrived(c.tick()); }) {}
   bool ready(std::chrono::milliseconds t) override { return poll_until([&] { return dds_.matched(); }, t); }
   bool ping(std::uint32_t i) override {
     swarm_idl::FireCommand c;
     c.tick(i);
-    auto seen = reply_.seq;
     dds_.write(c);
-    return reply_.wait_past(seen, 1s);
+    return reply_.wait_for(i, 1s);
   }
 
  private:
@@ -242,14 +245,13 @@ class CycloneRaw {
 
 class CycloneRawPinger final : public Pinger {
  public:
-  explicit CycloneRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl_FireCommand&) { reply_.arrived(); }) {}
+  explicit CycloneRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl_FireCommand& c) { reply_.arrived(c.tick); }) {}
   bool ready(std::chrono::milliseconds t) override { return poll_until([&] { return dds_.matched(); }, t); }
   bool ping(std::uint32_t i) override {
     swarm_idl_FireCommand c{};
     c.tick = i;
-    auto seen = reply_.seq;
     dds_.write(c);
-    return reply_.wait_past(seen, 1s);
+    return reply_.wait_for(i, 1s);
   }
 
  private:
@@ -290,7 +292,12 @@ class UdpPinger final : public Pinger {
     char buf[16]{};
     std::memcpy(buf, &i, sizeof i);
     sendto(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&peer_), sizeof peer_);
-    return recv(fd_, buf, sizeof buf, 0) == sizeof buf;
+    for (;;) {
+      if (recv(fd_, buf, sizeof buf, 0) != sizeof buf) return false;
+      std::uint32_t got = 0;
+      std::memcpy(&got, buf, sizeof got);
+      if (got == i) return true;
+    }
   }
 
  private:
@@ -332,6 +339,7 @@ Stats measure(Pinger& p, int samples, int warmup) {
     bool ok = p.ping(static_cast<std::uint32_t>(i));
     auto dt = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
     if (!ok) {
+      if (std::getenv("SWARM_BENCH_DEBUG")) std::fprintf(stderr, "no answer to ping %d within 1 s\n", i);
       ++s.lost;
       continue;
     }

@@ -40,3 +40,7 @@ swarm_test(profile_test INTEGRATION SOURCES dds/profile_test.cpp LIBS swarm_dds)
 
 add_test(NAME cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration TIMEOUT 240)
+
+if(SWARM_WITH_FASTDDS AND SWARM_WITH_CYCLONEDDS)
+  swarm_test(scale_test INTEGRATION SOURCES dds/scale_test.cpp LIBS swarm_dds)
+endif()
