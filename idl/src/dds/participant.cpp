@@ -111,6 +111,7 @@ class EndpointCore : public backend::Listener {
  public:
   EndpointCore(std::shared_ptr<ParticipantCore> p, std::string topic, const msg::TypeSupport& t)
       : participant_(std::move(p)), topic_(std::move(topic)), type_(&t) {}
+  virtual ~EndpointCore() = default;
 
   void on_event(const Event& e) override {
     // Cyclone reports a partition mismatch as incompatible QoS; DDS does not call it that,
@@ -132,16 +133,18 @@ class EndpointCore : public backend::Listener {
     participant_->report(e);
   }
 
-  bool wait_matched(int n, std::chrono::milliseconds timeout, const std::function<int()>& count) {
+  virtual int matched() const = 0;
+
+  bool wait_matched(int n, std::chrono::milliseconds timeout) {
     auto deadline = std::chrono::steady_clock::now() + timeout;
     std::unique_lock lock(match_m_);
-    while (count() < n) {
+    while (matched() < n) {
       // The vendor's count is the truth; the event only wakes us early.
       if (match_cv_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() +
                                                             std::chrono::milliseconds(20))) ==
               std::cv_status::timeout &&
           std::chrono::steady_clock::now() >= deadline)
-        return count() >= n;
+        return matched() >= n;
     }
     return true;
   }
@@ -153,7 +156,6 @@ class EndpointCore : public backend::Listener {
   const msg::TypeSupport& type() const { return *type_; }
 
  protected:
-  ~EndpointCore() = default;
   void report_malformed(const std::string& why) {
     auto total = ++malformed_;
     participant_->report(Event{EventKind::malformed_sample, topic_, static_cast<int>(total), 1, {}, why});
@@ -175,6 +177,7 @@ class WriterCore final : public EndpointCore {
   ~WriterCore() { impl.reset(); }  // stop vendor callbacks before members go
 
   void on_data_available() override {}
+  int matched() const override { return impl->matched(); }
 
   bool write_cdr(std::span<const std::uint8_t> cdr) {
     auto why = impl->write(cdr);
@@ -208,6 +211,8 @@ class ReaderCore final : public EndpointCore {
     ready_ = false;
     impl.reset();
   }
+
+  int matched() const override { return impl->matched(); }
 
   void start(std::unique_ptr<backend::Reader> r) {
     impl = std::move(r);
@@ -304,30 +309,26 @@ class ReaderCore final : public EndpointCore {
 
 }  // namespace detail
 
-// ---- RawWriter / RawReader ----
+// ---- Endpoint, RawWriter, RawReader ----
 
-bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return core_->write_cdr(cdr); }
-bool RawWriter::write_message(const void* msg) { return core_->write_message(msg); }
-int RawWriter::matched() const { return core_->impl->matched(); }
-bool RawWriter::wait_matched(int n, std::chrono::milliseconds timeout) const {
-  return core_->wait_matched(n, timeout, [this] { return core_->impl->matched(); });
+int Endpoint::matched() const { return core_->matched(); }
+bool Endpoint::wait_matched(int n, std::chrono::milliseconds timeout) const {
+  return core_->wait_matched(n, timeout);
 }
-EndpointStats RawWriter::stats() const { return core_->stats(); }
-const std::string& RawWriter::topic() const { return core_->topic(); }
-const msg::TypeSupport& RawWriter::type() const { return core_->type(); }
+EndpointStats Endpoint::stats() const { return core_->stats(); }
+const std::string& Endpoint::topic() const { return core_->topic(); }
+const msg::TypeSupport& Endpoint::type() const { return core_->type(); }
 
+RawWriter::RawWriter(std::shared_ptr<detail::WriterCore> c) : Endpoint(c), writer_(c.get()) {}
+bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return writer_->write_cdr(cdr); }
+bool RawWriter::write_message(const void* msg) { return writer_->write_message(msg); }
+
+RawReader::RawReader(std::shared_ptr<detail::ReaderCore> c) : Endpoint(c), reader_(c.get()) {}
 bool RawReader::take_cdr(std::vector<std::uint8_t>& cdr, SampleInfo* info) {
-  return core_->take_cdr(cdr, info);
+  return reader_->take_cdr(cdr, info);
 }
-bool RawReader::take_message(void* msg, SampleInfo* info) { return core_->take_message(msg, info); }
-bool RawReader::wait(std::chrono::milliseconds timeout) { return core_->wait(timeout); }
-int RawReader::matched() const { return core_->impl->matched(); }
-bool RawReader::wait_matched(int n, std::chrono::milliseconds timeout) const {
-  return core_->wait_matched(n, timeout, [this] { return core_->impl->matched(); });
-}
-EndpointStats RawReader::stats() const { return core_->stats(); }
-const std::string& RawReader::topic() const { return core_->topic(); }
-const msg::TypeSupport& RawReader::type() const { return core_->type(); }
+bool RawReader::take_message(void* msg, SampleInfo* info) { return reader_->take_message(msg, info); }
+bool RawReader::wait(std::chrono::milliseconds timeout) { return reader_->wait(timeout); }
 
 // ---- Participant ----
 

@@ -294,37 +294,13 @@ class InprocParticipant final : public Participant {
 
   std::unique_ptr<Writer> create_writer(const EndpointSpec& spec, Listener& l) override {
     auto s = std::make_shared<WriterState>(spec, l);
-    Pending events;
-    std::vector<std::pair<std::shared_ptr<ReaderState>, std::vector<Bytes>>> history;
-    {
-      std::lock_guard lock(domain_->m);
-      domain_->writers.push_back(s);
-      if (spec.qos.deadline_s > 0) {
-        ++domain_->deadline_endpoints;
-        start_watchdog(domain_);
-      }
-      for (auto& r : domain_->readers) pair_up(s, r, events, history);
-    }
-    flush(events);
+    join(s, domain_->writers, domain_->readers);
     return std::make_unique<InprocWriter>(domain_, s);
   }
 
   std::unique_ptr<Reader> create_reader(const EndpointSpec& spec, Listener& l) override {
     auto s = std::make_shared<ReaderState>(spec, l);
-    Pending events;
-    std::vector<std::pair<std::shared_ptr<ReaderState>, std::vector<Bytes>>> history;
-    {
-      std::lock_guard lock(domain_->m);
-      domain_->readers.push_back(s);
-      if (spec.qos.deadline_s > 0) {
-        ++domain_->deadline_endpoints;
-        start_watchdog(domain_);
-      }
-      for (auto& w : domain_->writers) pair_up(w, s, events, history);
-    }
-    flush(events);
-    for (auto& [r, samples] : history)
-      for (auto& b : samples) r->push(key_of(*r->spec.type, b), b, SampleInfo{now_ns()});
+    join(s, domain_->readers, domain_->writers);
     return std::make_unique<InprocReader>(domain_, s);
   }
 
@@ -333,6 +309,30 @@ class InprocParticipant final : public Participant {
   }
 
  private:
+  // Adds a new endpoint to its list and pairs it with every endpoint of the other kind;
+  // then delivers match events and, to transient-local readers, the writers' history.
+  template <class State, class Other>
+  void join(const std::shared_ptr<State>& s, std::vector<std::shared_ptr<State>>& mine,
+            std::vector<std::shared_ptr<Other>>& others) {
+    Pending events;
+    std::vector<std::pair<std::shared_ptr<ReaderState>, std::vector<Bytes>>> history;
+    {
+      std::lock_guard lock(domain_->m);
+      mine.push_back(s);
+      if (s->spec.qos.deadline_s > 0) {
+        ++domain_->deadline_endpoints;
+        start_watchdog(domain_);
+      }
+      for (auto& o : others) {
+        if constexpr (std::is_same_v<State, WriterState>) pair_up(s, o, events, history);
+        else pair_up(o, s, events, history);
+      }
+    }
+    flush(events);
+    for (auto& [r, samples] : history)
+      for (auto& b : samples) r->push(key_of(*r->spec.type, b), b, SampleInfo{now_ns()});
+  }
+
   int domain_id_;
   std::shared_ptr<Domain> domain_;
 };

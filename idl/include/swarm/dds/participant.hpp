@@ -59,18 +59,17 @@ struct EndpointStats {
 
 namespace detail {
 class ParticipantCore;
+class EndpointCore;
 class WriterCore;
 class ReaderCore;
 }  // namespace detail
 
-// Writes encoded samples of one type on one topic. Untyped: the recorder/player use it.
-class RawWriter {
+// What writers and readers share: the topic, the type, matching and counters.
+class Endpoint {
  public:
-  RawWriter() = default;
-  // False (with a logged reason) when the sample cannot be sent.
-  bool write_cdr(std::span<const std::uint8_t> cdr);
+  // Readers (for a writer) or writers (for a reader) matched now.
   int matched() const;
-  // Waits until at least `n` readers matched; false on timeout.
+  // Waits until at least `n` are matched; false on timeout.
   bool wait_matched(int n, std::chrono::milliseconds timeout) const;
   EndpointStats stats() const;
   const std::string& topic() const;
@@ -78,10 +77,23 @@ class RawWriter {
   explicit operator bool() const { return core_ != nullptr; }
 
  protected:
+  Endpoint() = default;
+  explicit Endpoint(std::shared_ptr<detail::EndpointCore> c) : core_(std::move(c)) {}
+  std::shared_ptr<detail::EndpointCore> core_;
+};
+
+// Writes encoded samples of one type on one topic. Untyped: the recorder/player use it.
+class RawWriter : public Endpoint {
+ public:
+  RawWriter() = default;
+  // False (with a logged reason) when the sample cannot be sent.
+  bool write_cdr(std::span<const std::uint8_t> cdr);
+
+ protected:
   friend class Participant;
-  explicit RawWriter(std::shared_ptr<detail::WriterCore> c) : core_(std::move(c)) {}
+  explicit RawWriter(std::shared_ptr<detail::WriterCore> c);
   bool write_message(const void* msg);
-  std::shared_ptr<detail::WriterCore> core_;
+  detail::WriterCore* writer_ = nullptr;
 };
 
 template <class T>
@@ -96,7 +108,7 @@ class Writer : public RawWriter {
 };
 
 // Reads encoded samples. Either take()/wait(), or a callback set at creation.
-class RawReader {
+class RawReader : public Endpoint {
  public:
   RawReader() = default;
   // Gets each sample's bytes; returns "" or, for a sample it could not decode, why (the
@@ -107,18 +119,12 @@ class RawReader {
   bool take_cdr(std::vector<std::uint8_t>& cdr, SampleInfo* info = nullptr);
   // True as soon as a sample is ready to take; false after `timeout` without one.
   bool wait(std::chrono::milliseconds timeout);
-  int matched() const;
-  bool wait_matched(int n, std::chrono::milliseconds timeout) const;
-  EndpointStats stats() const;
-  const std::string& topic() const;
-  const msg::TypeSupport& type() const;
-  explicit operator bool() const { return core_ != nullptr; }
 
  protected:
   friend class Participant;
-  explicit RawReader(std::shared_ptr<detail::ReaderCore> c) : core_(std::move(c)) {}
+  explicit RawReader(std::shared_ptr<detail::ReaderCore> c);
   bool take_message(void* msg, SampleInfo* info);
-  std::shared_ptr<detail::ReaderCore> core_;
+  detail::ReaderCore* reader_ = nullptr;
 };
 
 template <class T>
