@@ -44,3 +44,7 @@ set_tests_properties(cli_test PROPERTIES LABELS integration TIMEOUT 240)
 if(SWARM_WITH_FASTDDS AND SWARM_WITH_CYCLONEDDS)
   swarm_test(scale_test INTEGRATION SOURCES dds/scale_test.cpp LIBS swarm_dds)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mcap/CMakeLists.txt)
+  add_subdirectory(mcap)
+endif()
