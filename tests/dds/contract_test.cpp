@@ -208,6 +208,25 @@ TEST_P(Contract, MatchedCountsFollowReaders) {
   EXPECT_TRUE(events_.wait_for(EventKind::publication_matched, 1s));
 }
 
+TEST_P(Contract, LivelinessFollowsTheWriter) {
+  Qos q = reliable_keep_all();
+  q.liveliness_lease_s = 1;  // Fast DDS tracks liveliness only with a finite lease
+  auto r = b_.reader<AgentState>("test/alive", with(q));
+  {
+    auto w = a_.writer<AgentState>("test/alive", with(q));
+    auto alive = events_b_.wait_for(EventKind::liveliness_changed, 10s, "test/alive");
+    ASSERT_TRUE(alive);
+    EXPECT_EQ(alive->total, 1);
+    EXPECT_EQ(alive->change, 1);
+  }
+  // The writer is gone: the reader hears that it is no longer alive.
+  std::optional<Event> gone;
+  EXPECT_TRUE(test::eventually([&] {
+    gone = events_b_.last(EventKind::liveliness_changed, "test/alive");
+    return gone && gone->total == 0;
+  }));
+}
+
 TEST_P(Contract, TableTopicsCheckTypeAndTeam) {
   EXPECT_THROW(a_.writer<AgentState>(topic::kMocapPose), Error);
   EXPECT_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition), Error);  // no partition

@@ -54,6 +54,14 @@ class EventLog {
     return found;
   }
 
+  // The latest event of `kind` on `topic` so far.
+  std::optional<dds::Event> last(dds::EventKind kind, const std::string& topic) {
+    std::lock_guard lock(m_);
+    for (auto it = events_.rbegin(); it != events_.rend(); ++it)
+      if (it->kind == kind && it->topic == topic) return *it;
+    return std::nullopt;
+  }
+
  private:
   std::mutex m_;
   std::condition_variable cv_;

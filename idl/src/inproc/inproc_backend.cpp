@@ -237,6 +237,7 @@ void pair_up(const std::shared_ptr<WriterState>& w, const std::shared_ptr<Reader
   ++r->matched;
   out.emplace_back(w, Event{EventKind::publication_matched, w->spec.topic, w->matched, 1, {}, {}});
   out.emplace_back(r, Event{EventKind::subscription_matched, r->spec.topic, r->matched, 1, {}, {}});
+  out.emplace_back(r, Event{EventKind::liveliness_changed, r->spec.topic, r->matched, 1, {}, {}});
   if (r->spec.qos.durability == Qos::Durability::transient_local) {
     std::vector<Bytes> samples;
     for (auto& [key, h] : w->history)
@@ -259,6 +260,7 @@ void InprocWriter::unregister(const std::shared_ptr<Domain>& d, const std::share
       if (matches(*s, *r)) {
         --r->matched;
         events.emplace_back(r, Event{EventKind::subscription_matched, r->spec.topic, r->matched, -1, {}, {}});
+        events.emplace_back(r, Event{EventKind::liveliness_changed, r->spec.topic, r->matched, -1, {}, {}});
       }
   }
   {
