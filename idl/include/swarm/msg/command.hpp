@@ -11,6 +11,7 @@ struct VelocityCommand {
   std::uint32_t tick = 0;
   float vx_mps = 0;
   float vy_mps = 0;
+  std::uint32_t fires_total = 0;
   std::int64_t stamp_ns = 0;
 
   template <class Self, class V>
@@ -19,6 +20,7 @@ struct VelocityCommand {
     v.field("tick", m.tick);
     v.field("vx_mps", m.vx_mps);
     v.field("vy_mps", m.vy_mps);
+    v.field("fires_total", m.fires_total);
     v.field("stamp_ns", m.stamp_ns);
   }
   bool operator==(const VelocityCommand&) const = default;

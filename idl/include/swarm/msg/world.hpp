@@ -33,6 +33,7 @@ struct MatchStatus {
   double sim_time_s = 0;
   std::uint16_t red_alive = 0;
   std::uint16_t blue_alive = 0;
+  std::uint64_t world_hash = 0;
   std::string scenario;
 
   template <class Self, class V>
@@ -45,6 +46,7 @@ struct MatchStatus {
     v.field("sim_time_s", m.sim_time_s);
     v.field("red_alive", m.red_alive);
     v.field("blue_alive", m.blue_alive);
+    v.field("world_hash", m.world_hash);
     v.field("scenario", m.scenario, Bound{64});
   }
   bool operator==(const MatchStatus&) const = default;
