@@ -123,6 +123,7 @@ class EndpointCore : public backend::Listener {
       case EventKind::publication_matched:
       case EventKind::subscription_matched: {
         std::lock_guard lock(match_m_);
+        ++match_events_;
         match_cv_.notify_all();
         break;
       }
@@ -135,18 +136,24 @@ class EndpointCore : public backend::Listener {
 
   virtual int matched() const = 0;
 
+  // Never calls into the vendor while holding a lock of ours: vendor threads hold their own
+  // locks when they call our listeners, and the opposite order would deadlock.
   bool wait_matched(int n, std::chrono::milliseconds timeout) {
     auto deadline = std::chrono::steady_clock::now() + timeout;
-    std::unique_lock lock(match_m_);
-    while (matched() < n) {
-      // The vendor's count is the truth; the event only wakes us early.
-      if (match_cv_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() +
-                                                            std::chrono::milliseconds(20))) ==
-              std::cv_status::timeout &&
-          std::chrono::steady_clock::now() >= deadline)
-        return matched() >= n;
+    for (;;) {
+      std::uint64_t seen;
+      {
+        std::lock_guard lock(match_m_);
+        seen = match_events_;
+      }
+      if (matched() >= n) return true;
+      auto now = std::chrono::steady_clock::now();
+      if (now >= deadline) return false;
+      // The vendor's count is the truth; a match event only wakes us early.
+      std::unique_lock lock(match_m_);
+      match_cv_.wait_until(lock, std::min(deadline, now + std::chrono::milliseconds(20)),
+                           [&] { return match_events_ != seen; });
     }
-    return true;
   }
 
   EndpointStats stats() const {
@@ -169,6 +176,7 @@ class EndpointCore : public backend::Listener {
  private:
   std::mutex match_m_;
   std::condition_variable match_cv_;
+  std::uint64_t match_events_ = 0;
 };
 
 class WriterCore final : public EndpointCore {
@@ -220,28 +228,28 @@ class ReaderCore final : public EndpointCore {
     if (callback_) drain();  // what arrived while the reader was being created
   }
 
+  // Vendor thread. Touches only notify_m_ (never held while calling the vendor).
   void on_data_available() override {
     if (!ready_) return;
     if (callback_) {
       drain();
       return;
     }
-    std::lock_guard lock(m_);
+    std::lock_guard lock(notify_m_);
     ++notifications_;
-    cv_.notify_all();
+    notify_cv_.notify_all();
   }
 
   bool take_cdr(std::vector<std::uint8_t>& out, SampleInfo* info) {
-    std::lock_guard lock(m_);
+    std::lock_guard lock(take_m_);
+    SampleInfo si;
     if (pending_) {
       pending_ = false;
       out.swap(pending_bytes_);
-      if (info) *info = pending_info_;
-      ++samples_;
-      return true;
+      si = pending_info_;
+    } else if (!impl->take(out, si)) {
+      return false;
     }
-    SampleInfo si;
-    if (!impl->take(out, si)) return false;
     if (info) *info = si;
     ++samples_;
     return true;
@@ -260,50 +268,62 @@ class ReaderCore final : public EndpointCore {
 
   bool wait(std::chrono::milliseconds timeout) {
     auto deadline = std::chrono::steady_clock::now() + timeout;
-    std::unique_lock lock(m_);
     for (;;) {
-      if (pending_) return true;
-      if (impl->take(pending_bytes_, pending_info_)) {
-        pending_ = true;
-        return true;
+      std::uint64_t seen;
+      {
+        std::lock_guard lock(notify_m_);
+        seen = notifications_;
       }
-      auto seen = notifications_;
-      if (!cv_.wait_until(lock, deadline, [&] { return notifications_ != seen; })) {
-        // One last look: a sample may have arrived with the timeout.
-        if (impl->take(pending_bytes_, pending_info_)) {
+      {
+        std::lock_guard lock(take_m_);
+        if (pending_ || impl->take(pending_bytes_, pending_info_)) {
           pending_ = true;
           return true;
         }
-        return false;
       }
+      std::unique_lock lock(notify_m_);
+      if (!notify_cv_.wait_until(lock, deadline, [&] { return notifications_ != seen; })) return false;
     }
   }
 
   std::unique_ptr<backend::Reader> impl;
 
  private:
+  // Delivers everything available to the callback. Runs on whichever thread asks; a thread
+  // that finds another one draining leaves a request, which the drainer honours before
+  // it lets go, so no sample waits for the next arrival.
   void drain() {
-    std::lock_guard lock(drain_m_);
-    SampleInfo info;
-    while (impl->take(drain_buffer_, info)) {
-      auto why = callback_(drain_buffer_, info);
-      if (why.empty()) {
-        ++samples_;
-      } else {
-        report_malformed(why);
+    drain_requested_ = true;
+    for (;;) {
+      std::unique_lock lock(drain_m_, std::try_to_lock);
+      if (!lock) return;
+      while (drain_requested_.exchange(false)) {
+        SampleInfo info;
+        while (impl->take(drain_buffer_, info)) {
+          auto why = callback_(drain_buffer_, info);
+          if (why.empty()) {
+            ++samples_;
+          } else {
+            report_malformed(why);
+          }
+        }
       }
+      lock.unlock();
+      if (!drain_requested_) return;
     }
   }
 
   RawReader::BytesCallback callback_;
   std::atomic<bool> ready_{false};
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::uint64_t notifications_ = 0;
+  std::mutex take_m_;  // serialises take() by application threads
   bool pending_ = false;
   std::vector<std::uint8_t> pending_bytes_;
   SampleInfo pending_info_;
+  std::mutex notify_m_;
+  std::condition_variable notify_cv_;
+  std::uint64_t notifications_ = 0;
   std::mutex drain_m_;
+  std::atomic<bool> drain_requested_{false};
   std::vector<std::uint8_t> drain_buffer_;
 };
 
