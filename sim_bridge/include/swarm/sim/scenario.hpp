@@ -1,0 +1,66 @@
+// A scenario: everything about a match that does not change while it runs (the arena,
+// obstacles, teams, vehicle limits, sensors, weapons, referee, time step), plus the
+// bridge's publishing settings. Read-only during a match. Defaults are the paper's values
+// (PAPER-NOTES.md, "World"); deploy/scenarios/paper-3v3.yaml spells them out.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/sim/geometry.hpp"
+
+namespace swarm::sim {
+
+struct TeamSpec {
+  int count = 3;
+  Box start;  // start region
+};
+
+struct Scenario {
+  std::string name = "paper-3v3";
+  double width_m = 22;
+  double height_m = 15;
+  std::vector<Polygon> obstacles;
+  TeamSpec red{3, {{1, 1}, {5, 14}}};
+  TeamSpec blue{3, {{17, 1}, {21, 14}}};
+
+  // vehicles (double integrator, p' = v, v' = u)
+  double vehicle_radius_m = 0.2;
+  double max_speed_mps = 1.5;
+  double max_accel_mps2 = 1.5;
+
+  // sensing and weapons
+  double detection_radius_m = 2.0;
+  double attack_radius_m = 1.5;
+  double attack_sector_deg = 80;  // full angle, centred on the velocity vector
+  int missiles = 2;
+  double hit_probability = 1.0;
+  double missile_speed_mps = 0;   // 0: instant hit; else missiles fly (homing) at this speed
+  double missile_max_flight_s = 3;
+
+  // time
+  double dt_s = 0.1;
+  int max_steps = 512;            // the paper's episode length; then a draw
+
+  // the bridge (not the world): publishing rates and mocap imperfections
+  double pose_rate_hz = 10;
+  double detection_rate_hz = 10;
+  double mocap_noise_m = 0;
+  double mocap_latency_s = 0;
+  double mocap_dropout_start_s = -1;  // < 0: no dropout
+  double mocap_dropout_duration_s = 0;
+  double command_timeout_s = 0.5;     // no command for this long: the vehicle brakes
+  double lockstep_timeout_s = 1.0;    // lockstep: step anyway after this long
+
+  int vehicle_count() const { return red.count + blue.count; }
+};
+
+// Reads a scenario file. Throws swarm::Error naming the file, line, field and reason for a
+// missing field, a bad value, overlapping start regions or obstacles outside the arena.
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
+// Checks the consistency rules (also applied by the loader).
+void validate(const Scenario& s, const std::string& source);
+
+}  // namespace swarm::sim

@@ -1,0 +1,80 @@
+// The world of one match and its step function. Pure: the scenario, the commands and the
+// random generator are arguments; no clock, no files, no threads, no DDS. The same core
+// is stepped by the sim bridge node, by `swarm sim` and by the in-process trainer.
+// Vehicle ids are 1..N (red first, then blue) and vehicles[i] has id i + 1.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "swarm/msg/sensing.hpp"
+#include "swarm/msg/world.hpp"
+#include "swarm/sim/rng.hpp"
+#include "swarm/sim/scenario.hpp"
+
+namespace swarm::sim {
+
+struct Vehicle {
+  std::uint16_t id = 0;
+  msg::Team team = msg::Team::red;
+  Vec2 p;            // position, m
+  Vec2 v;            // velocity, m/s
+  double yaw_rad = 0;  // heading: the direction of the velocity (kept when stopped)
+  bool alive = true;
+  int missiles = 0;
+};
+
+struct Missile {
+  std::uint16_t shooter = 0, target = 0;
+  Vec2 p;
+  double flight_s = 0;
+};
+
+struct WorldState {
+  std::uint32_t tick = 0;
+  double time_s = 0;
+  std::vector<Vehicle> vehicles;
+  std::vector<Missile> missiles;
+  msg::MatchOutcome outcome = msg::MatchOutcome::none;
+
+  bool finished() const { return outcome != msg::MatchOutcome::none; }
+  int alive(msg::Team t) const;
+  Vehicle* find(std::uint16_t id);
+  const Vehicle* find(std::uint16_t id) const;
+};
+
+// A velocity set-point; the vehicle accelerates towards it within its limits.
+struct Command {
+  double vx_mps = 0, vy_mps = 0;
+};
+
+struct FireRequest {
+  std::uint16_t shooter = 0, target = 0;
+};
+
+// Places the teams at random, without overlap, in their start regions.
+WorldState initial_world(const Scenario& s, Rng& rng);
+
+// Advances the world by one time step: shots (judged on the state before the step),
+// motion with collisions, missile flight, then the referee. `commands` has one entry per
+// vehicle (by index; dead vehicles' entries are ignored). Appends what happened to
+// `events` (match_id left 0). Does nothing once the match is finished.
+void step(const Scenario& s, WorldState& w, std::span<const Command> commands,
+          std::span<const FireRequest> fires, Rng& rng, std::vector<msg::CombatEvent>& events);
+
+// Why `shooter` may not fire at `target` now ("" if it may): the referee's rule.
+std::string shot_rejection(const Scenario& s, const WorldState& w, std::uint16_t shooter,
+                           std::uint16_t target);
+
+// What vehicle `observer` sees: every live vehicle within r_d with a clear line of sight.
+msg::Detections detect(const Scenario& s, const WorldState& w, std::uint16_t observer);
+
+// True if nothing blocks the segment a-b.
+bool line_of_sight(const Scenario& s, Vec2 a, Vec2 b);
+
+// A 64-bit hash of the whole world state: equal hashes, equal worlds (bit for bit).
+std::uint64_t world_hash(const WorldState& w);
+
+}  // namespace swarm::sim
