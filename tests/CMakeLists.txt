@@ -50,6 +50,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mcap/CMakeLists.txt)
 endif()
 
 swarm_test(world_test SOURCES sim/world_test.cpp LIBS swarm_sim)
-target_compile_definitions(world_test PRIVATE GOLDEN_HASH=18174353742852599086ull)
+target_compile_definitions(world_test PRIVATE GOLDEN_HASH=10026063476321242959ull)
 swarm_test(scenario_test SOURCES sim/scenario_test.cpp LIBS swarm_sim)
 target_include_directories(scenario_test PRIVATE ${PROJECT_SOURCE_DIR}/idl/include)

@@ -26,6 +26,8 @@ int talk(const swarm::cli::DdsFlags& dds, int count, double rate_hz) {
   auto participant = swarm::dds::Participant::create(dds.options("swarm-demo-talker"));
   auto writer = participant.writer<swarm::msg::VehiclePose>(swarm::dds::topic::kMocapPose);
   spdlog::info("talker: {}", participant.describe());
+  // Best effort: what is written before the listener has matched is lost. Wait (bounded).
+  if (!writer.wait_matched(1, std::chrono::seconds(10))) spdlog::warn("talker: no listener after 10 s; publishing anyway");
   auto period = std::chrono::duration<double>(1.0 / rate_hz);
   for (int i = 0; (count == 0 || i < count) && !swarm::cli::g_stop; ++i) {
     swarm::msg::VehiclePose pose;

@@ -21,6 +21,12 @@ constexpr Verb kVerbs[] = {
     {"topics", "list the topics, their types and QoS"},
     {"echo", "print the samples of a topic as text"},
     {"bench", "benchmarks (bench latency: round trip per vendor pair)"},
+    {"record", "record topics into MCAP files (--recover rescues a cut-off file)"},
+    {"replay", "publish an MCAP recording with its recorded timing"},
+    {"info", "describe an MCAP file: time span, topics, types, counts, rates"},
+    {"bridge", "the sim bridge: a simulated world on DDS in place of the hardware"},
+    {"sim", "headless matches in process with scripted vehicles (quick checks)"},
+    {"scripted", "scripted vehicles over DDS, answering the bridge's clock"},
 };
 
 std::filesystem::path self_dir() {

@@ -11,7 +11,11 @@ Command wander_command(const Scenario& s, std::uint16_t id, std::uint32_t tick, 
   double turn = r.uniform(-0.05, 0.05);
   double a = heading + turn * tick;
   double speed = 0.8 * s.max_speed_mps;
-  return {speed * std::cos(a), speed * std::sin(a)};
+  // Rounded to float, as a VelocityCommand carries it: over DDS or in process, the same
+  // input. Through volatile: GCC 12 at -O2 folds a plain float cast of this expression away.
+  volatile float vx = static_cast<float>(speed * std::cos(a));
+  volatile float vy = static_cast<float>(speed * std::sin(a));
+  return {vx, vy};
 }
 
 std::optional<std::uint16_t> wander_fire(const Scenario& s, std::uint16_t id, std::uint32_t tick, std::uint64_t seed) {

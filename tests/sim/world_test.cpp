@@ -180,12 +180,14 @@ TEST(Sensing, DetectionNeedsRangeAndSight) {
   EXPECT_TRUE(detect(s, w, 1).seen.empty()) << "behind an obstacle";
 }
 
+// The hash of the whole trajectory of a wander match.
 std::uint64_t wander_run(std::uint64_t seed, int steps) {
   auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml");
   s.max_steps = 100000;
   Rng rng(seed);
   auto w = initial_world(s, rng);
   std::vector<msg::CombatEvent> events;
+  std::uint64_t trajectory = 0;  // every step's world, not only the last one
   for (int t = 0; t < steps && !w.finished(); ++t) {
     std::vector<Command> c;
     std::vector<FireRequest> f;
@@ -194,8 +196,9 @@ std::uint64_t wander_run(std::uint64_t seed, int steps) {
       if (auto target = wander_fire(s, v.id, w.tick, seed)) f.push_back({v.id, *target});
     }
     step(s, w, c, f, rng, events);
+    trajectory = trajectory * 1099511628211ull ^ world_hash(w);
   }
-  return world_hash(w);
+  return trajectory;
 }
 
 TEST(Determinism, SameSeedSameWorldDifferentSeedDifferentWorld) {

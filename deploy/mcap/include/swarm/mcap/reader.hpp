@@ -1,0 +1,77 @@
+// Reads an MCAP file. The constructor checks the magic and the Header, then reads the
+// summary through the Footer; when there is none (a file cut off while recording, or
+// written without one) or it does not check out, it scans the data section record by
+// record instead, and stops at the first record that is cut off or malformed.
+//
+// read_messages() yields every message of every complete chunk, in file or log-time order,
+// verifying each chunk's CRC, and returns a status that says whether the whole file was
+// read and, if not, where and why it stopped. Bad input never throws from read_messages()
+// and never crashes: every length is checked against the file's size.
+// Not thread-safe; one Reader per thread.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/mcap/records.hpp"
+
+namespace swarm::mcap {
+
+struct ReadStatus {
+  bool ok = true;            // everything read and verified
+  bool truncated = false;    // the file ends before its DataEnd record: it was cut off
+  std::string message;       // "" when ok; otherwise where (byte offset) and why it stopped
+  std::uint64_t stop_offset = 0;  // the byte offset of the first record not read
+  std::uint64_t messages = 0;     // messages yielded (read_messages)
+  std::uint64_t chunks = 0;       // chunks decoded (read_messages)
+};
+
+struct MessageView {
+  const Channel& channel;
+  const Schema* schema;  // nullptr when the channel has none
+  Message message;       // data valid during the callback only
+};
+
+enum class ReadOrder { file, log_time };
+
+class Reader {
+ public:
+  // Throws swarm::Error, naming the file, when it cannot be opened, is not MCAP (magic) or
+  // does not start with a Header record. A file cut off later does not throw.
+  explicit Reader(std::string path);
+  ~Reader();
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  const std::string& path() const;
+  std::uint64_t file_size() const;
+  const Header& header() const;
+  // A valid Footer and summary section were read (the file was closed properly).
+  bool has_summary() const;
+  // Known so far: from the summary, or the data section's records up to where the scan
+  // stopped (read_messages() adds those it finds inside chunks).
+  const std::map<std::uint16_t, Schema>& schemas() const;
+  const std::map<std::uint16_t, Channel>& channels() const;
+  // One per chunk: from the summary, or built by the scan (no message index offsets).
+  const std::vector<ChunkIndex>& chunk_indexes() const;
+  // The summary's Statistics record, if there was one.
+  const std::optional<Statistics>& statistics() const;
+  // How the structure was read: ok, or what was cut off or did not check out.
+  const ReadStatus& index_status() const;
+
+  // Calls `on_message` for each message until it returns false. Stops at the first chunk
+  // that is cut off, fails its CRC or does not decode, after yielding the messages before
+  // it (in log-time order: those of the chunks before it).
+  ReadStatus read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm::mcap

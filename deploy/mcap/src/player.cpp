@@ -1,0 +1,154 @@
+#include "swarm/mcap/player.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include "swarm/dds/error.hpp"
+#include "swarm/mcap/qos_text.hpp"
+
+namespace swarm::mcap {
+
+struct Player::Impl {
+  dds::Participant participant;
+  std::string path;
+  PlayerOptions options;
+  std::unique_ptr<Reader> reader;
+  std::vector<PlayerChannel> channels;
+  std::map<std::uint16_t, std::pair<dds::RawWriter, std::size_t>> writers;  // channel id -> writer, index
+};
+
+namespace {
+
+std::string label(const PlayerChannel& c) {
+  return c.partition.empty() ? c.topic : fmt::format("{} [{}]", c.topic, c.partition);
+}
+
+}  // namespace
+
+Player::Player(dds::Participant participant, std::string path, PlayerOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  auto& d = *impl_;
+  d.participant = std::move(participant);
+  d.path = std::move(path);
+  d.options = std::move(options);
+  if (!(d.options.rate > 0)) throw Error(fmt::format("--rate {}: must be above 0", d.options.rate));
+  d.reader = std::make_unique<Reader>(d.path);
+  if (!d.reader->index_status().ok) spdlog::warn("replay: {}", d.reader->index_status().message);
+  for (const auto& t : d.options.topics) {
+    bool found = std::any_of(d.reader->channels().begin(), d.reader->channels().end(),
+                             [&](const auto& c) { return c.second.topic == t; });
+    if (!found) throw Error(fmt::format("--topics: {} has no channel '{}' (swarm info lists them)", d.path, t));
+  }
+  for (const auto& [id, ch] : d.reader->channels()) {
+    PlayerChannel pc;
+    pc.id = id;
+    pc.topic = ch.topic;
+    if (auto p = ch.metadata.find("partition"); p != ch.metadata.end()) pc.partition = p->second;
+    auto s = d.reader->schemas().find(ch.schema_id);
+    if (s != d.reader->schemas().end()) pc.type = s->second.name;
+    const msg::TypeSupport* type = msg::find_type(pc.type);
+    if (!d.options.topics.empty() &&
+        std::find(d.options.topics.begin(), d.options.topics.end(), ch.topic) == d.options.topics.end()) {
+      pc.skipped = "not in --topics";
+    } else if (ch.message_encoding != "cdr") {
+      pc.skipped = fmt::format("message encoding '{}' is not cdr", ch.message_encoding);
+    } else if (!type) {
+      pc.skipped = fmt::format("type '{}' is not known to this build", pc.type);
+    } else {
+      dds::EndpointOptions eo;
+      eo.partition = pc.partition;
+      if (!dds::find_topic(ch.topic)) {
+        std::string why;
+        auto q = ch.metadata.count("qos") ? parse_qos(ch.metadata.at("qos"), &why) : std::nullopt;
+        if (!q) {
+          pc.skipped = fmt::format("topic not in the topic table and no readable qos metadata ({})",
+                                   why.empty() ? "none" : why);
+        } else {
+          eo.qos = q;
+        }
+      }
+      if (pc.skipped.empty()) {
+        try {
+          d.writers.emplace(id, std::make_pair(d.participant.raw_writer(ch.topic, *type, eo), d.channels.size()));
+        } catch (const Error& e) {
+          pc.skipped = e.what();
+        }
+      }
+    }
+    if (!pc.skipped.empty()) spdlog::warn("replay: skipping channel {} ({}): {}", id, label(pc), pc.skipped);
+    d.channels.push_back(std::move(pc));
+  }
+  if (d.writers.empty()) throw Error(fmt::format("{}: no channel can be replayed", d.path));
+}
+
+Player::~Player() = default;
+
+std::vector<std::string> Player::wait_for_subscribers() {
+  auto& d = *impl_;
+  auto deadline = std::chrono::steady_clock::now() +
+                  std::chrono::milliseconds(static_cast<long>(std::max(0.0, d.options.wait_match_s) * 1000));
+  std::vector<std::string> missing;
+  for (auto& [id, w] : d.writers) {
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (!w.first.wait_matched(1, std::max(left, std::chrono::milliseconds(0))))
+      missing.push_back(label(d.channels[w.second]));
+  }
+  if (missing.size() < d.writers.size() && d.options.settle_s > 0)
+    std::this_thread::sleep_for(std::chrono::duration<double>(d.options.settle_s));
+  return missing;
+}
+
+ReadStatus Player::play(const std::atomic<bool>& stop) {
+  auto& d = *impl_;
+  ReadStatus status;
+  bool published = false;  // in this pass: a loop over a file with nothing to send must end
+  do {
+    published = false;
+    bool started = false, timed = false;
+    std::uint64_t first_ns = 0, base_ns = 0;
+    std::chrono::steady_clock::time_point t0;
+    status = d.reader->read_messages(ReadOrder::log_time, [&](const MessageView& v) {
+      if (stop) return false;
+      const auto log_ns = v.message.log_time_ns;
+      if (!started) {
+        started = true;
+        first_ns = log_ns;
+      }
+      if (static_cast<double>(log_ns - first_ns) * 1e-9 < d.options.start_offset_s) return true;
+      auto w = d.writers.find(v.channel.id);
+      if (w == d.writers.end()) return true;
+      if (!timed) {
+        timed = true;
+        base_ns = log_ns;
+        t0 = std::chrono::steady_clock::now();
+      }
+      auto target = t0 + std::chrono::nanoseconds(
+                             static_cast<std::int64_t>(static_cast<double>(log_ns - base_ns) / d.options.rate));
+      // Sleep in short steps so that a stop request is seen quickly.
+      while (!stop) {
+        auto now = std::chrono::steady_clock::now();
+        if (now >= target) break;
+        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(target - now,
+                                                                                  std::chrono::milliseconds(100)));
+      }
+      if (stop) return false;
+      auto& pc = d.channels[w->second.second];
+      if (w->second.first.write_cdr(v.message.data)) ++pc.published;
+      else ++pc.failed;
+      published = true;
+      return true;
+    });
+    if (!status.ok) spdlog::warn("replay: {}", status.message);
+  } while (d.options.loop && !stop && published);
+  return status;
+}
+
+const std::vector<PlayerChannel>& Player::channels() const { return impl_->channels; }
+
+}  // namespace swarm::mcap

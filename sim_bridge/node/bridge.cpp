@@ -1,0 +1,229 @@
+#include "bridge.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "swarm/msg/command.hpp"
+#include "swarm/msg/sensing.hpp"
+#include "swarm/sim/world.hpp"
+
+namespace swarm::sim {
+
+using Clock = std::chrono::steady_clock;
+
+struct Bridge::Impl {
+  dds::Participant& participant;
+  Scenario scenario;
+  BridgeOptions options;
+
+  dds::Writer<msg::VehiclePose> pose_writer;
+  dds::Writer<msg::Detections> detection_writer;
+  dds::Writer<msg::MatchStatus> status_writer;
+  dds::Writer<msg::CombatEvent> event_writer;
+  dds::Writer<msg::SimClock> clock_writer;
+  dds::Reader<msg::VelocityCommand> velocity_reader;
+  dds::Reader<msg::FireCommand> fire_reader;
+
+  // What the command callbacks (vendor threads) leave for the stepping thread.
+  struct Latest {
+    msg::VelocityCommand cmd;
+    Clock::time_point at;
+    bool any = false;
+  };
+  std::mutex m;
+  std::condition_variable cv;
+  std::map<std::uint16_t, Latest> latest;            // by vehicle id
+  std::map<std::uint16_t, std::uint32_t> fires_got;  // fire commands received per shooter
+  std::vector<msg::FireCommand> fire_queue;
+
+  // Mocap imperfections: their own generator, so they never change the world.
+  Rng mocap_rng{0};
+  std::deque<std::pair<double, msg::VehiclePose>> delayed;  // (due sim time, pose)
+
+  Impl(dds::Participant& p, Scenario s, BridgeOptions o) : participant(p), scenario(std::move(s)), options(o) {
+    pose_writer = p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
+    detection_writer = p.writer<msg::Detections>(dds::topic::kDetections);
+    status_writer = p.writer<msg::MatchStatus>(dds::topic::kMatchStatus);
+    event_writer = p.writer<msg::CombatEvent>(dds::topic::kCombatEvent);
+    clock_writer = p.writer<msg::SimClock>(dds::topic::kSimClock);
+    velocity_reader = p.reader<msg::VelocityCommand>(
+        dds::topic::kVelocityCmd, {}, [this](const msg::VelocityCommand& c, const dds::SampleInfo&) {
+          std::lock_guard lock(m);
+          latest[c.vehicle_id] = {c, Clock::now(), true};
+          cv.notify_all();
+        });
+    fire_reader = p.reader<msg::FireCommand>(dds::topic::kFireCmd, {}, [this](const msg::FireCommand& c, const dds::SampleInfo&) {
+      std::lock_guard lock(m);
+      ++fires_got[c.shooter_id];
+      fire_queue.push_back(c);
+      cv.notify_all();
+    });
+  }
+
+  static std::int64_t sim_ns(double t) { return static_cast<std::int64_t>(t * 1e9); }
+
+  void publish_status(const WorldState& w, std::uint32_t match_id, std::uint64_t seed, msg::MatchPhase phase) {
+    msg::MatchStatus st;
+    st.match_id = match_id;
+    st.seed = seed;
+    st.phase = phase;
+    st.outcome = w.outcome;
+    st.tick = w.tick;
+    st.sim_time_s = w.time_s;
+    st.red_alive = static_cast<std::uint16_t>(w.alive(msg::Team::red));
+    st.blue_alive = static_cast<std::uint16_t>(w.alive(msg::Team::blue));
+    st.world_hash = world_hash(w);
+    st.scenario = scenario.name.substr(0, 64);
+    status_writer.write(st);
+  }
+
+  void publish_sensors(const WorldState& w, bool poses, bool detections) {
+    const auto& s = scenario;
+    if (poses) {
+      bool dropout = s.mocap_dropout_start_s >= 0 && w.time_s >= s.mocap_dropout_start_s &&
+                     w.time_s < s.mocap_dropout_start_s + s.mocap_dropout_duration_s;
+      for (const auto& v : w.vehicles) {
+        if (!v.alive || dropout) continue;
+        msg::VehiclePose p;
+        p.vehicle_id = v.id;
+        p.team = v.team;
+        p.source = msg::PoseSource::mocap;
+        double nx = s.mocap_noise_m > 0 ? s.mocap_noise_m * mocap_rng.normal() : 0;
+        double ny = s.mocap_noise_m > 0 ? s.mocap_noise_m * mocap_rng.normal() : 0;
+        p.motion = {static_cast<float>(v.p.x + nx), static_cast<float>(v.p.y + ny), static_cast<float>(v.v.x),
+                    static_cast<float>(v.v.y)};
+        p.yaw_rad = static_cast<float>(v.yaw_rad);
+        p.quality = 1;
+        p.stamp_ns = sim_ns(w.time_s);
+        delayed.emplace_back(w.time_s + s.mocap_latency_s, p);
+      }
+    }
+    while (!delayed.empty() && delayed.front().first <= w.time_s + 1e-9) {
+      pose_writer.write(delayed.front().second);
+      delayed.pop_front();
+    }
+    if (detections)
+      for (const auto& v : w.vehicles) {
+        if (!v.alive) continue;
+        auto d = detect(s, w, v.id);
+        d.stamp_ns = sim_ns(w.time_s);
+        detection_writer.write(d);
+      }
+  }
+
+  // Gathers this tick's commands: lockstep waits for them (bounded), real time takes the
+  // latest. Missing or stale commands brake the vehicle (zero set-point).
+  bool gather(const WorldState& w, std::vector<Command>& cmds, std::vector<FireRequest>& fires, Clock::time_point deadline) {
+    cmds.assign(w.vehicles.size(), Command{});
+    std::unique_lock lock(m);
+    auto ready = [&] {
+      for (const auto& v : w.vehicles) {
+        if (!v.alive) continue;
+        auto it = latest.find(v.id);
+        if (it == latest.end() || it->second.cmd.tick != w.tick) return false;
+        if (fires_got[v.id] < it->second.cmd.fires_total) return false;
+      }
+      return true;
+    };
+    bool complete = true;
+    if (options.lockstep) complete = cv.wait_until(lock, deadline, ready);
+    auto now = Clock::now();
+    auto timeout = std::chrono::duration<double>(scenario.command_timeout_s);
+    for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+      auto it = latest.find(w.vehicles[i].id);
+      if (it == latest.end() || !it->second.any) continue;
+      bool fresh = options.lockstep ? it->second.cmd.tick == w.tick : now - it->second.at <= timeout;
+      if (fresh) cmds[i] = {it->second.cmd.vx_mps, it->second.cmd.vy_mps};
+    }
+    std::vector<msg::FireCommand> keep;
+    for (const auto& f : fire_queue) {
+      if (options.lockstep && f.tick > w.tick) {
+        keep.push_back(f);  // for a later tick
+      } else {
+        fires.push_back({f.shooter_id, f.target_id});
+      }
+    }
+    fire_queue.swap(keep);
+    return complete;
+  }
+
+  MatchSummary play(std::uint32_t match_id, std::uint64_t seed, const std::atomic<bool>& stop) {
+    Rng rng(seed);
+    mocap_rng = Rng(seed ^ 0x6d6f636170ull);
+    delayed.clear();
+    auto w = initial_world(scenario, rng);
+    {
+      std::lock_guard lock(m);
+      fire_queue.clear();  // nothing carries over from the last match
+    }
+    MatchSummary sum{match_id, seed};
+    publish_status(w, match_id, seed, msg::MatchPhase::running);
+    const double dt = scenario.dt_s;
+    auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
+    const int pose_every = every(scenario.pose_rate_hz), det_every = every(scenario.detection_rate_hz);
+    auto next_wall = Clock::now();
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
+    std::vector<msg::CombatEvent> events;
+    while (!w.finished() && !stop) {
+      // What the vehicles perceive of this tick, then the clock that asks them to act.
+      publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
+      msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep};
+      clock_writer.write(c);
+      std::vector<Command> cmds;
+      std::vector<FireRequest> fires;
+      if (options.lockstep) {
+        auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(scenario.lockstep_timeout_s));
+        if (!gather(w, cmds, fires, deadline)) {
+          ++sum.late_ticks;
+          if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
+            spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,
+                         w.tick, scenario.lockstep_timeout_s, sum.late_ticks);
+        }
+      } else {
+        next_wall += period;
+        std::this_thread::sleep_until(next_wall);
+        gather(w, cmds, fires, Clock::now());
+      }
+      events.clear();
+      step(scenario, w, cmds, fires, rng, events);
+      for (auto& e : events) {
+        e.match_id = match_id;
+        event_writer.write(e);
+        if (e.kind == msg::CombatEventKind::kill) spdlog::info("match {}: tick {}: vehicle {} destroyed by {}", match_id, e.tick, e.target_id, e.shooter_id);
+      }
+      if (w.tick % 10 == 0) publish_status(w, match_id, seed, msg::MatchPhase::running);
+    }
+    publish_sensors(w, true, true);
+    publish_status(w, match_id, seed, msg::MatchPhase::finished);
+    sum.outcome = w.outcome;
+    sum.ticks = w.tick;
+    sum.world_hash = world_hash(w);
+    return sum;
+  }
+};
+
+Bridge::Bridge(dds::Participant& p, Scenario s, BridgeOptions o) : impl_(std::make_unique<Impl>(p, std::move(s), o)) {}
+Bridge::~Bridge() = default;
+
+std::vector<MatchSummary> Bridge::run(const std::atomic<bool>& stop) {
+  std::vector<MatchSummary> out;
+  for (int k = 0; k < impl_->options.matches && !stop; ++k) {
+    auto sum = impl_->play(static_cast<std::uint32_t>(k + 1), impl_->options.seed + static_cast<std::uint64_t>(k), stop);
+    spdlog::info("match {} (seed {}): {} after {} ticks, world hash {:016x}{}", sum.match_id, sum.seed,
+                 msg::label(sum.outcome), sum.ticks, sum.world_hash,
+                 sum.late_ticks ? fmt::format(", {} ticks on the lockstep timeout", sum.late_ticks) : "");
+    out.push_back(sum);
+    if (!impl_->options.lockstep && k + 1 < impl_->options.matches)
+      std::this_thread::sleep_for(std::chrono::duration<double>(impl_->options.pause_between_s));
+  }
+  return out;
+}
+
+}  // namespace swarm::sim

@@ -1,0 +1,49 @@
+// The sim bridge node: owns one world and plays the hardware's part over DDS. It publishes
+// mocap poses (with the scenario's noise, latency and dropout), each vehicle's detections,
+// match status, combat events and the sim clock, and takes velocity and fire commands.
+// Real time: fixed rate on the wall clock. Lockstep: a tick runs as soon as every live
+// vehicle's command for it (and every fire command that command counts) has arrived, or
+// after the scenario's lockstep timeout. A vehicle without commands brakes to a stop.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "swarm/dds/participant.hpp"
+#include "swarm/msg/world.hpp"
+#include "swarm/sim/scenario.hpp"
+
+namespace swarm::sim {
+
+struct BridgeOptions {
+  bool lockstep = false;
+  int matches = 1;
+  std::uint64_t seed = 1;       // match k uses seed + k
+  double speed = 1.0;           // real time: sim seconds per wall second
+  double pause_between_s = 0.5; // real time: pause between matches
+};
+
+struct MatchSummary {
+  std::uint32_t match_id = 0;
+  std::uint64_t seed = 0;
+  msg::MatchOutcome outcome = msg::MatchOutcome::none;
+  std::uint32_t ticks = 0;
+  std::uint64_t world_hash = 0;
+  int late_ticks = 0;  // lockstep ticks that ran on the timeout, missing someone's command
+};
+
+class Bridge {
+ public:
+  Bridge(dds::Participant& p, Scenario s, BridgeOptions o);
+  ~Bridge();
+  // Runs the matches; returns early (after finishing the current tick) when `stop` is set.
+  std::vector<MatchSummary> run(const std::atomic<bool>& stop);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm::sim

@@ -1,0 +1,40 @@
+// `swarm bridge`: the sim bridge node (stands in for the vehicles and the motion capture).
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+
+#include "bridge.hpp"
+#include "scenario_flags.hpp"
+#include "swarm/cli/cli.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"The sim bridge: one simulated world on DDS in place of the hardware. Publishes mocap poses, "
+               "detections, match status, combat events and the sim clock; takes velocity and fire commands.",
+               "swarm bridge"};
+  swarm::cli::DdsFlags dds;
+  swarm::sim::ScenarioFlags scenario;
+  swarm::sim::BridgeOptions o;
+  std::string log_level = "info";
+  app.add_flag("--lockstep", o.lockstep, "step as soon as every live vehicle's command for the tick has arrived");
+  app.add_option("--matches", o.matches, "matches to play in a row")->capture_default_str();
+  app.add_option("--seed", o.seed, "seed of the first match (match k uses seed + k)")->capture_default_str();
+  app.add_option("--speed", o.speed, "real time: sim seconds per wall second")->capture_default_str();
+  scenario.add(app);
+  swarm::cli::add_dds_flags(app, dds);
+  swarm::cli::add_log_flag(app, log_level);
+  return swarm::cli::run(app, argc, argv, [&] {
+    swarm::cli::setup_logging(log_level);
+    auto s = scenario.load();
+    auto participant = swarm::dds::Participant::create(dds.options("swarm-bridge"));
+    spdlog::info("bridge: scenario {} ({}v{}, {} obstacles), {} mode, {} match(es) from seed {}; {}", s.name,
+                 s.red.count, s.blue.count, s.obstacles.size(), o.lockstep ? "lockstep" : "real-time", o.matches,
+                 o.seed, participant.describe());
+    swarm::sim::Bridge bridge(participant, s, o);
+    auto results = bridge.run(swarm::cli::g_stop);
+    for (const auto& r : results)
+      std::printf("match %u seed %llu outcome %s ticks %u hash %016llx\n", r.match_id,
+                  static_cast<unsigned long long>(r.seed), std::string(swarm::msg::label(r.outcome)).c_str(), r.ticks,
+                  static_cast<unsigned long long>(r.world_hash));
+    return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
+  });
+}

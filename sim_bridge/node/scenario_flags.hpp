@@ -1,0 +1,40 @@
+// Command-line options shared by `swarm bridge` and `swarm sim`: which scenario, and the
+// few values a user overrides most (precedence: struct default < file < command line).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <string>
+
+#include "swarm/sim/scenario.hpp"
+
+namespace swarm::sim {
+
+struct ScenarioFlags {
+  std::string file;
+  int team_size = 0;
+  int max_steps = 0;
+
+  void add(CLI::App& app) {
+    app.add_option("--scenario", file, "scenario file (default: deploy/scenarios/paper-3v3.yaml)");
+    app.add_option("--team-size", team_size, "vehicles per team (overrides the file)");
+    app.add_option("--max-steps", max_steps, "time limit in steps (overrides the file)");
+  }
+  Scenario load() const {
+    std::string path = file;
+    if (path.empty()) {
+      path = "deploy/scenarios/paper-3v3.yaml";
+#ifdef SWARM_SOURCE_DIR
+      if (!std::ifstream(path)) path = std::string(SWARM_SOURCE_DIR) + "/" + path;
+#endif
+    }
+    Scenario s = load_scenario(path);
+    if (team_size > 0) s.red.count = s.blue.count = team_size;
+    if (max_steps > 0) s.max_steps = max_steps;
+    validate(s, path + " (with the command line's overrides)");
+    return s;
+  }
+};
+
+}  // namespace swarm::sim
