@@ -53,3 +53,6 @@ swarm_test(world_test SOURCES sim/world_test.cpp LIBS swarm_sim)
 target_compile_definitions(world_test PRIVATE GOLDEN_HASH=10026063476321242959ull)
 swarm_test(scenario_test SOURCES sim/scenario_test.cpp LIBS swarm_sim)
 target_include_directories(scenario_test PRIVATE ${PROJECT_SOURCE_DIR}/idl/include)
+
+add_test(NAME lockstep_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties(lockstep_test PROPERTIES LABELS integration TIMEOUT 120)

@@ -119,7 +119,8 @@ struct Bridge::Impl {
 
   // Gathers this tick's commands: lockstep waits for them (bounded), real time takes the
   // latest. Missing or stale commands brake the vehicle (zero set-point).
-  bool gather(const WorldState& w, std::vector<Command>& cmds, std::vector<FireRequest>& fires, Clock::time_point deadline) {
+  bool gather(const WorldState& w, const msg::SimClock& clock, std::vector<Command>& cmds,
+              std::vector<FireRequest>& fires, Clock::time_point deadline) {
     cmds.assign(w.vehicles.size(), Command{});
     std::unique_lock lock(m);
     auto ready = [&] {
@@ -132,7 +133,16 @@ struct Bridge::Impl {
       return true;
     };
     bool complete = true;
-    if (options.lockstep) complete = cv.wait_until(lock, deadline, ready);
+    if (options.lockstep) {
+      // A clock written before an agent matched is lost to it (volatile): say it again
+      // every 100 ms until everyone has answered or the deadline passes.
+      while (!(complete = cv.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)), ready)) &&
+             Clock::now() < deadline) {
+        lock.unlock();
+        clock_writer.write(clock);
+        lock.lock();
+      }
+    }
     auto now = Clock::now();
     auto timeout = std::chrono::duration<double>(scenario.command_timeout_s);
     for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
@@ -178,9 +188,10 @@ struct Bridge::Impl {
       std::vector<Command> cmds;
       std::vector<FireRequest> fires;
       if (options.lockstep) {
-        auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(scenario.lockstep_timeout_s));
-        if (!gather(w, cmds, fires, deadline)) {
+        // The first tick also waits for the agents to start and discover the bridge.
+        double wait_s = w.tick == 0 ? options.start_timeout_s : scenario.lockstep_timeout_s;
+        auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s));
+        if (!gather(w, c, cmds, fires, deadline)) {
           ++sum.late_ticks;
           if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
             spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,
@@ -189,7 +200,7 @@ struct Bridge::Impl {
       } else {
         next_wall += period;
         std::this_thread::sleep_until(next_wall);
-        gather(w, cmds, fires, Clock::now());
+        gather(w, c, cmds, fires, Clock::now());
       }
       events.clear();
       step(scenario, w, cmds, fires, rng, events);

@@ -23,6 +23,7 @@ struct BridgeOptions {
   std::uint64_t seed = 1;       // match k uses seed + k
   double speed = 1.0;           // real time: sim seconds per wall second
   double pause_between_s = 0.5; // real time: pause between matches
+  double start_timeout_s = 10;  // lockstep: how long the first tick waits for every vehicle
 };
 
 struct MatchSummary {

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_flag("--lockstep", o.lockstep, "step as soon as every live vehicle's command for the tick has arrived");
   app.add_option("--matches", o.matches, "matches to play in a row")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the first match (match k uses seed + k)")->capture_default_str();
+  app.add_option("--start-timeout", o.start_timeout_s, "lockstep: seconds the first tick waits for every vehicle")
+      ->capture_default_str();
   app.add_option("--speed", o.speed, "real time: sim seconds per wall second")->capture_default_str();
   scenario.add(app);
   swarm::cli::add_dds_flags(app, dds);
