@@ -37,6 +37,7 @@
 #include "swarm/cli/cli.hpp"
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/command.hpp"
+#include "sim_bench.hpp"
 
 extern char** environ;
 
@@ -390,6 +391,12 @@ int main(int argc, char** argv) {
   latency->add_option("--samples", samples, "round trips measured per pair")->capture_default_str();
   latency->add_option("--warmup", warmup, "round trips discarded first")->capture_default_str();
   latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
+  auto* sim = app.add_subcommand("sim", "simulation core steps/s (3v3, 10v10, 50v50) and lockstep ticks/s over DDS");
+  std::string scenario_file = SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml";
+  int sim_steps = 20000, lockstep_ticks = 2000;
+  sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
+  sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
+  sim->add_option("--ticks", lockstep_ticks, "lockstep ticks per match")->capture_default_str();
   auto* pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
   pong->group("");
   std::string kind;
@@ -401,6 +408,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
+    if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
     if (*pong) {
       if (kind == "udp") udp_pong(arg);
       else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);

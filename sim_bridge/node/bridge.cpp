@@ -109,9 +109,8 @@ struct Bridge::Impl {
       delayed.pop_front();
     }
     if (detections)
-      for (const auto& v : w.vehicles) {
-        if (!v.alive) continue;
-        auto d = detect(s, w, v.id);
+      for (auto& d : detect_all(s, w)) {
+        if (!w.find(d.observer_id)->alive) continue;
         d.stamp_ns = sim_ns(w.time_s);
         detection_writer.write(d);
       }
@@ -173,6 +172,7 @@ struct Bridge::Impl {
       fire_queue.clear();  // nothing carries over from the last match
     }
     MatchSummary sum{match_id, seed};
+    auto started = Clock::now();
     publish_status(w, match_id, seed, msg::MatchPhase::running);
     const double dt = scenario.dt_s;
     auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
@@ -216,6 +216,7 @@ struct Bridge::Impl {
     sum.outcome = w.outcome;
     sum.ticks = w.tick;
     sum.world_hash = world_hash(w);
+    sum.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
     return sum;
   }
 };
@@ -227,8 +228,8 @@ std::vector<MatchSummary> Bridge::run(const std::atomic<bool>& stop) {
   std::vector<MatchSummary> out;
   for (int k = 0; k < impl_->options.matches && !stop; ++k) {
     auto sum = impl_->play(static_cast<std::uint32_t>(k + 1), impl_->options.seed + static_cast<std::uint64_t>(k), stop);
-    spdlog::info("match {} (seed {}): {} after {} ticks, world hash {:016x}{}", sum.match_id, sum.seed,
-                 msg::label(sum.outcome), sum.ticks, sum.world_hash,
+    spdlog::info("match {} (seed {}): {} after {} ticks in {:.2f} s, world hash {:016x}{}", sum.match_id, sum.seed,
+                 msg::label(sum.outcome), sum.ticks, sum.wall_s, sum.world_hash,
                  sum.late_ticks ? fmt::format(", {} ticks on the lockstep timeout", sum.late_ticks) : "");
     out.push_back(sum);
     if (!impl_->options.lockstep && k + 1 < impl_->options.matches)

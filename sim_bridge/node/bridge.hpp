@@ -33,6 +33,7 @@ struct MatchSummary {
   std::uint32_t ticks = 0;
   std::uint64_t world_hash = 0;
   int late_ticks = 0;  // lockstep ticks that ran on the timeout, missing someone's command
+  double wall_s = 0;   // wall-clock duration of the match
 };
 
 class Bridge {

@@ -24,26 +24,20 @@ const Vehicle* WorldState::find(std::uint16_t id) const {
 
 namespace {
 
-// A uniform grid over the arena, rebuilt from the live vehicles when asked: neighbour
-// queries cost O(neighbours) instead of O(N).
+// A uniform grid over the arena holding the live vehicles: neighbour queries cost
+// O(neighbours) instead of O(N), and a move updates one cell, not the whole grid.
 class Grid {
  public:
   Grid(const Scenario& s, double cell_m)
       : cell_(cell_m), nx_(std::max(1, static_cast<int>(std::ceil(s.width_m / cell_m)))),
-        ny_(std::max(1, static_cast<int>(std::ceil(s.height_m / cell_m)))) {}
+        ny_(std::max(1, static_cast<int>(std::ceil(s.height_m / cell_m)))),
+        cells_(static_cast<std::size_t>(nx_ * ny_)) {}
 
   void build(const WorldState& w) {
-    start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
-    cell_of_.resize(w.vehicles.size());
-    for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
-      cell_of_[i] = w.vehicles[i].alive ? cell(w.vehicles[i].p) : -1;
-      if (cell_of_[i] >= 0) ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
-    }
-    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    items_.resize(start_.back());
-    auto fill = start_;
+    for (auto& c : cells_) c.clear();
+    cell_of_.assign(w.vehicles.size(), -1);
     for (std::size_t i = 0; i < w.vehicles.size(); ++i)
-      if (cell_of_[i] >= 0) items_[fill[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<int>(i);
+      if (w.vehicles[i].alive) insert(i, cell(w.vehicles[i].p));
   }
   // Calls f(index) for every vehicle in the cells within `radius` of p (a superset).
   template <class F>
@@ -53,18 +47,21 @@ class Grid {
     int y0 = clampy(static_cast<int>(std::floor((p.y - radius) / cell_)));
     int y1 = clampy(static_cast<int>(std::floor((p.y + radius) / cell_)));
     for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        auto c = static_cast<std::size_t>(y * nx_ + x);
-        for (auto k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
-      }
+      for (int x = x0; x <= x1; ++x)
+        for (int i : cells_[static_cast<std::size_t>(y * nx_ + x)]) f(i);
   }
-  // Keeps the grid right when a vehicle moves (cheap: only when it changes cell).
   void moved(const WorldState& w, std::size_t i) {
     int c = cell(w.vehicles[i].p);
-    if (c != cell_of_[i]) build(w);
+    if (c == cell_of_[i]) return;
+    if (cell_of_[i] >= 0) std::erase(cells_[static_cast<std::size_t>(cell_of_[i])], static_cast<int>(i));
+    insert(i, c);
   }
 
  private:
+  void insert(std::size_t i, int c) {
+    cell_of_[i] = c;
+    cells_[static_cast<std::size_t>(c)].push_back(static_cast<int>(i));
+  }
   int cell(Vec2 p) const {
     return clampy(static_cast<int>(p.y / cell_)) * nx_ + clampx(static_cast<int>(p.x / cell_));
   }
@@ -72,8 +69,7 @@ class Grid {
   int clampy(int y) const { return std::clamp(y, 0, ny_ - 1); }
   double cell_;
   int nx_, ny_;
-  std::vector<std::size_t> start_;
-  std::vector<int> items_;
+  std::vector<std::vector<int>> cells_;
   std::vector<int> cell_of_;
 };
 
@@ -288,27 +284,51 @@ void step(const Scenario& s, WorldState& w, std::span<const Command> commands, s
   referee(s, w);
 }
 
+namespace {
+// One observation of `v` by `o`, or nothing if out of range or out of sight.
+bool observe(const Scenario& s, const Vehicle& o, const Vehicle& v, msg::Detections& out) {
+  if (v.id == o.id || !v.alive) return false;
+  Vec2 d = v.p - o.p;
+  if (norm2(d) > s.detection_radius_m * s.detection_radius_m || !line_of_sight(s, o.p, v.p)) return false;
+  if (out.seen.size() >= 128) return false;
+  msg::Detection det;
+  det.vehicle_id = v.id;
+  det.team = v.team;
+  det.motion = {static_cast<float>(v.p.x), static_cast<float>(v.p.y), static_cast<float>(v.v.x),
+                static_cast<float>(v.v.y)};
+  det.range_m = static_cast<float>(norm(d));
+  det.bearing_rad = static_cast<float>(angle_diff(std::atan2(d.y, d.x), o.yaw_rad));
+  out.seen.push_back(det);
+  return true;
+}
+}  // namespace
+
 msg::Detections detect(const Scenario& s, const WorldState& w, std::uint16_t observer) {
   msg::Detections out;
   out.observer_id = observer;
   out.tick = w.tick;
   const auto* o = w.find(observer);
   if (!o || !o->alive) return out;
-  double r2 = s.detection_radius_m * s.detection_radius_m;
-  for (const auto& v : w.vehicles) {
-    if (v.id == observer || !v.alive) continue;
-    Vec2 d = v.p - o->p;
-    if (norm2(d) > r2 || !line_of_sight(s, o->p, v.p)) continue;
-    msg::Detection det;
-    det.vehicle_id = v.id;
-    det.team = v.team;
-    det.motion = {static_cast<float>(v.p.x), static_cast<float>(v.p.y), static_cast<float>(v.v.x),
-                  static_cast<float>(v.v.y)};
-    det.range_m = static_cast<float>(norm(d));
-    det.bearing_rad = static_cast<float>(angle_diff(std::atan2(d.y, d.x), o->yaw_rad));
-    if (out.seen.size() < 128) out.seen.push_back(det);
-  }
+  for (const auto& v : w.vehicles) observe(s, *o, v, out);
   return out;
+}
+
+std::vector<msg::Detections> detect_all(const Scenario& s, const WorldState& w) {
+  std::vector<msg::Detections> all(w.vehicles.size());
+  Grid g(s, std::max(s.detection_radius_m, 4 * s.vehicle_radius_m));
+  g.build(w);
+  std::vector<int> near;
+  for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+    const auto& o = w.vehicles[i];
+    all[i].observer_id = o.id;
+    all[i].tick = w.tick;
+    if (!o.alive) continue;
+    near.clear();
+    g.near(o.p, s.detection_radius_m, [&](int j) { near.push_back(j); });
+    std::sort(near.begin(), near.end());  // by id, as detect() lists them
+    for (int j : near) observe(s, o, w.vehicles[static_cast<std::size_t>(j)], all[i]);
+  }
+  return all;
 }
 
 std::uint64_t world_hash(const WorldState& w) {

@@ -181,6 +181,23 @@ TEST(Sensing, DetectionNeedsRangeAndSight) {
 }
 
 // The hash of the whole trajectory of a wander match.
+TEST(Sensing, GridDetectionEqualsTheDirectOne) {
+  auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml");
+  s.red.count = s.blue.count = 30;
+  s.hit_probability = 0;
+  Rng rng(5);
+  auto w = initial_world(s, rng);
+  std::vector<msg::CombatEvent> events;
+  for (int t = 0; t < 200; ++t) {
+    std::vector<Command> c;
+    std::vector<FireRequest> f;
+    chase(s, w, c, f);
+    step(s, w, c, f, rng, events);
+    auto all = detect_all(s, w);
+    for (const auto& v : w.vehicles) ASSERT_EQ(all[v.id - 1u], detect(s, w, v.id)) << "vehicle " << v.id << " step " << t;
+  }
+}
+
 std::uint64_t wander_run(std::uint64_t seed, int steps) {
   auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml");
   s.max_steps = 100000;

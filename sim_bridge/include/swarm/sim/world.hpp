@@ -71,6 +71,10 @@ std::string shot_rejection(const Scenario& s, const WorldState& w, std::uint16_t
 // What vehicle `observer` sees: every live vehicle within r_d with a clear line of sight.
 msg::Detections detect(const Scenario& s, const WorldState& w, std::uint16_t observer);
 
+// What every vehicle sees (index i: vehicle i + 1; empty for the destroyed). Uses a spatial
+// grid, so the cost grows with the number of neighbours, not with N squared.
+std::vector<msg::Detections> detect_all(const Scenario& s, const WorldState& w);
+
 // True if nothing blocks the segment a-b.
 bool line_of_sight(const Scenario& s, Vec2 a, Vec2 b);
 
