@@ -56,3 +56,5 @@ target_include_directories(scenario_test PRIVATE ${PROJECT_SOURCE_DIR}/idl/inclu
 
 add_test(NAME lockstep_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(lockstep_test PROPERTIES LABELS integration TIMEOUT 120)
+
+swarm_test(bridge_test SOURCES sim/bridge_test.cpp LIBS swarm_bridge)
