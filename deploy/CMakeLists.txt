@@ -17,3 +17,11 @@ swarm_command(demo SOURCES cli/demo_main.cpp LIBS swarm_cli spdlog::spdlog)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mcap/CMakeLists.txt)
   add_subdirectory(mcap)
 endif()
+
+# Drawing recordings: video, PNG frames, PFSM state timelines (issue #6, part 5).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+
+# swarm launch: a manifest's processes on one machine.
+swarm_command(launch SOURCES launch/launch_main.cpp launch/manifest.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt yaml-cpp)

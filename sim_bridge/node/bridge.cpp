@@ -206,6 +206,8 @@ struct Bridge::Impl {
       step(scenario, w, cmds, fires, rng, events);
       for (auto& e : events) {
         e.match_id = match_id;
+        if (e.kind == msg::CombatEventKind::shot)
+          ++(w.find(e.shooter_id)->team == msg::Team::red ? sum.red_shots : sum.blue_shots);
         event_writer.write(e);
         if (e.kind == msg::CombatEventKind::kill) spdlog::info("match {}: tick {}: vehicle {} destroyed by {}", match_id, e.tick, e.target_id, e.shooter_id);
       }
@@ -216,6 +218,9 @@ struct Bridge::Impl {
     sum.outcome = w.outcome;
     sum.ticks = w.tick;
     sum.world_hash = world_hash(w);
+    sum.sim_s = w.time_s;
+    sum.red_alive = w.alive(msg::Team::red);
+    sum.blue_alive = w.alive(msg::Team::blue);
     sum.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
     return sum;
   }

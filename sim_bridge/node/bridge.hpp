@@ -34,6 +34,9 @@ struct MatchSummary {
   std::uint64_t world_hash = 0;
   int late_ticks = 0;  // lockstep ticks that ran on the timeout, missing someone's command
   double wall_s = 0;   // wall-clock duration of the match
+  double sim_s = 0;    // its sim-time duration
+  int red_alive = 0, blue_alive = 0;
+  int red_shots = 0, blue_shots = 0;
 };
 
 class Bridge {

@@ -33,10 +33,13 @@ int main(int argc, char** argv) {
                  o.seed, participant.describe());
     swarm::sim::Bridge bridge(participant, s, o);
     auto results = bridge.run(swarm::cli::g_stop);
+    // One line per match, fields in a fixed order (swarm launch reads them).
     for (const auto& r : results)
-      std::printf("match %u seed %llu outcome %s ticks %u hash %016llx\n", r.match_id,
-                  static_cast<unsigned long long>(r.seed), std::string(swarm::msg::label(r.outcome)).c_str(), r.ticks,
-                  static_cast<unsigned long long>(r.world_hash));
+      std::printf("match %u seed %llu outcome %s ticks %u hash %016llx sim_s %.1f red_alive %d blue_alive %d "
+                  "red_shots %d blue_shots %d late_ticks %d\n",
+                  r.match_id, static_cast<unsigned long long>(r.seed), std::string(swarm::msg::label(r.outcome)).c_str(),
+                  r.ticks, static_cast<unsigned long long>(r.world_hash), r.sim_s, r.red_alive, r.blue_alive, r.red_shots,
+                  r.blue_shots, r.late_ticks);
     return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
   });
 }

@@ -1,0 +1,60 @@
+// One vehicle's brain, the same for the DDS agent node and the in-process runner: every
+// tick it takes the perception, decides the PFSM state when a decision is due (every
+// `decision_period_s`), turns the state's action into a goal, a shot and a signal, and plans
+// the motion to the goal with the DWA. Not thread-safe; no clock (time is an argument).
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "swarm/agent/actions.hpp"
+#include "swarm/agent/decider.hpp"
+#include "swarm/agent/dwa.hpp"
+#include "swarm/agent/metrics.hpp"
+#include "swarm/msg/sensing.hpp"
+#include "swarm/sim/world.hpp"
+
+namespace swarm::agent {
+
+struct AgentConfig {
+  DeciderKind decider = DeciderKind::fsm;
+  DeciderConfig decider_config;
+  DwaParams dwa;
+  double decision_period_s = 0.2;
+};
+
+struct AgentOutput {
+  sim::Command command;
+  std::optional<std::uint16_t> fire_at;
+  std::optional<HelpRequest> help;
+  State state = State::search;
+  bool decided = false;  // a decision was made this tick
+};
+
+class AgentCore {
+ public:
+  AgentCore(std::uint16_t id, msg::Team team, int rank, int team_size, AgentConfig config);
+  AgentOutput tick(const sim::Scenario& s, const Perception& p, double time_s);
+
+  std::uint16_t id() const { return id_; }
+  State state() const { return state_; }
+  const Decider& decider() const { return *decider_; }
+  BehaviourFigures figures() const { return metrics_.figures(); }
+
+ private:
+  std::uint16_t id_;
+  msg::Team team_;
+  int rank_, team_size_;
+  AgentConfig config_;
+  std::unique_ptr<Decider> decider_;
+  State state_ = State::search;
+  ActionMemory memory_;
+  BehaviourMetrics metrics_;
+  double next_decision_s_ = 0;
+  std::optional<std::uint16_t> last_fired_at_;
+};
+
+// What the sensors' detections say, as contacts (shared by the node and the runner).
+std::vector<Contact> contacts(const msg::Detections& d);
+
+}  // namespace swarm::agent

@@ -1,0 +1,244 @@
+// `swarm agent`: one vehicle's decision making as its own DDS participant. It answers every
+// tick of the bridge's clock: pose (mocap while fresh, the camera pose when mocap goes
+// stale), detections, teammates' states and help signals, and (pfsm-drl) its transition
+// matrix in; velocity and fire commands, its state and team signals out.
+#include <spdlog/spdlog.h>
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "scenario_flags.hpp"
+#include "swarm/agent/agent.hpp"
+#include "swarm/cli/cli.hpp"
+#include "swarm/dds/error.hpp"
+#include "swarm/msg/agent.hpp"
+#include "swarm/msg/command.hpp"
+#include "swarm/msg/sensing.hpp"
+#include "swarm/msg/world.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+namespace ag = swarm::agent;
+namespace msg = swarm::msg;
+
+struct Inbox {
+  std::mutex m;
+  std::condition_variable cv;
+  std::deque<msg::SimClock> ticks;
+  std::optional<msg::VehiclePose> mocap, camera;
+  std::optional<msg::Detections> detections;
+  std::map<std::uint16_t, msg::AgentState> mates;
+  std::map<std::uint16_t, std::pair<msg::TeamSignal, double>> help;  // open requests, by sender
+  std::optional<msg::TransitionMatrix> matrix;
+  bool destroyed = false;
+  std::uint32_t match_id = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"One agent: the PFSM decision making of one vehicle, on DDS.", "swarm agent"};
+  swarm::cli::DdsFlags dds;
+  swarm::sim::ScenarioFlags scenario;
+  std::string log_level = "info", team_name, decider_name = "fsm", policy_file;
+  int id = 0;
+  double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0;
+  app.add_option("--id", id, "vehicle id (1..N: red first, then blue)")->required();
+  app.add_option("--team", team_name, "red or blue")->required();
+  app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm or ifelse")->capture_default_str();
+  app.add_option("--policy", policy_file, "pfsm-rl: the linear policy file (default: the rule template)");
+  app.add_option("--decision-period", period_s, "seconds of sim time between decisions")->capture_default_str();
+  app.add_option("--pose-timeout", pose_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
+      ->capture_default_str();
+  app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
+  scenario.add(app);
+  swarm::cli::add_dds_flags(app, dds);
+  swarm::cli::add_log_flag(app, log_level);
+  return swarm::cli::run(app, argc, argv, [&]() -> int {
+    swarm::cli::setup_logging(log_level);
+    auto s = scenario.load();
+    if (team_name != "red" && team_name != "blue") throw swarm::Error("--team: expected red or blue, got '" + team_name + "'");
+    msg::Team team = team_name == "red" ? msg::Team::red : msg::Team::blue;
+    int first = team == msg::Team::red ? 1 : s.red.count + 1;
+    int size = team == msg::Team::red ? s.red.count : s.blue.count;
+    if (id < first || id >= first + size)
+      throw swarm::Error(fmt::format("--id {}: team {} has ids {}..{} in scenario {}", id, team_name, first, first + size - 1, s.name));
+    ag::AgentConfig config;
+    config.decider = ag::parse_decider(decider_name);
+    config.decision_period_s = period_s;
+    auto external = std::make_shared<ag::ExternalMatrix>(1.0);
+    config.decider_config.external = external;
+    if (!policy_file.empty()) config.decider_config.policy = ag::load_linear_policy(policy_file);
+
+    auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", id)));
+    swarm::dds::EndpointOptions mine;
+    mine.partition = team_name;
+    Inbox in;
+    auto uid = static_cast<std::uint16_t>(id);
+    auto on_pose = [&](bool camera) {
+      return [&, camera](const msg::VehiclePose& pose, const swarm::dds::SampleInfo&) {
+        if (pose.vehicle_id != uid) return;
+        std::lock_guard lock(in.m);
+        (camera ? in.camera : in.mocap) = pose;
+        in.cv.notify_all();
+      };
+    };
+    auto mocap_r = p.reader<msg::VehiclePose>(swarm::dds::topic::kMocapPose, {}, on_pose(false));
+    auto camera_r = p.reader<msg::VehiclePose>(swarm::dds::topic::kPerceptionPose, {}, on_pose(true));
+    auto det_r = p.reader<msg::Detections>(swarm::dds::topic::kDetections, {}, [&](const msg::Detections& d, const swarm::dds::SampleInfo&) {
+      if (d.observer_id != uid) return;
+      std::lock_guard lock(in.m);
+      in.detections = d;
+      in.cv.notify_all();
+    });
+    auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, {}, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
+      if (a.team != team || a.vehicle_id == uid) return;
+      std::lock_guard lock(in.m);
+      in.mates[a.vehicle_id] = a;
+    });
+    auto signal_r = p.reader<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine, [&](const msg::TeamSignal& t, const swarm::dds::SampleInfo&) {
+      std::lock_guard lock(in.m);
+      if (t.kind == msg::SignalKind::help_request) in.help[t.sender_id] = {t, static_cast<double>(t.tick)};
+      if (t.kind == msg::SignalKind::cancel) in.help.erase(t.sender_id);
+    });
+    auto matrix_r = p.reader<msg::TransitionMatrix>(swarm::dds::topic::kTransition, mine, [&](const msg::TransitionMatrix& m, const swarm::dds::SampleInfo&) {
+      if (m.vehicle_id != uid) return;
+      std::lock_guard lock(in.m);
+      in.matrix = m;
+    });
+    auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
+      if (e.kind == msg::CombatEventKind::kill && e.target_id == uid && e.match_id == in.match_id) {
+        std::lock_guard lock(in.m);
+        in.destroyed = true;
+      }
+    });
+    auto clock_r = p.reader<msg::SimClock>(swarm::dds::topic::kSimClock, {}, [&](const msg::SimClock& c, const swarm::dds::SampleInfo&) {
+      std::lock_guard lock(in.m);
+      in.ticks.push_back(c);
+      in.cv.notify_all();
+    });
+    auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd);
+    auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
+    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
+    auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
+    spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
+
+    std::optional<ag::AgentCore> core;
+    // One machine-readable line per match (swarm launch reads them), from the same
+    // BehaviourMetrics the in-process runner uses.
+    auto report = [&](std::uint32_t match, const ag::AgentCore& a) {
+      auto f = a.figures();
+      std::printf("figures %u id %d team %s decider %s alive_s %.2f switches_per_min %.3f oscillations %d "
+                  "deadlock %.4f stalled %.4f rejected_p %llu\n",
+                  match, id, team_name.c_str(), decider_name.c_str(), f.alive_s, f.switches_per_min, f.oscillations,
+                  f.deadlock_fraction, f.stalled_fraction, static_cast<unsigned long long>(a.decider().rejected_matrices()));
+      std::fflush(stdout);
+    };
+    std::uint32_t fires_total = 0, last_tick = UINT32_MAX;
+    bool on_camera = false;
+    int source_switches = 0;
+    auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(run_s * 1000));
+    while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end)) {
+      std::unique_lock lock(in.m);
+      if (!in.cv.wait_for(lock, 100ms, [&] { return !in.ticks.empty(); })) continue;
+      auto c = in.ticks.back();  // a late agent answers the newest tick only
+      in.ticks.clear();
+      if (c.tick == last_tick && c.match_id == in.match_id) continue;  // the bridge said it again
+      if (c.match_id != in.match_id) {  // a new match: a fresh brain
+        if (core) report(in.match_id, *core);
+        in.match_id = c.match_id;
+        in.destroyed = false;
+        in.help.clear();
+        core.emplace(uid, team, id - first, size, config);
+        spdlog::info("agent {}: match {} begins", id, c.match_id);
+      }
+      last_tick = c.tick;
+      // The sensors for this tick come just before the clock; give them a moment.
+      in.cv.wait_for(lock, 20ms, [&] { return in.detections && in.detections->tick == c.tick && in.mocap; });
+      if (in.destroyed) continue;
+      const double now_s = c.sim_time_s;
+      auto fresh = [&](const std::optional<msg::VehiclePose>& q) {
+        return q && now_s - static_cast<double>(q->stamp_ns) * 1e-9 <= pose_timeout_s;
+      };
+      const msg::VehiclePose* pose = fresh(in.mocap) ? &*in.mocap : fresh(in.camera) ? &*in.camera : nullptr;
+      if (!pose) continue;  // nothing to act on: the bridge brakes us
+      bool camera_now = pose == &*in.camera;
+      if (camera_now != on_camera) {
+        ++source_switches;
+        spdlog::warn("agent {}: pose source {} -> {} at {:.1f} s ({} switches)", id, on_camera ? "camera" : "mocap",
+                     camera_now ? "camera" : "mocap", now_s, source_switches);
+        on_camera = camera_now;
+      }
+      ag::Perception per;
+      per.id = uid;
+      per.team = team;
+      per.p = {pose->motion.x_m, pose->motion.y_m};
+      per.v = {pose->motion.vx_mps, pose->motion.vy_mps};
+      per.yaw_rad = pose->yaw_rad;
+      per.missiles = s.missiles - static_cast<int>(fires_total);
+      if (in.detections) per.seen = ag::contacts(*in.detections);
+      per.teammates.push_back({uid, team, per.p, per.v});
+      for (const auto& [mid, a] : in.mates)
+        if (a.alive) per.teammates.push_back({mid, team, {a.motion.x_m, a.motion.y_m}, {a.motion.vx_mps, a.motion.vy_mps}});
+      for (auto it = in.help.begin(); it != in.help.end();) {
+        if (c.tick > it->second.second + 1.0 / s.dt_s) {
+          it = in.help.erase(it);  // a request lives one second unless renewed
+        } else {
+          per.help.push_back({it->second.first.sender_id, it->second.first.threat_id,
+                              {it->second.first.x_m, it->second.first.y_m}});
+          ++it;
+        }
+      }
+      if (in.matrix) {
+        ag::Matrix m;
+        std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
+        external->set(m, now_s);  // its age counts from when it arrived
+        in.matrix.reset();
+      }
+      external->now(now_s);
+      lock.unlock();
+
+      auto out = core->tick(s, per, now_s);
+      if (out.fire_at && per.missiles > 0) {
+        fire_w.write({uid, *out.fire_at, c.tick, 0});
+        ++fires_total;
+      }
+      msg::VelocityCommand v;
+      v.vehicle_id = uid;
+      v.tick = c.tick;
+      v.vx_mps = static_cast<float>(out.command.vx_mps);
+      v.vy_mps = static_cast<float>(out.command.vy_mps);
+      v.fires_total = fires_total;
+      vel_w.write(v);
+      if (out.help) {
+        msg::TeamSignal t{uid, team, msg::SignalKind::help_request, out.help->threat, 0,
+                          static_cast<float>(per.p.x), static_cast<float>(per.p.y), c.tick, 0};
+        signal_w.write(t);
+      }
+      if (out.decided) {
+        msg::AgentState a;
+        a.vehicle_id = uid;
+        a.team = team;
+        a.state = out.state;
+        a.motion = pose->motion;
+        a.yaw_rad = pose->yaw_rad;
+        a.missiles_left = static_cast<std::uint8_t>(std::max(0, per.missiles));
+        a.alive = true;
+        a.decider = decider_name;
+        a.tick = c.tick;
+        state_w.write(a);
+      }
+    }
+    if (core) report(in.match_id, *core);
+    auto f = core ? core->figures() : ag::BehaviourFigures{};
+    spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches",
+                 id, f.switches_per_min, f.oscillations, 100 * f.deadlock_fraction,
+                 core ? core->decider().rejected_matrices() : 0, source_switches);
+    return 0;
+  });
+}

@@ -1,0 +1,131 @@
+#include "swarm/agent/actions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "swarm/sim/geometry.hpp"
+
+namespace swarm::agent {
+namespace {
+
+using sim::Vec2;
+
+const Contact* find(const std::vector<Contact>& v, std::uint16_t id) {
+  for (const auto& c : v)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+bool clear_spot(const sim::Scenario& s, Vec2 q, double margin) {
+  double r = s.vehicle_radius_m + margin;
+  if (q.x < r || q.y < r || q.x > s.width_m - r || q.y > s.height_m - r) return false;
+  for (const auto& o : s.obstacles)
+    if (o.overlaps_disc(q, r)) return false;
+  return true;
+}
+
+bool sight_blocked(const sim::Scenario& s, Vec2 a, Vec2 b) {
+  for (const auto& o : s.obstacles)
+    if (o.blocks_segment(a, b)) return true;
+  return false;
+}
+
+// Lawnmower lanes: lane `rank` of `team_size`, points alternating near the bottom and top.
+Vec2 sweep_point(const sim::Scenario& s, int rank, int team_size, int k) {
+  double lane = s.width_m / std::max(team_size, 1);
+  double x = lane * (rank + 0.5);
+  double margin = std::min(1.0, s.height_m / 4);
+  // Each lane is swept as a zig-zag across its width, so the whole arena is covered.
+  double dx = lane * 0.25 * ((k / 2) % 2 ? 1 : -1);
+  return {std::clamp(x + dx, margin, s.width_m - margin), k % 2 ? s.height_m - margin : margin};
+}
+
+Vec2 search_goal(const sim::Scenario& s, const Perception& p, int rank, int team_size, ActionMemory& m) {
+  for (int tries = 0; tries < 8; ++tries) {
+    Vec2 q = sweep_point(s, rank, team_size, m.sweep_point);
+    if (!clear_spot(s, q, 0.3) || sim::norm(q - p.p) < 0.5) {
+      ++m.sweep_point;  // reached, or not reachable: the next planning point
+      continue;
+    }
+    return q;
+  }
+  return p.p;
+}
+
+Vec2 escape_goal(const sim::Scenario& s, const Perception& p) {
+  std::vector<Vec2> enemies;
+  for (const auto& o : p.seen)
+    if (o.team != p.team) enemies.push_back(o.p);
+  if (enemies.empty()) return p.p;
+  Vec2 best = p.p;
+  double best_score = -INFINITY;
+  constexpr int kSamples = 16;
+  for (double radius : {1.5, 3.0}) {
+    for (int i = 0; i < kSamples; ++i) {
+      double a = 2 * std::numbers::pi * i / kSamples;
+      Vec2 q = p.p + Vec2{std::cos(a), std::sin(a)} * radius;
+      if (!clear_spot(s, q, 0.2)) continue;
+      double score = INFINITY;
+      bool covered = true;
+      for (auto e : enemies) {
+        score = std::min(score, sim::norm(q - e));
+        covered = covered && sight_blocked(s, e, q);
+      }
+      if (covered) score += s.detection_radius_m;  // cover behind an obstacle beats distance
+      if (score > best_score) {
+        best_score = score;
+        best = q;
+      }
+    }
+  }
+  return best;
+}
+
+// A point `standoff` short of `target` on the line from `me`: close enough to fire.
+Vec2 approach(Vec2 me, Vec2 target, double standoff) {
+  Vec2 d = target - me;
+  double n = sim::norm(d);
+  return n <= standoff ? me + d * 0.2 : target - d * (standoff / n);
+}
+
+}  // namespace
+
+Action act(const sim::Scenario& s, State state, const Perception& p, const Conditions& c, int rank, int team_size,
+           ActionMemory& memory) {
+  Action a;
+  a.goal = p.p;
+  if (c.shot_ready && c.missiles > 0 && (state == State::track || state == State::support || state == State::cooperate))
+    a.fire_at = c.shot_target;
+  const double standoff = 0.7 * s.attack_radius_m;
+  switch (state) {
+    case State::search:
+      a.goal = search_goal(s, p, rank, team_size, memory);
+      break;
+    case State::track: {
+      const Contact* t = find(p.seen, c.shot_ready ? c.shot_target : c.nearest_enemy);
+      a.goal = t ? approach(p.p, t->p + t->v * 0.3, standoff) : search_goal(s, p, rank, team_size, memory);
+      break;
+    }
+    case State::escape:
+      a.goal = escape_goal(s, p);
+      break;
+    case State::cooperate: {
+      std::uint16_t threat = c.main_threat ? c.main_threat : c.nearest_enemy;
+      a.ask_for_help = HelpRequest{p.id, threat, p.p};
+      const Contact* nearest = nullptr;
+      for (const auto& t : p.teammates)
+        if (t.id != p.id && (!nearest || sim::norm(t.p - p.p) < sim::norm(nearest->p - p.p))) nearest = &t;
+      a.goal = nearest ? nearest->p : escape_goal(s, p);
+      break;
+    }
+    case State::support: {
+      const Contact* threat = find(p.seen, c.help_threat);
+      a.goal = threat ? approach(p.p, threat->p, standoff) : approach(p.p, c.help_at, 1.0);
+      break;
+    }
+  }
+  return a;
+}
+
+}  // namespace swarm::agent

@@ -1,0 +1,49 @@
+#include "swarm/agent/agent.hpp"
+
+#include <cmath>
+
+namespace swarm::agent {
+
+AgentCore::AgentCore(std::uint16_t id, msg::Team team, int rank, int team_size, AgentConfig config)
+    : id_(id), team_(team), rank_(rank), team_size_(team_size), config_(std::move(config)),
+      decider_(make_decider(config_.decider, config_.decider_config)) {}
+
+AgentOutput AgentCore::tick(const sim::Scenario& s, const Perception& p, double time_s) {
+  AgentOutput out;
+  auto c = conditions(s, p);
+  if (time_s + 1e-9 >= next_decision_s_) {
+    state_ = decider_->decide(s, c, state_);
+    next_decision_s_ = time_s + config_.decision_period_s;
+    out.decided = true;
+    metrics_.add(time_s, state_, sim::norm(p.v), c.visible_enemies > 0, stateless_rule(c));
+  }
+  out.state = state_;
+  auto a = act(s, state_, p, c, rank_, team_size_, memory_);
+  out.help = a.ask_for_help;
+  // One missile per target per decision: a refused or missed shot is not repeated every tick.
+  if (a.fire_at && (out.decided || last_fired_at_ != a.fire_at)) {
+    out.fire_at = a.fire_at;
+    last_fired_at_ = a.fire_at;
+  }
+  std::vector<Neighbour> near;
+  for (const auto& o : p.seen) near.push_back({o.p, o.v});
+  for (const auto& t : p.teammates)
+    if (t.id != id_ && sim::norm(t.p - p.p) <= s.detection_radius_m) near.push_back({t.p, t.v});
+  DwaInput in;
+  in.p = p.p;
+  in.v = p.v;
+  in.goal = a.goal;
+  in.neighbours = near;
+  out.command = dwa(s, config_.dwa, in).command;
+  return out;
+}
+
+std::vector<Contact> contacts(const msg::Detections& d) {
+  std::vector<Contact> v;
+  v.reserve(d.seen.size());
+  for (const auto& x : d.seen)
+    v.push_back({x.vehicle_id, x.team, {x.motion.x_m, x.motion.y_m}, {x.motion.vx_mps, x.motion.vy_mps}});
+  return v;
+}
+
+}  // namespace swarm::agent

@@ -1,0 +1,244 @@
+// `swarm launch MANIFEST`: starts the sim bridge and one process per agent (and a recorder
+// when asked), runs the manifest's matches, prints a result table, keeps each process's
+// log in a run folder, and stops every process it started: at the end, on Ctrl-C, and when
+// a child dies unexpectedly (reported). Children die with it (PR_SET_PDEATHSIG).
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "manifest.hpp"
+#include "swarm/cli/cli.hpp"
+#include "swarm/dds/error.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+struct Child {
+  std::string name;
+  pid_t pid = 0;
+  fs::path log;
+  bool essential = false;  // the bridge: when it ends, the run ends
+  bool running = true;
+  int status = 0;
+};
+
+pid_t start(const std::vector<std::string>& args, const fs::path& log) {
+  pid_t pid = fork();
+  if (pid < 0) throw swarm::Error("fork failed");
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // no orphans, even if launch is killed
+    int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+void stop_all(std::vector<Child>& children) {
+  for (auto& c : children)
+    if (c.running) kill(c.pid, SIGTERM);
+  auto deadline = std::chrono::steady_clock::now() + 3s;
+  for (;;) {
+    bool any = false;
+    for (auto& c : children) {
+      if (!c.running) continue;
+      if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
+        c.running = false;
+      } else {
+        any = true;
+      }
+    }
+    if (!any) return;
+    if (std::chrono::steady_clock::now() > deadline) {
+      for (auto& c : children)
+        if (c.running) {
+          spdlog::warn("launch: {} (pid {}) did not stop on SIGTERM; killing it", c.name, c.pid);
+          kill(c.pid, SIGKILL);
+          waitpid(c.pid, &c.status, 0);
+          c.running = false;
+        }
+      return;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+}
+
+std::string describe_exit(int status) {
+  if (WIFEXITED(status)) return fmt::format("exit code {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return fmt::format("signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  return "unknown status";
+}
+
+// "key value key value ..." lines that start with `tag`.
+std::vector<std::map<std::string, std::string>> read_lines(const fs::path& log, const std::string& tag) {
+  std::vector<std::map<std::string, std::string>> out;
+  std::ifstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    std::string first;
+    ss >> first;
+    if (first != tag) continue;
+    std::map<std::string, std::string> kv;
+    std::string k, v;
+    kv[tag] = (ss >> v, v);
+    while (ss >> k >> v) kv[k] = v;
+    out.push_back(kv);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run the matches of a manifest: the sim bridge and one process per agent on DDS; print the results.",
+               "swarm launch"};
+  std::string manifest_path, run_dir, log_level = "info";
+  int matches = 0, domain = 0;
+  std::int64_t seed = -1;
+  bool record = false, keep_going = false;
+  double timeout_s = 1800;
+  app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml)")->required();
+  app.add_option("--matches", matches, "matches to play (overrides the manifest)");
+  app.add_option("--seed", seed, "seed of the first match (overrides the manifest)");
+  app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
+  app.add_option("--domain", domain, "DDS domain id")->capture_default_str();
+  app.add_flag("--record", record, "record every topic into the run folder (swarm record -a)");
+  app.add_flag("--keep-going", keep_going, "an agent that dies is reported, and the matches go on (its vehicle brakes)");
+  app.add_option("--timeout", timeout_s, "stop everything after this many seconds")->capture_default_str();
+  swarm::cli::add_log_flag(app, log_level);
+  return swarm::cli::run(app, argc, argv, [&]() -> int {
+    swarm::cli::setup_logging(log_level);
+    auto m = swarm::launch::load_manifest(manifest_path);
+    if (matches > 0) m.matches = matches;
+    if (seed >= 0) m.seed = static_cast<std::uint64_t>(seed);
+    if (record) m.record = true;
+    std::error_code ec;
+    fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
+    if (run_dir.empty()) {
+      char stamp[32];
+      std::time_t now = std::time(nullptr);
+      std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+      run_dir = "runs/" + m.name + "-" + stamp;
+    }
+    fs::create_directories(run_dir, ec);
+    if (ec) throw swarm::Error(fmt::format("--run-dir {}: {}", run_dir, ec.message()));
+    std::vector<std::string> common{"--backend", m.backend, "--domain", std::to_string(domain), "--scenario", m.scenario,
+                                    "--team-size", std::to_string(m.team_size), "--log-level", log_level};
+    std::vector<Child> children;
+    auto launch = [&](const std::string& name, std::vector<std::string> args, bool essential) {
+      fs::path log = fs::path(run_dir) / (name + ".log");
+      args.insert(args.begin(), (bin / ("swarm-" + args[0])).string());
+      args.erase(args.begin() + 1);
+      pid_t pid = start(args, log);
+      children.push_back({name, pid, log, essential});
+    };
+    for (int i = 1; i <= 2 * m.team_size; ++i) {
+      bool red = i <= m.team_size;
+      const auto& t = red ? m.red : m.blue;
+      std::vector<std::string> args{"agent", "--id", std::to_string(i), "--team", red ? "red" : "blue", "--decider",
+                                    t.decider, "--decision-period", fmt::format("{}", m.decision_period_s)};
+      if (!t.policy.empty()) args.insert(args.end(), {"--policy", t.policy});
+      args.insert(args.end(), common.begin(), common.end());
+      launch(fmt::format("agent-{:02d}", i), args, false);
+    }
+    if (m.record)
+      launch("record", {"record", "-a", "-o", (fs::path(run_dir) / "match.mcap").string(), "--backend", m.backend,
+                        "--domain", std::to_string(domain)}, false);
+    std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
+    if (m.lockstep) bridge.push_back("--lockstep");
+    bridge.insert(bridge.end(), common.begin(), common.end());
+    launch("bridge", bridge, true);
+    spdlog::info("launch {}: {} agents ({} vs {}), bridge, {} match(es) from seed {} on {} domain {}; logs in {}", m.name,
+                 2 * m.team_size, m.red.decider, m.blue.decider, m.matches, m.seed, m.backend, domain, run_dir);
+
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+    int rc = swarm::cli::kExitOk;
+    bool done = false;
+    while (!done) {
+      if (swarm::cli::g_stop) {
+        spdlog::warn("launch: interrupted; stopping every process");
+        rc = swarm::cli::kExitFailed;
+        break;
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        spdlog::error("launch: {} s timeout; stopping every process", timeout_s);
+        rc = swarm::cli::kExitFailed;
+        break;
+      }
+      for (auto& c : children) {
+        if (!c.running || waitpid(c.pid, &c.status, WNOHANG) != c.pid) continue;
+        c.running = false;
+        if (c.essential) {
+          done = true;
+          if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) {
+            spdlog::error("launch: the bridge ended with {} (see {})", describe_exit(c.status), c.log.string());
+            rc = swarm::cli::kExitFailed;
+          }
+        } else {
+          spdlog::error("launch: {} (pid {}) died unexpectedly: {} (see {})", c.name, c.pid, describe_exit(c.status),
+                        c.log.string());
+          if (!keep_going) {
+            rc = swarm::cli::kExitFailed;
+            done = true;
+          }
+        }
+      }
+      std::this_thread::sleep_for(50ms);
+    }
+    stop_all(children);
+
+    // The result table: the bridge's match lines, the agents' figures lines.
+    auto results = read_lines(fs::path(run_dir) / "bridge.log", "match");
+    std::map<std::pair<std::string, std::string>, std::vector<std::map<std::string, std::string>>> figures;
+    for (const auto& c : children)
+      for (auto& f : read_lines(c.log, "figures")) figures[{f["figures"], f["team"]}].push_back(f);
+    auto mean = [&](const std::string& match, const std::string& team, const std::string& key) {
+      const auto& v = figures[{match, team}];
+      double sum = 0;
+      for (const auto& f : v) sum += std::stod(f.at(key));
+      return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+    };
+    std::printf("\n%s: red %s vs blue %s, %d v %d, %s\n\n", m.name.c_str(), m.red.decider.c_str(), m.blue.decider.c_str(),
+                m.team_size, m.team_size, m.lockstep ? "lockstep" : "real time");
+    std::printf("%-5s %-16s %7s %9s %9s %8s %8s %11s %11s %9s %9s %9s %9s\n", "match", "result", "sim s", "red left",
+                "blue left", "red shot", "blue shot", "red sw/min", "blue sw/min", "red osc", "blue osc", "red dead%",
+                "blue dead%");
+    for (auto& r : results) {
+      const auto& id = r["match"];
+      std::printf("%-5s %-16s %7s %9s %9s %8s %8s %11.1f %11.1f %9.1f %9.1f %9.1f %9.1f\n", id.c_str(), r["outcome"].c_str(),
+                  r["sim_s"].c_str(), r["red_alive"].c_str(), r["blue_alive"].c_str(), r["red_shots"].c_str(),
+                  r["blue_shots"].c_str(), mean(id, "red", "switches_per_min"), mean(id, "blue", "switches_per_min"),
+                  mean(id, "red", "oscillations"), mean(id, "blue", "oscillations"), 100 * mean(id, "red", "deadlock"),
+                  100 * mean(id, "blue", "deadlock"));
+    }
+    if (results.empty()) {
+      std::printf("(no match finished)\n");
+      if (rc == swarm::cli::kExitOk) rc = swarm::cli::kExitFailed;
+    }
+    std::printf("\nlogs: %s\n", run_dir.c_str());
+    return rc;
+  });
+}

@@ -1,0 +1,30 @@
+// A launch manifest: which processes run a match set on one machine (deploy/manifests/).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace swarm::launch {
+
+struct TeamEntry {
+  std::string decider = "fsm";
+  std::string policy;  // pfsm-rl policy file
+};
+
+struct Manifest {
+  std::string name;
+  std::string scenario = "deploy/scenarios/paper-3v3.yaml";
+  int team_size = 3;
+  int matches = 1;
+  std::uint64_t seed = 1;
+  bool lockstep = true;
+  std::string backend = "cyclone";
+  double decision_period_s = 0.2;
+  TeamEntry red, blue{"ifelse", {}};
+  bool record = false;
+};
+
+// Throws swarm::Error naming the file, line and field.
+Manifest load_manifest(const std::string& path);
+
+}  // namespace swarm::launch

@@ -1,0 +1,210 @@
+// The PFSM and the four deciders in hand-made situations.
+#include "swarm/agent/decider.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "swarm/agent/metrics.hpp"
+#include "swarm/dds/error.hpp"
+#include "swarm/sim/rng.hpp"
+
+namespace swarm::agent {
+namespace {
+
+sim::Scenario paper() { return sim::Scenario{}; }
+
+Conditions random_conditions(sim::Rng& r) {
+  Conditions c;
+  c.visible_enemies = static_cast<int>(r.uniform(0, 4));
+  c.nearest_enemy_m = c.visible_enemies ? r.uniform(0.3, 2.0) : INFINITY;
+  c.shot_ready = c.visible_enemies && r.uniform() < 0.5;
+  c.threats = c.visible_enemies ? static_cast<int>(r.uniform(0, c.visible_enemies + 1)) : 0;
+  c.missiles = static_cast<int>(r.uniform(0, 3));
+  c.allies_near = static_cast<int>(r.uniform(0, 3));
+  c.outnumbered = c.visible_enemies > c.allies_near + 1;
+  c.help_requested = r.uniform() < 0.3;
+  return c;
+}
+
+TEST(Pfsm, StepIsTheArgmaxOverAllowedSuccessors) {
+  Matrix p{};
+  for (State s : kAllStates) at(p, s, s) = 1;
+  at(p, State::search, State::search) = 0.2f;
+  at(p, State::search, State::track) = 0.5f;
+  at(p, State::search, State::escape) = 0.3f;
+  EXPECT_EQ(check_matrix(p), "");
+  EXPECT_EQ(pfsm_step(p, State::search), State::track);
+  EXPECT_EQ(pfsm_step(p, State::track), State::track);
+  // a tie between staying and moving stays
+  at(p, State::search, State::track) = 0.3f;
+  at(p, State::search, State::search) = 0.4f;
+  EXPECT_EQ(pfsm_step(p, State::search), State::search);
+}
+
+TEST(Pfsm, BadMatricesAreNamed) {
+  Matrix p{};
+  for (State s : kAllStates) at(p, s, s) = 1;
+  auto bad = p;
+  at(bad, State::track, State::track) = NAN;
+  EXPECT_EQ(check_matrix(bad), "P(track, track) is not finite");
+  bad = p;
+  at(bad, State::escape, State::escape) = 0.5f;
+  EXPECT_EQ(check_matrix(bad), "row escape sums to 0.5, not 1");
+  bad = p;
+  at(bad, State::search, State::search) = 0.4f;
+  at(bad, State::search, State::cooperate) = 0.6f;
+  EXPECT_NE(check_matrix(bad).find("forbidden transition"), std::string::npos);
+  bad = p;
+  at(bad, State::support, State::support) = 1.5f;
+  at(bad, State::support, State::search) = -0.5f;
+  EXPECT_NE(check_matrix(bad).find("outside [0, 1]"), std::string::npos);
+}
+
+TEST(Pfsm, TheRuleTemplateIsAValidMatrixEverywhere) {
+  sim::Rng r(1);
+  for (int i = 0; i < 2000; ++i) ASSERT_EQ(check_matrix(rule_template(random_conditions(r))), "");
+}
+
+TEST(Deciders, EveryDeciderRespectsTheMask) {
+  sim::Rng r(2);
+  for (auto kind : {DeciderKind::pfsm_drl, DeciderKind::pfsm_rl, DeciderKind::fsm, DeciderKind::ifelse}) {
+    auto d = make_decider(kind);
+    for (int i = 0; i < 3000; ++i) {
+      State from = kAllStates[static_cast<std::size_t>(r.uniform(0, 5))];
+      State to = d->decide(paper(), random_conditions(r), from);
+      ASSERT_TRUE(allowed(from, to)) << to_string(kind) << ": " << name(from) << " -> " << name(to);
+    }
+  }
+}
+
+TEST(Deciders, ABadMatrixIsRejectedCountedAndReplacedByTheTemplate) {
+  auto external = std::make_shared<ExternalMatrix>(1.0);
+  DeciderConfig cfg;
+  cfg.external = external;
+  auto d = make_decider(DeciderKind::pfsm_drl, cfg);
+  Conditions c;
+  c.visible_enemies = 1;
+  c.missiles = 2;
+  c.shot_ready = true;
+  // a P that says "escape" from search, but with a NaN elsewhere
+  Matrix p{};
+  for (State s : kAllStates) at(p, s, s) = 1;
+  at(p, State::search, State::search) = 0;
+  at(p, State::search, State::escape) = 1;
+  at(p, State::support, State::support) = NAN;
+  external->set(p, 0);
+  external->now(0.1);
+  EXPECT_EQ(d->decide(paper(), c, State::search), pfsm_step(rule_template(c), State::search));
+  EXPECT_EQ(d->decide(paper(), c, State::search), State::track) << "P^t tracks a visible enemy";
+  EXPECT_EQ(d->rejected_matrices(), 2u);
+  EXPECT_EQ(d->last_rejection(), "P(support, support) is not finite");
+  // a good P is obeyed
+  at(p, State::support, State::support) = 1;
+  external->set(p, 0.2);
+  external->now(0.3);
+  EXPECT_EQ(d->decide(paper(), c, State::search), State::escape);
+  // a stale one is not (and is not counted as bad)
+  external->now(5);
+  EXPECT_EQ(d->decide(paper(), c, State::search), State::track);
+  EXPECT_EQ(d->rejected_matrices(), 2u);
+}
+
+// Two enemies alternate: one moment the near one has us in its sector, the next only the far
+// one is in view and nothing threatens us.
+std::vector<Conditions> alternating_threat(int n) {
+  std::vector<Conditions> seq;
+  for (int i = 0; i < n; ++i) {
+    Conditions c;
+    c.missiles = 2;
+    c.allies_near = 1;
+    c.visible_enemies = i % 2 ? 1 : 2;
+    c.threats = i % 2 ? 0 : 1;
+    c.shot_ready = i % 2;
+    seq.push_back(c);
+  }
+  return seq;
+}
+
+int switches(Decider& d, const std::vector<Conditions>& seq, State start) {
+  int n = 0;
+  State s = start;
+  for (const auto& c : seq) {
+    State next = d.decide(paper(), c, s);
+    n += next != s;
+    s = next;
+  }
+  return n;
+}
+
+TEST(Deciders, TheFsmJittersBetweenTrackAndEscapeThePfsmDoesNot) {
+  auto seq = alternating_threat(20);
+  auto fsm = make_decider(DeciderKind::fsm);
+  auto pfsm = make_decider(DeciderKind::pfsm_drl);
+  EXPECT_GE(switches(*fsm, seq, State::track), 18);
+  EXPECT_LE(switches(*pfsm, seq, State::track), 1);
+}
+
+TEST(Deciders, IfElseIsStateless) {
+  auto d = make_decider(DeciderKind::ifelse);
+  sim::Rng r(4);
+  for (int i = 0; i < 500; ++i) {
+    auto c = random_conditions(r);
+    State want = stateless_rule(c);
+    for (State from : kAllStates) {
+      if (allowed(from, want)) {
+        ASSERT_EQ(d->decide(paper(), c, from), want);
+      }
+    }
+  }
+}
+
+TEST(Deciders, LinearPolicyRoundTripsAndBadFilesAreLocated) {
+  LinearPolicy p;
+  sim::Rng r(5);
+  for (auto& row : p.w)
+    for (auto& v : row) v = static_cast<float>(r.uniform(-1, 1));
+  auto path = (std::filesystem::temp_directory_path() / "swarm_policy_test.txt").string();
+  save_linear_policy(p, path);
+  auto q = load_linear_policy(path);
+  EXPECT_EQ(q.w, p.w);
+  std::array<float, kFeatures> f{};
+  EXPECT_EQ(check_matrix(p.matrix(f)), "");
+  {
+    std::ofstream out(path);
+    out << "swarm-linear-policy 1 " << kFeatures << "\n1 2 3\n";
+  }
+  try {
+    load_linear_policy(path);
+    FAIL() << "accepted a short row";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2: value 4 is missing"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(parse_decider("mcts"), Error);
+  EXPECT_EQ(parse_decider("pfsm-rl"), DeciderKind::pfsm_rl);
+}
+
+TEST(Metrics, SwitchesOscillationsDeadlockAndStalls) {
+  BehaviourMetrics m;
+  // 0-1 s track, 1.0 escape, 1.5 back to track (oscillation), then stuck in search for 3 s
+  // while the rules want track (deadlock beyond the 1 s grace: 2 s), not moving with an
+  // enemy in view.
+  double t = 0;
+  for (; t < 1.0; t += 0.1) m.add(t, State::track, 1, true, State::track);
+  for (; t < 1.5; t += 0.1) m.add(t, State::escape, 1, true, State::escape);
+  for (; t < 2.0; t += 0.1) m.add(t, State::track, 1, true, State::track);
+  for (; t < 5.05; t += 0.1) m.add(t, State::search, 0, true, State::track);
+  auto f = m.figures();
+  EXPECT_EQ(f.switches, 3);
+  EXPECT_EQ(f.oscillations, 1);
+  EXPECT_NEAR(f.alive_s, 5.0, 0.11);
+  EXPECT_NEAR(f.deadlock_fraction, 2.0 / 5.0, 0.05);
+  EXPECT_NEAR(f.stalled_fraction, 3.0 / 5.0, 0.05);
+  EXPECT_NEAR(f.switches_per_min, 3 / (5.0 / 60), 1.5);
+}
+
+}  // namespace
+}  // namespace swarm::agent
