@@ -157,7 +157,6 @@ int main(int argc, char** argv) {
         core.emplace(uid, team, id - first, size, config);
         spdlog::info("agent {}: match {} begins", id, c.match_id);
       }
-      last_tick = c.tick;
       // The sensors for this tick come just before the clock; give them a moment.
       in.cv.wait_for(lock, 20ms, [&] { return in.detections && in.detections->tick == c.tick && in.mocap; });
       if (in.destroyed) continue;
@@ -166,7 +165,8 @@ int main(int argc, char** argv) {
         return q && now_s - static_cast<double>(q->stamp_ns) * 1e-9 <= pose_timeout_s;
       };
       const msg::VehiclePose* pose = fresh(in.mocap) ? &*in.mocap : fresh(in.camera) ? &*in.camera : nullptr;
-      if (!pose) continue;  // nothing to act on: the bridge brakes us
+      if (!pose) continue;  // nothing to act on yet: the bridge says the tick again, or brakes us
+      last_tick = c.tick;
       bool camera_now = pose == &*in.camera;
       if (camera_now != on_camera) {
         ++source_switches;

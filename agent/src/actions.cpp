@@ -31,19 +31,21 @@ bool sight_blocked(const sim::Scenario& s, Vec2 a, Vec2 b) {
   return false;
 }
 
-// Lawnmower lanes: lane `rank` of `team_size`, points alternating near the bottom and top.
-Vec2 sweep_point(const sim::Scenario& s, int rank, int team_size, int k) {
-  double lane = s.width_m / std::max(team_size, 1);
-  double x = lane * (rank + 0.5);
-  double margin = std::min(1.0, s.height_m / 4);
-  // Each lane is swept as a zig-zag across its width, so the whole arena is covered.
-  double dx = lane * 0.25 * ((k / 2) % 2 ? 1 : -1);
-  return {std::clamp(x + dx, margin, s.width_m - margin), k % 2 ? s.height_m - margin : margin};
+// Lawnmower lanes across the arena's length (towards the other side and back): lane `rank`
+// of `team_size` is a horizontal band, swept as a zig-zag within the band, so the team
+// covers the whole arena and no two teammates share a lane.
+Vec2 sweep_point(const sim::Scenario& s, msg::Team team, int rank, int team_size, int k) {
+  if (team == msg::Team::blue) ++k;  // the first leg always heads for the other side
+  double lane = s.height_m / std::max(team_size, 1);
+  double y = lane * (rank + 0.5);
+  double margin = std::min(1.0, s.width_m / 4);
+  double dy = lane * 0.25 * ((k / 2) % 2 ? 1 : -1);
+  return {k % 2 ? margin : s.width_m - margin, std::clamp(y + dy, margin, s.height_m - margin)};
 }
 
 Vec2 search_goal(const sim::Scenario& s, const Perception& p, int rank, int team_size, ActionMemory& m) {
   for (int tries = 0; tries < 8; ++tries) {
-    Vec2 q = sweep_point(s, rank, team_size, m.sweep_point);
+    Vec2 q = sweep_point(s, p.team, rank, team_size, m.sweep_point);
     if (!clear_spot(s, q, 0.3) || sim::norm(q - p.p) < 0.5) {
       ++m.sweep_point;  // reached, or not reachable: the next planning point
       continue;

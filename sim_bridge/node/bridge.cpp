@@ -116,6 +116,28 @@ struct Bridge::Impl {
       }
   }
 
+  // What a vehicle that joined late needs to answer this tick: its pose and detections again
+  // (without the mocap latency queue: these are repeats of what was already due).
+  void republish(const WorldState& w) {
+    for (const auto& v : w.vehicles) {
+      if (!v.alive) continue;
+      msg::VehiclePose p;
+      p.vehicle_id = v.id;
+      p.team = v.team;
+      p.source = msg::PoseSource::mocap;
+      p.motion = {static_cast<float>(v.p.x), static_cast<float>(v.p.y), static_cast<float>(v.v.x), static_cast<float>(v.v.y)};
+      p.yaw_rad = static_cast<float>(v.yaw_rad);
+      p.quality = 1;
+      p.stamp_ns = sim_ns(w.time_s);
+      pose_writer.write(p);
+    }
+    for (auto& d : detect_all(scenario, w)) {
+      if (!w.find(d.observer_id)->alive) continue;
+      d.stamp_ns = sim_ns(w.time_s);
+      detection_writer.write(d);
+    }
+  }
+
   // Gathers this tick's commands: lockstep waits for them (bounded), real time takes the
   // latest. Missing or stale commands brake the vehicle (zero set-point).
   bool gather(const WorldState& w, const msg::SimClock& clock, std::vector<Command>& cmds,
@@ -138,6 +160,7 @@ struct Bridge::Impl {
       while (!(complete = cv.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)), ready)) &&
              Clock::now() < deadline) {
         lock.unlock();
+        republish(w);
         clock_writer.write(clock);
         lock.lock();
       }
@@ -195,7 +218,7 @@ struct Bridge::Impl {
           ++sum.late_ticks;
           if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
             spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,
-                         w.tick, scenario.lockstep_timeout_s, sum.late_ticks);
+                         w.tick, wait_s, sum.late_ticks);
         }
       } else {
         next_wall += period;

@@ -146,17 +146,28 @@ msg::CombatEvent event(msg::CombatEventKind kind, const WorldState& w, std::uint
   return e;
 }
 
-void hit_or_miss(const Scenario& s, WorldState& w, Rng& rng, std::uint16_t shooter, std::uint16_t target,
-                 std::vector<msg::CombatEvent>& events) {
-  auto* t = w.find(target);
+// Rolls the hit; on a hit the target is marked destroyed (the caller decides when it dies).
+bool roll_hit(const Scenario& s, const WorldState& w, Rng& rng, std::uint16_t shooter, std::uint16_t target,
+              std::vector<msg::CombatEvent>& events) {
   if (rng.uniform() < s.hit_probability) {
     events.push_back(event(msg::CombatEventKind::hit, w, shooter, target, "hit"));
-    t->alive = false;
-    t->v = {};
-    events.push_back(event(msg::CombatEventKind::kill, w, shooter, target, "destroyed by a missile"));
-  } else {
-    events.push_back(event(msg::CombatEventKind::miss, w, shooter, target, "missed (hit probability)"));
+    return true;
   }
+  events.push_back(event(msg::CombatEventKind::miss, w, shooter, target, "missed (hit probability)"));
+  return false;
+}
+
+void destroy(WorldState& w, std::uint16_t shooter, std::uint16_t target, std::vector<msg::CombatEvent>& events) {
+  auto* t = w.find(target);
+  if (!t->alive) return;  // two hits in one step: one kill
+  t->alive = false;
+  t->v = {};
+  events.push_back(event(msg::CombatEventKind::kill, w, shooter, target, "destroyed by a missile"));
+}
+
+void hit_or_miss(const Scenario& s, WorldState& w, Rng& rng, std::uint16_t shooter, std::uint16_t target,
+                 std::vector<msg::CombatEvent>& events) {
+  if (roll_hit(s, w, rng, shooter, target, events)) destroy(w, shooter, target, events);
 }
 
 void fly_missiles(const Scenario& s, WorldState& w, Rng& rng, std::vector<msg::CombatEvent>& events) {
@@ -260,6 +271,9 @@ void step(const Scenario& s, WorldState& w, std::span<const Command> commands, s
   // order they arrived in, so runs repeat exactly.
   std::vector<FireRequest> order(fires.begin(), fires.end());
   std::stable_sort(order.begin(), order.end(), [](auto& x, auto& y) { return x.shooter < y.shooter; });
+  // Shots in one step are simultaneous: all are judged before any hit lands, so two
+  // vehicles that fire at each other in the same step both go down, whatever their ids.
+  std::vector<FireRequest> landed;
   for (const auto& f : order) {
     auto why = shot_rejection(s, w, f.shooter, f.target);
     if (!why.empty()) {
@@ -270,11 +284,12 @@ void step(const Scenario& s, WorldState& w, std::span<const Command> commands, s
     --a->missiles;
     events.push_back(event(msg::CombatEventKind::shot, w, f.shooter, f.target, "launched"));
     if (s.missile_speed_mps <= 0) {
-      hit_or_miss(s, w, rng, f.shooter, f.target, events);
+      if (roll_hit(s, w, rng, f.shooter, f.target, events)) landed.push_back(f);
     } else {
       w.missiles.push_back({f.shooter, f.target, a->p, 0});
     }
   }
+  for (const auto& f : landed) destroy(w, f.shooter, f.target, events);
   Grid g(s, std::max(s.detection_radius_m, 4 * s.vehicle_radius_m));
   g.build(w);
   move(s, w, commands, g);
