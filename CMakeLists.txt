@@ -39,6 +39,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(sim_bridge)
+add_subdirectory(agent)
 add_subdirectory(deploy)
 if(SWARM_BUILD_BENCH)
   add_subdirectory(bench)

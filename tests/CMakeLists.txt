@@ -58,3 +58,11 @@ add_test(NAME lockstep_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep_tes
 set_tests_properties(lockstep_test PROPERTIES LABELS integration TIMEOUT 120)
 
 swarm_test(bridge_test SOURCES sim/bridge_test.cpp LIBS swarm_bridge)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/agent/CMakeLists.txt)
+  add_subdirectory(agent)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
