@@ -24,3 +24,8 @@ swarm_warnings(swarm_agent)
 swarm_command(agent SOURCES node/agent_main.cpp LIBS swarm_agent swarm_cli spdlog::spdlog fmt::fmt)
 target_include_directories(swarm-agent PRIVATE ${PROJECT_SOURCE_DIR}/sim_bridge/node)
 target_compile_definitions(swarm-agent PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# swarm play: matches between deciders in process.
+swarm_command(play SOURCES node/play_main.cpp LIBS swarm_agent swarm_cli spdlog::spdlog fmt::fmt)
+target_include_directories(swarm-play PRIVATE ${PROJECT_SOURCE_DIR}/sim_bridge/node)
+target_compile_definitions(swarm-play PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

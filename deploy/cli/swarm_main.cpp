@@ -24,6 +24,7 @@ constexpr Verb kVerbs[] = {
     {"record", "record topics into MCAP files (--recover rescues a cut-off file)"},
     {"replay", "publish an MCAP recording with its recorded timing"},
     {"info", "describe an MCAP file: time span, topics, types, counts, rates"},
+    {"render", "draw a recording as video or PNG frames, and PFSM state timelines"},
     {"bridge", "the sim bridge: a simulated world on DDS in place of the hardware"},
     {"sim", "headless matches in process with scripted vehicles (quick checks)"},
     {"scripted", "scripted vehicles over DDS, answering the bridge's clock"},

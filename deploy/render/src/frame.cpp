@@ -1,0 +1,230 @@
+#include "swarm/render/frame.hpp"
+
+#include <fmt/format.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace swarm::render {
+namespace {
+
+// Sub-pixel drawing: OpenCV takes fixed-point coordinates with this many fractional bits.
+constexpr int kShift = 4;
+constexpr double kOne = 1 << kShift;
+
+cv::Point fixed(cv::Point2d p) { return {static_cast<int>(std::lround(p.x * kOne)), static_cast<int>(std::lround(p.y * kOne))}; }
+int fixed(double v) { return static_cast<int>(std::lround(v * kOne)); }
+
+cv::Scalar darker(const cv::Scalar& c, double k = 0.6) { return {c[0] * k, c[1] * k, c[2] * k}; }
+
+void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour, int thickness = 1) {
+  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
+}
+
+// Blends `overlay` into `img` with opacity `alpha` (both the same size).
+void blend(cv::Mat& img, const cv::Mat& overlay, double alpha) { cv::addWeighted(overlay, alpha, img, 1 - alpha, 0, img); }
+
+std::string outcome_text(const msg::MatchStatus& st) {
+  switch (st.outcome) {
+    case msg::MatchOutcome::red_win: return "red wins";
+    case msg::MatchOutcome::blue_win: return "blue wins";
+    case msg::MatchOutcome::draw: return "draw";
+    case msg::MatchOutcome::none: break;
+  }
+  switch (st.phase) {
+    case msg::MatchPhase::waiting: return "waiting";
+    case msg::MatchPhase::running: return "running";
+    case msg::MatchPhase::finished: return "finished";
+  }
+  return "";
+}
+
+}  // namespace
+
+cv::Scalar team_colour(const FrameStyle& style, msg::Team team) { return team == msg::Team::red ? style.red : style.blue; }
+
+cv::Scalar state_colour(msg::PfsmState s) {
+  switch (s) {
+    case msg::PfsmState::search: return {90, 160, 60};      // green
+    case msg::PfsmState::track: return {20, 130, 240};      // orange
+    case msg::PfsmState::escape: return {160, 60, 170};     // purple
+    case msg::PfsmState::cooperate: return {170, 160, 0};   // teal
+    case msg::PfsmState::support: return {0, 185, 215};     // gold
+  }
+  return {0, 0, 0};
+}
+
+std::string_view state_short_name(msg::PfsmState s) {
+  switch (s) {
+    case msg::PfsmState::search: return "SRCH";
+    case msg::PfsmState::track: return "TRCK";
+    case msg::PfsmState::escape: return "ESC";
+    case msg::PfsmState::cooperate: return "COOP";
+    case msg::PfsmState::support: return "SUPP";
+  }
+  return "?";
+}
+
+std::string_view state_name(msg::PfsmState s) {
+  switch (s) {
+    case msg::PfsmState::search: return "search";
+    case msg::PfsmState::track: return "track";
+    case msg::PfsmState::escape: return "escape";
+    case msg::PfsmState::cooperate: return "cooperate";
+    case msg::PfsmState::support: return "support";
+  }
+  return "?";
+}
+
+ArenaView::ArenaView(double width_m, double height_m, const FrameStyle& style)
+    : height_m_(height_m), left_px_(style.margin_px), top_px_(style.header_px + style.margin_px) {
+  int w = std::max(style.width_px, 2 * style.margin_px + 16);
+  w += w % 2;
+  scale_ = (w - 2 * style.margin_px) / std::max(width_m, 1e-9);
+  int h = top_px_ + static_cast<int>(std::ceil(height_m * scale_)) + style.margin_px;
+  h += h % 2;
+  size_ = {w, h};
+}
+
+cv::Point2d ArenaView::to_pixel(double x_m, double y_m) const {
+  return {left_px_ + x_m * scale_, top_px_ + (height_m_ - y_m) * scale_};
+}
+
+void draw_frame(const sim::Scenario& sc, const Snapshot& snap, const FrameStyle& style, cv::Mat& out) {
+  const ArenaView view(sc.width_m, sc.height_m, style);
+  const double k = view.px_per_m();
+  auto px = [&](double x, double y) { return view.to_pixel(x, y); };
+  out.create(view.frame_size(), CV_8UC3);
+  out.setTo(style.background);
+
+  // Arena, 1 m grid, obstacles, border.
+  cv::rectangle(out, px(0, sc.height_m), px(sc.width_m, 0), style.arena, cv::FILLED);
+  for (int x = 1; x < sc.width_m; ++x) cv::line(out, px(x, 0), px(x, sc.height_m), style.grid, 1);
+  for (int y = 1; y < sc.height_m; ++y) cv::line(out, px(0, y), px(sc.width_m, y), style.grid, 1);
+  for (const auto& poly : sc.obstacles) {
+    std::vector<cv::Point> pts;
+    for (const auto& v : poly.vertices()) pts.push_back(fixed(px(v.x, v.y)));
+    cv::fillPoly(out, std::vector<std::vector<cv::Point>>{pts}, style.obstacle, cv::LINE_AA, kShift);
+    cv::polylines(out, std::vector<std::vector<cv::Point>>{pts}, true, darker(style.obstacle), 1, cv::LINE_AA, kShift);
+  }
+
+  const double radius_px = std::max<double>(sc.vehicle_radius_m * k, style.min_vehicle_radius_px);
+  const double half_sector = sc.attack_sector_deg * std::numbers::pi / 360.0;
+
+  // Sectors, detection circles, headings and shots reach past the arena's edge: they are
+  // drawn into the arena's part of the frame, which clips them.
+  const cv::Point2d top_left = px(0, sc.height_m), bottom_right = px(sc.width_m, 0);
+  const cv::Rect arena_rect(cv::Point(static_cast<int>(std::lround(top_left.x)), static_cast<int>(std::lround(top_left.y))),
+                            cv::Point(static_cast<int>(std::lround(bottom_right.x)) + 1,
+                                      static_cast<int>(std::lround(bottom_right.y)) + 1));
+  cv::Mat arena = out(arena_rect & cv::Rect(0, 0, out.cols, out.rows));
+  const cv::Point2d origin(arena_rect.x, arena_rect.y);
+  auto apx = [&](double x, double y) { return px(x, y) - origin; };
+
+  // Attack sectors, all on one overlay (translucent).
+  cv::Mat overlay = arena.clone();
+  for (const auto& v : snap.vehicles) {
+    if (!v.alive) continue;
+    std::vector<cv::Point> wedge{fixed(apx(v.x_m, v.y_m))};
+    constexpr int kSteps = 24;
+    for (int i = 0; i <= kSteps; ++i) {
+      double a = v.yaw_rad - half_sector + 2 * half_sector * i / kSteps;
+      wedge.push_back(fixed(apx(v.x_m + sc.attack_radius_m * std::cos(a), v.y_m + sc.attack_radius_m * std::sin(a))));
+    }
+    cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{wedge}, team_colour(style, v.team), cv::LINE_AA, kShift);
+  }
+  blend(arena, overlay, style.sector_alpha);
+
+  // Detection circles and heading lines (under the discs).
+  for (const auto& v : snap.vehicles) {
+    if (!v.alive) continue;
+    const auto c = apx(v.x_m, v.y_m);
+    const auto colour = team_colour(style, v.team);
+    cv::circle(arena, fixed(c), fixed(sc.detection_radius_m * k), colour, 1, cv::LINE_AA, kShift);
+    const double len = radius_px + std::max(8.0, 0.4 * k);
+    cv::Point2d tip{c.x + len * std::cos(v.yaw_rad), c.y - len * std::sin(v.yaw_rad)};
+    cv::line(arena, fixed(c), fixed(tip), darker(colour), 2, cv::LINE_AA, kShift);
+  }
+
+  // Shots: shooter -> target, fading with age.
+  for (const auto& s : snap.shots) {
+    double alpha = 1.0 - std::clamp(s.age_s / std::max(style.shot_fade_s, 1e-9), 0.0, 1.0);
+    if (alpha <= 0) continue;
+    cv::Mat layer = arena.clone();
+    cv::line(layer, fixed(apx(s.from_x_m, s.from_y_m)), fixed(apx(s.to_x_m, s.to_y_m)), style.shot, 3, cv::LINE_AA,
+             kShift);
+    cv::circle(layer, fixed(apx(s.to_x_m, s.to_y_m)), fixed(radius_px + 4), style.shot, 2, cv::LINE_AA, kShift);
+    blend(arena, layer, alpha);
+  }
+  cv::rectangle(out, top_left, bottom_right, style.border, 2);
+
+  // Vehicles: discs (alive) or grey rings with an X (destroyed), id and PFSM state.
+  for (const auto& v : snap.vehicles) {
+    const auto c = px(v.x_m, v.y_m);
+    const auto colour = team_colour(style, v.team);
+    if (v.alive) {
+      cv::circle(out, fixed(c), fixed(radius_px), colour, cv::FILLED, cv::LINE_AA, kShift);
+      cv::circle(out, fixed(c), fixed(radius_px), darker(colour), 1, cv::LINE_AA, kShift);
+    } else {
+      cv::circle(out, fixed(c), fixed(radius_px), style.dead, 2, cv::LINE_AA, kShift);
+      const double d = radius_px * 1.1;
+      cv::line(out, fixed(c + cv::Point2d(-d, -d)), fixed(c + cv::Point2d(d, d)), style.kill_mark, 2, cv::LINE_AA, kShift);
+      cv::line(out, fixed(c + cv::Point2d(-d, d)), fixed(c + cv::Point2d(d, -d)), style.kill_mark, 2, cv::LINE_AA, kShift);
+    }
+    // The id at the disc's upper right, moved to the left or below where the frame ends.
+    const auto id = std::to_string(v.id);
+    int id_base = 0;
+    const auto id_size = cv::getTextSize(id, cv::FONT_HERSHEY_SIMPLEX, 0.5, 2, &id_base);
+    cv::Point label{static_cast<int>(c.x + radius_px + 2), static_cast<int>(c.y - radius_px - 2)};
+    if (label.x + id_size.width > out.cols - 2) label.x = static_cast<int>(c.x - radius_px - 2) - id_size.width;
+    if (label.y - id_size.height < style.header_px) label.y = static_cast<int>(c.y + radius_px + 2) + id_size.height;
+    text(out, id, label, 0.5, v.alive ? darker(colour, 0.8) : style.dead, v.alive ? 2 : 1);
+    if (v.state && v.alive) {
+      auto name = std::string(state_short_name(*v.state));
+      int base = 0;
+      auto size = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &base);
+      cv::Point tl{static_cast<int>(c.x - size.width / 2.0 - 2), static_cast<int>(c.y + radius_px + 3)};
+      cv::rectangle(out, tl, tl + cv::Point(size.width + 4, size.height + 5), state_colour(*v.state), cv::FILLED);
+      text(out, name, tl + cv::Point(2, size.height + 2), 0.4, {255, 255, 255});
+    }
+  }
+
+  // Header: clocks on the left, match status on the right.
+  const int baseline_y = style.header_px - 14;
+  std::string clock = fmt::format("t {:.1f} s", snap.recording_time_s);
+  if (snap.sim_time_s) clock += fmt::format("   sim {:.1f} s", *snap.sim_time_s);
+  if (snap.tick) clock += fmt::format("   tick {}", *snap.tick);
+  text(out, clock, {style.margin_px, baseline_y}, 0.6, style.text, 1);
+  if (snap.status) {
+    const auto& st = *snap.status;
+    std::string right = fmt::format("{}  match {}   ", st.scenario.empty() ? sc.name : st.scenario, st.match_id);
+    std::string red = fmt::format("red {}", st.red_alive), blue = fmt::format("blue {}", st.blue_alive);
+    std::string outcome = "   " + outcome_text(st);
+    int base = 0;
+    auto width = [&](const std::string& s) { return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, 0.6, 1, &base).width; };
+    int x = out.cols - style.margin_px - width(right) - width(red) - width("  ") - width(blue) - width(outcome);
+    text(out, right, {x, baseline_y}, 0.6, style.text);
+    x += width(right);
+    text(out, red, {x, baseline_y}, 0.6, style.red, 2);
+    x += width(red) + width("  ");
+    text(out, blue, {x, baseline_y}, 0.6, style.blue, 2);
+    x += width(blue);
+    text(out, outcome, {x, baseline_y}, 0.6, style.text, st.outcome == msg::MatchOutcome::none ? 1 : 2);
+  } else {
+    std::string right = fmt::format("{} (no match status recorded)", sc.name);
+    int base = 0;
+    int w = cv::getTextSize(right, cv::FONT_HERSHEY_SIMPLEX, 0.6, 1, &base).width;
+    text(out, right, {out.cols - style.margin_px - w, baseline_y}, 0.6, style.text);
+  }
+}
+
+cv::Mat draw_frame(const sim::Scenario& scenario, const Snapshot& snapshot, const FrameStyle& style) {
+  cv::Mat out;
+  draw_frame(scenario, snapshot, style, out);
+  return out;
+}
+
+}  // namespace swarm::render
