@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <cmath>
 
 #include "scenario_flags.hpp"
 #include "swarm/agent/agent.hpp"
@@ -32,8 +33,9 @@ struct Inbox {
   std::deque<msg::SimClock> ticks;
   std::optional<msg::VehiclePose> mocap, camera;
   std::optional<msg::Detections> detections;
-  std::map<std::uint16_t, msg::AgentState> mates;
-  std::map<std::uint16_t, std::pair<msg::TeamSignal, double>> help;  // open requests, by sender
+  std::map<std::uint16_t, std::vector<swarm::agent::TeammateReport>> mates;  // the last two, by id
+  std::map<std::uint16_t, msg::TeamSignal> help;                             // the latest, by sender
+  int shots = 0;  // this match's launched missiles (the referee's SHOT events)
   std::optional<msg::TransitionMatrix> matrix;
   bool destroyed = false;
   std::uint32_t match_id = 0;
@@ -99,11 +101,17 @@ int main(int argc, char** argv) {
     auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, {}, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
       if (a.team != team || a.vehicle_id == uid) return;
       std::lock_guard lock(in.m);
-      in.mates[a.vehicle_id] = a;
+      auto& list = in.mates[a.vehicle_id];
+      if (!a.alive) {
+        list.clear();
+        return;
+      }
+      list.push_back({a.vehicle_id, a.motion, a.tick});
+      if (list.size() > 2) list.erase(list.begin());
     });
     auto signal_r = p.reader<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine, [&](const msg::TeamSignal& t, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
-      if (t.kind == msg::SignalKind::help_request) in.help[t.sender_id] = {t, static_cast<double>(t.tick)};
+      if (t.kind == msg::SignalKind::help_request) in.help[t.sender_id] = t;
       if (t.kind == msg::SignalKind::cancel) in.help.erase(t.sender_id);
     });
     auto matrix_r = p.reader<msg::TransitionMatrix>(swarm::dds::topic::kTransition, mine, [&](const msg::TransitionMatrix& m, const swarm::dds::SampleInfo&) {
@@ -112,10 +120,11 @@ int main(int argc, char** argv) {
       in.matrix = m;
     });
     auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
-      if (e.kind == msg::CombatEventKind::kill && e.target_id == uid && e.match_id == in.match_id) {
-        std::lock_guard lock(in.m);
-        in.destroyed = true;
-      }
+      std::lock_guard lock(in.m);
+      if (e.match_id != in.match_id) return;
+      if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
+      if (e.kind == msg::CombatEventKind::kill) in.mates.erase(e.target_id);
+      if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
     });
     auto clock_r = p.reader<msg::SimClock>(swarm::dds::topic::kSimClock, {}, [&](const msg::SimClock& c, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
@@ -154,11 +163,16 @@ int main(int argc, char** argv) {
         in.match_id = c.match_id;
         in.destroyed = false;
         in.help.clear();
+        in.mates.clear();
+        in.shots = 0;
         core.emplace(uid, team, id - first, size, config);
         spdlog::info("agent {}: match {} begins", id, c.match_id);
       }
       // The sensors for this tick come just before the clock; give them a moment.
-      in.cv.wait_for(lock, 20ms, [&] { return in.detections && in.detections->tick == c.tick && in.mocap; });
+      const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
+      in.cv.wait_for(lock, 20ms, [&] {
+        return in.detections && in.detections->tick == c.tick && in.mocap && in.mocap->stamp_ns == tick_ns;
+      });
       if (in.destroyed) continue;
       const double now_s = c.sim_time_s;
       auto fresh = [&](const std::optional<msg::VehiclePose>& q) {
@@ -174,26 +188,20 @@ int main(int argc, char** argv) {
                      camera_now ? "camera" : "mocap", now_s, source_switches);
         on_camera = camera_now;
       }
-      ag::Perception per;
-      per.id = uid;
-      per.team = team;
-      per.p = {pose->motion.x_m, pose->motion.y_m};
-      per.v = {pose->motion.vx_mps, pose->motion.vy_mps};
-      per.yaw_rad = pose->yaw_rad;
-      per.missiles = s.missiles - static_cast<int>(fires_total);
-      if (in.detections) per.seen = ag::contacts(*in.detections);
-      per.teammates.push_back({uid, team, per.p, per.v});
-      for (const auto& [mid, a] : in.mates)
-        if (a.alive) per.teammates.push_back({mid, team, {a.motion.x_m, a.motion.y_m}, {a.motion.vx_mps, a.motion.vy_mps}});
-      for (auto it = in.help.begin(); it != in.help.end();) {
-        if (c.tick > it->second.second + 1.0 / s.dt_s) {
-          it = in.help.erase(it);  // a request lives one second unless renewed
-        } else {
-          per.help.push_back({it->second.first.sender_id, it->second.first.threat_id,
-                              {it->second.first.x_m, it->second.first.y_m}});
-          ++it;
-        }
-      }
+      // Reports and requests count from the tick after they were sent, as in process.
+      std::vector<ag::TeammateReport> mates;
+      for (const auto& [mid, list] : in.mates)
+        for (auto it = list.rbegin(); it != list.rend(); ++it)
+          if (it->tick < c.tick) {
+            mates.push_back(*it);
+            break;
+          }
+      std::vector<ag::HelpRequest> open;
+      const auto help_ticks = static_cast<std::uint32_t>(std::lround(1.0 / s.dt_s));
+      for (const auto& [sender, t] : in.help)
+        if (t.tick < c.tick && c.tick <= t.tick + help_ticks) open.push_back({t.sender_id, t.threat_id, {t.x_m, t.y_m}});
+      const msg::Detections* det = in.detections && in.detections->tick == c.tick ? &*in.detections : nullptr;
+      auto per = ag::perceive(*pose, s.missiles - in.shots, det, mates, open);
       if (in.matrix) {
         ag::Matrix m;
         std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
@@ -204,7 +212,7 @@ int main(int argc, char** argv) {
       lock.unlock();
 
       auto out = core->tick(s, per, now_s);
-      if (out.fire_at && per.missiles > 0) {
+      if (out.fire_at) {
         fire_w.write({uid, *out.fire_at, c.tick, 0});
         ++fires_total;
       }

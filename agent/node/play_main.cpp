@@ -42,9 +42,11 @@ int main(int argc, char** argv) {
       osc[0] += r.red.mean.oscillations, osc[1] += r.blue.mean.oscillations;
       dead[0] += r.red.mean.deadlock_fraction, dead[1] += r.blue.mean.deadlock_fraction;
       if (!quiet)
-        std::printf("match %d seed %llu outcome %s ticks %u red_alive %d blue_alive %d red_shots %d blue_shots %d\n", k + 1,
-                    static_cast<unsigned long long>(o.seed), std::string(swarm::msg::label(r.outcome)).c_str(), r.ticks,
-                    r.red.alive, r.blue.alive, r.red.shots, r.blue.shots);
+        std::printf("match %d seed %llu outcome %s ticks %u hash %016llx red_alive %d blue_alive %d red_shots %d "
+                    "blue_shots %d\n",
+                    k + 1, static_cast<unsigned long long>(o.seed), std::string(swarm::msg::label(r.outcome)).c_str(),
+                    r.ticks, static_cast<unsigned long long>(r.world_hash), r.red.alive, r.blue.alive, r.red.shots,
+                    r.blue.shots);
     }
     double n = std::max(matches, 1);
     auto ci = [&](int w) {  // 95% Wilson interval of a win rate

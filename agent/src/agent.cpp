@@ -34,7 +34,11 @@ AgentOutput AgentCore::tick(const sim::Scenario& s, const Perception& p, double 
   in.v = p.v;
   in.goal = a.goal;
   in.neighbours = near;
-  out.command = dwa(s, config_.dwa, in).command;
+  auto cmd = dwa(s, config_.dwa, in).command;
+  // Rounded to float as a VelocityCommand carries it (through volatile: GCC 12 at -O2
+  // folds a plain cast away), so the in-process runner moves exactly as over DDS.
+  volatile float vx = static_cast<float>(cmd.vx_mps), vy = static_cast<float>(cmd.vy_mps);
+  out.command = {vx, vy};
   return out;
 }
 
@@ -44,6 +48,23 @@ std::vector<Contact> contacts(const msg::Detections& d) {
   for (const auto& x : d.seen)
     v.push_back({x.vehicle_id, x.team, {x.motion.x_m, x.motion.y_m}, {x.motion.vx_mps, x.motion.vy_mps}});
   return v;
+}
+
+Perception perceive(const msg::VehiclePose& own, int missiles, const msg::Detections* detections,
+                    const std::vector<TeammateReport>& teammates, const std::vector<HelpRequest>& help) {
+  Perception p;
+  p.id = own.vehicle_id;
+  p.team = own.team;
+  p.p = {own.motion.x_m, own.motion.y_m};
+  p.v = {own.motion.vx_mps, own.motion.vy_mps};
+  p.yaw_rad = own.yaw_rad;
+  p.missiles = missiles;
+  if (detections) p.seen = contacts(*detections);
+  p.teammates.push_back({p.id, p.team, p.p, p.v});
+  for (const auto& t : teammates)
+    if (t.id != p.id) p.teammates.push_back({t.id, p.team, {t.motion.x_m, t.motion.y_m}, {t.motion.vx_mps, t.motion.vy_mps}});
+  p.help = help;
+  return p;
 }
 
 }  // namespace swarm::agent

@@ -1,5 +1,6 @@
 #include "swarm/agent/match.hpp"
 
+#include <cmath>
 #include <map>
 
 namespace swarm::agent {
@@ -26,11 +27,15 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
     int rank = red ? v.id - 1 : v.id - 1 - s.red.count;
     agents.emplace_back(v.id, v.team, rank, red ? s.red.count : s.blue.count, red ? o.red : o.blue);
   }
-  struct Open {
+  // What the DDS agents would have from each other: the state each reported at its last
+  // decision, and help requests, both used from the tick after they were sent.
+  struct Signal {
     HelpRequest request;
-    double until_s;
+    std::uint32_t tick;
   };
-  std::map<std::uint16_t, Open> help;  // by sender
+  std::map<std::uint16_t, std::vector<TeammateReport>> reports;  // by vehicle: the last two
+  std::map<std::uint16_t, Signal> help;                           // by sender
+  const auto help_ticks = static_cast<std::uint32_t>(std::lround(1.0 / s.dt_s));
   MatchResult r;
   std::vector<msg::CombatEvent> events;
   std::vector<sim::Command> cmds(w.vehicles.size());
@@ -38,26 +43,36 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
   while (!w.finished()) {
     auto seen = sim::detect_all(s, w);
     fires.clear();
+    std::vector<std::pair<std::uint16_t, TeammateReport>> new_reports;
     for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
       const auto& v = w.vehicles[i];
       cmds[i] = {};
       if (!v.alive) continue;
-      Perception p;
-      p.id = v.id;
-      p.team = v.team;
-      p.p = v.p;
-      p.v = v.v;
-      p.yaw_rad = v.yaw_rad;
-      p.missiles = v.missiles;
-      p.seen = contacts(seen[i]);
-      for (const auto& t : w.vehicles)
-        if (t.alive && t.team == v.team) p.teammates.push_back({t.id, t.team, t.p, t.v});
+      std::vector<TeammateReport> mates;
+      for (const auto& [mid, list] : reports) {
+        const auto* mate = w.find(mid);
+        if (mid == v.id || mate->team != v.team || !mate->alive) continue;
+        for (auto it = list.rbegin(); it != list.rend(); ++it)
+          if (it->tick < w.tick) {
+            mates.push_back(*it);
+            break;
+          }
+      }
+      std::vector<HelpRequest> open;
       for (const auto& [sender, h] : help)
-        if (h.until_s >= w.time_s && w.find(sender)->alive && w.find(sender)->team == v.team) p.help.push_back(h.request);
+        if (h.tick < w.tick && w.tick <= h.tick + help_ticks && w.find(sender)->team == v.team) open.push_back(h.request);
+      auto own = sim::pose_of(v, w.time_s);
+      auto p = perceive(own, v.missiles, &seen[i], mates, open);
       auto out = agents[i].tick(s, p, w.time_s);
       cmds[i] = out.command;
       if (out.fire_at) fires.push_back({v.id, *out.fire_at});
-      if (out.help) help[v.id] = {*out.help, w.time_s + 1.0};
+      if (out.help) help[v.id] = {*out.help, w.tick};
+      if (out.decided) new_reports.push_back({v.id, {v.id, own.motion, w.tick}});
+    }
+    for (auto& [id, rep] : new_reports) {
+      auto& list = reports[id];
+      list.push_back(rep);
+      if (list.size() > 2) list.erase(list.begin());
     }
     events.clear();
     sim::step(s, w, cmds, fires, rng, events);

@@ -118,13 +118,16 @@ int main(int argc, char** argv) {
   std::string manifest_path, run_dir, log_level = "info";
   int matches = 0, domain = 0;
   std::int64_t seed = -1;
-  bool record = false, keep_going = false;
+  bool record = false, keep_going = false, realtime = false;
+  double speed = 0;
   double timeout_s = 1800;
   app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml)")->required();
   app.add_option("--matches", matches, "matches to play (overrides the manifest)");
   app.add_option("--seed", seed, "seed of the first match (overrides the manifest)");
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
   app.add_option("--domain", domain, "DDS domain id")->capture_default_str();
+  app.add_flag("--realtime", realtime, "real time instead of lockstep (overrides the manifest)");
+  app.add_option("--speed", speed, "real time: sim seconds per wall second (overrides the manifest)");
   app.add_flag("--record", record, "record every topic into the run folder (swarm record -a)");
   app.add_flag("--keep-going", keep_going, "an agent that dies is reported, and the matches go on (its vehicle brakes)");
   app.add_option("--timeout", timeout_s, "stop everything after this many seconds")->capture_default_str();
@@ -135,6 +138,8 @@ int main(int argc, char** argv) {
     if (matches > 0) m.matches = matches;
     if (seed >= 0) m.seed = static_cast<std::uint64_t>(seed);
     if (record) m.record = true;
+    if (realtime) m.lockstep = false;
+    if (speed > 0) m.speed = speed;
     std::error_code ec;
     fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
     if (run_dir.empty()) {
@@ -154,6 +159,8 @@ int main(int argc, char** argv) {
       args.erase(args.begin() + 1);
       pid_t pid = start(args, log);
       children.push_back({name, pid, log, essential});
+      std::ofstream(fs::path(run_dir) / "pids.txt", std::ios::app) << name << " " << pid << "\n";
+      spdlog::debug("launch: {} is pid {}", name, pid);
     };
     for (int i = 1; i <= 2 * m.team_size; ++i) {
       bool red = i <= m.team_size;
@@ -169,6 +176,7 @@ int main(int argc, char** argv) {
                         "--domain", std::to_string(domain)}, false);
     std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
     if (m.lockstep) bridge.push_back("--lockstep");
+    else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
     bridge.insert(bridge.end(), common.begin(), common.end());
     launch("bridge", bridge, true);
     spdlog::info("launch {}: {} agents ({} vs {}), bridge, {} match(es) from seed {} on {} domain {}; logs in {}", m.name,

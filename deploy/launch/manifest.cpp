@@ -57,7 +57,7 @@ Manifest load_manifest(const std::string& path) {
   }
   if (!root.IsMap()) throw Error(fmt::format("manifest {}: must be a YAML mapping", path));
   static const std::set<std::string> known{"name", "scenario", "team_size", "matches", "seed", "lockstep",
-                                           "backend", "decision_period_s", "red", "blue", "record"};
+                                           "backend", "decision_period_s", "red", "blue", "record", "speed"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) fail(path, kv.first, fmt::format("unknown field '{}'", kv.first.as<std::string>()));
   Manifest m;
@@ -67,6 +67,7 @@ Manifest load_manifest(const std::string& path) {
   m.matches = get<int>(path, root, "matches", m.matches);
   m.seed = get<std::uint64_t>(path, root, "seed", m.seed);
   m.lockstep = get<bool>(path, root, "lockstep", m.lockstep);
+  m.speed = get<double>(path, root, "speed", m.speed);
   m.backend = get<std::string>(path, root, "backend", m.backend);
   m.decision_period_s = get<double>(path, root, "decision_period_s", m.decision_period_s);
   m.record = get<bool>(path, root, "record", m.record);

@@ -18,6 +18,7 @@ struct Manifest {
   int matches = 1;
   std::uint64_t seed = 1;
   bool lockstep = true;
+  double speed = 1.0;  // real time: sim seconds per wall second
   std::string backend = "cyclone";
   double decision_period_s = 0.2;
   TeamEntry red, blue{"ifelse", {}};

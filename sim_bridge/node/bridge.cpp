@@ -90,17 +90,11 @@ struct Bridge::Impl {
                      w.time_s < s.mocap_dropout_start_s + s.mocap_dropout_duration_s;
       for (const auto& v : w.vehicles) {
         if (!v.alive || dropout) continue;
-        msg::VehiclePose p;
-        p.vehicle_id = v.id;
-        p.team = v.team;
-        p.source = msg::PoseSource::mocap;
-        double nx = s.mocap_noise_m > 0 ? s.mocap_noise_m * mocap_rng.normal() : 0;
-        double ny = s.mocap_noise_m > 0 ? s.mocap_noise_m * mocap_rng.normal() : 0;
-        p.motion = {static_cast<float>(v.p.x + nx), static_cast<float>(v.p.y + ny), static_cast<float>(v.v.x),
-                    static_cast<float>(v.v.y)};
-        p.yaw_rad = static_cast<float>(v.yaw_rad);
-        p.quality = 1;
-        p.stamp_ns = sim_ns(w.time_s);
+        auto p = pose_of(v, w.time_s);
+        if (s.mocap_noise_m > 0) {
+          p.motion.x_m += static_cast<float>(s.mocap_noise_m * mocap_rng.normal());
+          p.motion.y_m += static_cast<float>(s.mocap_noise_m * mocap_rng.normal());
+        }
         delayed.emplace_back(w.time_s + s.mocap_latency_s, p);
       }
     }
@@ -119,18 +113,8 @@ struct Bridge::Impl {
   // What a vehicle that joined late needs to answer this tick: its pose and detections again
   // (without the mocap latency queue: these are repeats of what was already due).
   void republish(const WorldState& w) {
-    for (const auto& v : w.vehicles) {
-      if (!v.alive) continue;
-      msg::VehiclePose p;
-      p.vehicle_id = v.id;
-      p.team = v.team;
-      p.source = msg::PoseSource::mocap;
-      p.motion = {static_cast<float>(v.p.x), static_cast<float>(v.p.y), static_cast<float>(v.v.x), static_cast<float>(v.v.y)};
-      p.yaw_rad = static_cast<float>(v.yaw_rad);
-      p.quality = 1;
-      p.stamp_ns = sim_ns(w.time_s);
-      pose_writer.write(p);
-    }
+    for (const auto& v : w.vehicles)
+      if (v.alive) pose_writer.write(pose_of(v, w.time_s));
     for (auto& d : detect_all(scenario, w)) {
       if (!w.find(d.observer_id)->alive) continue;
       d.stamp_ns = sim_ns(w.time_s);

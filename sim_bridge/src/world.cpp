@@ -346,6 +346,18 @@ std::vector<msg::Detections> detect_all(const Scenario& s, const WorldState& w) 
   return all;
 }
 
+msg::VehiclePose pose_of(const Vehicle& v, double time_s) {
+  msg::VehiclePose p;
+  p.vehicle_id = v.id;
+  p.team = v.team;
+  p.source = msg::PoseSource::mocap;
+  p.motion = {static_cast<float>(v.p.x), static_cast<float>(v.p.y), static_cast<float>(v.v.x), static_cast<float>(v.v.y)};
+  p.yaw_rad = static_cast<float>(v.yaw_rad);
+  p.quality = 1;
+  p.stamp_ns = static_cast<std::int64_t>(time_s * 1e9);
+  return p;
+}
+
 std::uint64_t world_hash(const WorldState& w) {
   std::uint64_t h = 14695981039346656037ull;
   auto mix = [&](auto value) {

@@ -54,7 +54,20 @@ class AgentCore {
   std::optional<std::uint16_t> last_fired_at_;
 };
 
-// What the sensors' detections say, as contacts (shared by the node and the runner).
+// What the sensors' detections say, as contacts.
 std::vector<Contact> contacts(const msg::Detections& d);
+
+// A teammate as its last AgentState reported it.
+struct TeammateReport {
+  std::uint16_t id = 0;
+  msg::Motion2D motion;
+  std::uint32_t tick = 0;
+};
+
+// The perception from the messages an agent gets, built the same way by the DDS node and
+// by the in-process runner (so both decide on exactly the same numbers): own pose,
+// detections, teammates' reports and open help requests, and the missiles left.
+Perception perceive(const msg::VehiclePose& own, int missiles, const msg::Detections* detections,
+                    const std::vector<TeammateReport>& teammates, const std::vector<HelpRequest>& help);
 
 }  // namespace swarm::agent

@@ -75,6 +75,9 @@ msg::Detections detect(const Scenario& s, const WorldState& w, std::uint16_t obs
 // grid, so the cost grows with the number of neighbours, not with N squared.
 std::vector<msg::Detections> detect_all(const Scenario& s, const WorldState& w);
 
+// The mocap pose of a vehicle as the bridge publishes it (floats, stamp = sim time).
+msg::VehiclePose pose_of(const Vehicle& v, double time_s);
+
 // True if nothing blocks the segment a-b.
 bool line_of_sight(const Scenario& s, Vec2 a, Vec2 b);
 
