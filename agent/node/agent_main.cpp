@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <deque>
 #include <map>
+#include <set>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -34,7 +35,7 @@ struct Inbox {
   std::optional<msg::VehiclePose> mocap, camera;
   std::optional<msg::Detections> detections;
   std::map<std::uint16_t, std::vector<swarm::agent::TeammateReport>> mates;  // the last two, by id
-  std::map<std::uint16_t, msg::TeamSignal> help;                             // the latest, by sender
+  std::set<std::uint16_t> dead;  // destroyed this match
   int shots = 0;  // this match's launched missiles (the referee's SHOT events)
   std::optional<msg::TransitionMatrix> matrix;
   bool destroyed = false;
@@ -106,13 +107,9 @@ int main(int argc, char** argv) {
         list.clear();
         return;
       }
-      list.push_back({a.vehicle_id, a.motion, a.tick});
+      list.push_back({a.vehicle_id, a.motion, a.state, a.has_target ? a.target_id : std::uint16_t{0}, a.tick});
+      in.cv.notify_all();
       if (list.size() > 2) list.erase(list.begin());
-    });
-    auto signal_r = p.reader<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine, [&](const msg::TeamSignal& t, const swarm::dds::SampleInfo&) {
-      std::lock_guard lock(in.m);
-      if (t.kind == msg::SignalKind::help_request) in.help[t.sender_id] = t;
-      if (t.kind == msg::SignalKind::cancel) in.help.erase(t.sender_id);
     });
     auto matrix_r = p.reader<msg::TransitionMatrix>(swarm::dds::topic::kTransition, mine, [&](const msg::TransitionMatrix& m, const swarm::dds::SampleInfo&) {
       if (m.vehicle_id != uid) return;
@@ -123,7 +120,11 @@ int main(int argc, char** argv) {
       std::lock_guard lock(in.m);
       if (e.match_id != in.match_id) return;
       if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
-      if (e.kind == msg::CombatEventKind::kill) in.mates.erase(e.target_id);
+      if (e.kind == msg::CombatEventKind::kill) {
+        in.mates.erase(e.target_id);
+        in.dead.insert(e.target_id);
+        in.cv.notify_all();
+      }
       if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
     });
     auto clock_r = p.reader<msg::SimClock>(swarm::dds::topic::kSimClock, {}, [&](const msg::SimClock& c, const swarm::dds::SampleInfo&) {
@@ -136,6 +137,12 @@ int main(int argc, char** argv) {
     auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
+    // Every other agent reads and writes agent states: wait (bounded) until all have found
+    // each other, so that the first tick is decided on the same reports as in process.
+    const int others = s.vehicle_count() - 1;
+    if (!state_r.wait_matched(others, 10s) || !state_w.wait_matched(others, 10s))
+      spdlog::warn("agent {}: not every other agent found after 10 s ({} writers, {} readers of agent states)", id,
+                   state_r.matched(), state_w.matched());
 
     std::optional<ag::AgentCore> core;
     // One machine-readable line per match (swarm launch reads them), from the same
@@ -162,7 +169,7 @@ int main(int argc, char** argv) {
         if (core) report(in.match_id, *core);
         in.match_id = c.match_id;
         in.destroyed = false;
-        in.help.clear();
+        in.dead.clear();
         in.mates.clear();
         in.shots = 0;
         core.emplace(uid, team, id - first, size, config);
@@ -188,7 +195,21 @@ int main(int argc, char** argv) {
                      camera_now ? "camera" : "mocap", now_s, source_switches);
         on_camera = camera_now;
       }
-      // Reports and requests count from the tick after they were sent, as in process.
+      // Reports count from the tick after they were sent, as in process. Every teammate
+      // reports at each decision, so wait (briefly) for the reports of the last decision
+      // before this tick: then both paths decide on the same reports.
+      const auto period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(period_s / s.dt_s)));
+      const std::uint32_t last_decision = c.tick == 0 ? 0 : (c.tick - 1) / period_ticks * period_ticks;
+      if (c.lockstep && c.tick > 0)  // in real time nobody waits: stale is what a real radio gives
+        in.cv.wait_for(lock, 200ms, [&] {
+          for (int mate = first; mate < first + size; ++mate) {
+            auto mid = static_cast<std::uint16_t>(mate);
+            if (mid == uid || in.dead.count(mid)) continue;
+            auto it = in.mates.find(mid);
+            if (it == in.mates.end() || it->second.empty() || it->second.back().tick < last_decision) return false;
+          }
+          return true;
+        });
       std::vector<ag::TeammateReport> mates;
       for (const auto& [mid, list] : in.mates)
         for (auto it = list.rbegin(); it != list.rend(); ++it)
@@ -196,12 +217,8 @@ int main(int argc, char** argv) {
             mates.push_back(*it);
             break;
           }
-      std::vector<ag::HelpRequest> open;
-      const auto help_ticks = static_cast<std::uint32_t>(std::lround(1.0 / s.dt_s));
-      for (const auto& [sender, t] : in.help)
-        if (t.tick < c.tick && c.tick <= t.tick + help_ticks) open.push_back({t.sender_id, t.threat_id, {t.x_m, t.y_m}});
       const msg::Detections* det = in.detections && in.detections->tick == c.tick ? &*in.detections : nullptr;
-      auto per = ag::perceive(*pose, s.missiles - in.shots, det, mates, open);
+      auto per = ag::perceive(*pose, s.missiles - in.shots, det, mates);
       if (in.matrix) {
         ag::Matrix m;
         std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
@@ -237,6 +254,8 @@ int main(int argc, char** argv) {
         a.yaw_rad = pose->yaw_rad;
         a.missiles_left = static_cast<std::uint8_t>(std::max(0, per.missiles));
         a.alive = true;
+        a.has_target = out.help.has_value();  // Cooperate: the threat it asks help against
+        a.target_id = out.help ? out.help->threat : 0;
         a.decider = decider_name;
         a.tick = c.tick;
         state_w.write(a);

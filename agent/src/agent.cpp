@@ -51,7 +51,7 @@ std::vector<Contact> contacts(const msg::Detections& d) {
 }
 
 Perception perceive(const msg::VehiclePose& own, int missiles, const msg::Detections* detections,
-                    const std::vector<TeammateReport>& teammates, const std::vector<HelpRequest>& help) {
+                    const std::vector<TeammateReport>& teammates) {
   Perception p;
   p.id = own.vehicle_id;
   p.team = own.team;
@@ -61,9 +61,12 @@ Perception perceive(const msg::VehiclePose& own, int missiles, const msg::Detect
   p.missiles = missiles;
   if (detections) p.seen = contacts(*detections);
   p.teammates.push_back({p.id, p.team, p.p, p.v});
-  for (const auto& t : teammates)
-    if (t.id != p.id) p.teammates.push_back({t.id, p.team, {t.motion.x_m, t.motion.y_m}, {t.motion.vx_mps, t.motion.vy_mps}});
-  p.help = help;
+  for (const auto& t : teammates) {
+    if (t.id == p.id) continue;
+    sim::Vec2 where{t.motion.x_m, t.motion.y_m};
+    p.teammates.push_back({t.id, p.team, where, {t.motion.vx_mps, t.motion.vy_mps}});
+    if (t.state == State::cooperate) p.help.push_back({t.id, t.threat, where});
+  }
   return p;
 }
 

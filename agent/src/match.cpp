@@ -27,15 +27,9 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
     int rank = red ? v.id - 1 : v.id - 1 - s.red.count;
     agents.emplace_back(v.id, v.team, rank, red ? s.red.count : s.blue.count, red ? o.red : o.blue);
   }
-  // What the DDS agents would have from each other: the state each reported at its last
-  // decision, and help requests, both used from the tick after they were sent.
-  struct Signal {
-    HelpRequest request;
-    std::uint32_t tick;
-  };
+  // What the DDS agents have from each other: the state each reported at its last decision,
+  // used from the tick after it was sent.
   std::map<std::uint16_t, std::vector<TeammateReport>> reports;  // by vehicle: the last two
-  std::map<std::uint16_t, Signal> help;                           // by sender
-  const auto help_ticks = static_cast<std::uint32_t>(std::lround(1.0 / s.dt_s));
   MatchResult r;
   std::vector<msg::CombatEvent> events;
   std::vector<sim::Command> cmds(w.vehicles.size());
@@ -58,16 +52,13 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
             break;
           }
       }
-      std::vector<HelpRequest> open;
-      for (const auto& [sender, h] : help)
-        if (h.tick < w.tick && w.tick <= h.tick + help_ticks && w.find(sender)->team == v.team) open.push_back(h.request);
       auto own = sim::pose_of(v, w.time_s);
-      auto p = perceive(own, v.missiles, &seen[i], mates, open);
+      auto p = perceive(own, v.missiles, &seen[i], mates);
       auto out = agents[i].tick(s, p, w.time_s);
       cmds[i] = out.command;
       if (out.fire_at) fires.push_back({v.id, *out.fire_at});
-      if (out.help) help[v.id] = {*out.help, w.tick};
-      if (out.decided) new_reports.push_back({v.id, {v.id, own.motion, w.tick}});
+      if (out.decided)
+        new_reports.push_back({v.id, {v.id, own.motion, out.state, out.help ? out.help->threat : std::uint16_t{0}, w.tick}});
     }
     for (auto& [id, rep] : new_reports) {
       auto& list = reports[id];

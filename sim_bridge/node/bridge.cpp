@@ -128,11 +128,15 @@ struct Bridge::Impl {
               std::vector<FireRequest>& fires, Clock::time_point deadline) {
     cmds.assign(w.vehicles.size(), Command{});
     std::unique_lock lock(m);
+    const auto stale_after = std::chrono::duration<double>(scenario.command_timeout_s);
     auto ready = [&] {
       for (const auto& v : w.vehicles) {
         if (!v.alive) continue;
         auto it = latest.find(v.id);
-        if (it == latest.end() || it->second.cmd.tick != w.tick) return false;
+        if (it == latest.end()) return false;  // not heard from yet: wait (up to the deadline)
+        // A vehicle whose commands stopped (its agent died) is not waited for: it brakes.
+        if (it->second.cmd.tick != w.tick && Clock::now() - it->second.at > stale_after) continue;
+        if (it->second.cmd.tick != w.tick) return false;
         if (fires_got[v.id] < it->second.cmd.fires_total) return false;
       }
       return true;

@@ -50,6 +50,7 @@ TEST_P(Contract, WriteThenTakeInOrder) {
   ASSERT_TRUE(w.wait_matched(1, 10s));
   ASSERT_TRUE(r.wait_matched(1, 10s));
   for (unsigned i = 1; i <= 3; ++i) ASSERT_TRUE(w.write(filled<AgentState>(i)));
+  EXPECT_TRUE(w.wait_acknowledged(5s));
   for (unsigned i = 1; i <= 3; ++i) {
     auto got = r.take_wait(5s);
     ASSERT_TRUE(got) << "sample " << i;

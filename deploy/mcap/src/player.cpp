@@ -146,6 +146,10 @@ ReadStatus Player::play(const std::atomic<bool>& stop) {
     });
     if (!status.ok) spdlog::warn("replay: {}", status.message);
   } while (d.options.loop && !stop && published);
+  // Reliable samples still in flight must reach their readers before the writers go.
+  for (auto& [id, w] : d.writers)
+    if (!w.first.wait_acknowledged(std::chrono::seconds(2)))
+      spdlog::warn("replay: {}: not every sample was acknowledged within 2 s", w.first.topic());
   return status;
 }
 

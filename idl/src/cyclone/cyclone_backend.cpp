@@ -414,6 +414,9 @@ class CycloneWriter final : public Writer {
     if (rc < 0) return fmt::format("Cyclone: {}", dds_strretcode(rc));
     return {};
   }
+  bool wait_acknowledged(std::chrono::milliseconds timeout) override {
+    return dds_wait_for_acks(writer_, DDS_MSECS(timeout.count())) == DDS_RETCODE_OK;
+  }
   int matched() const override {
     dds_publication_matched_status_t s{};
     dds_get_publication_matched_status(writer_, &s);

@@ -3,6 +3,7 @@
 // else (typing, decoding, waiting, logging, counting) is written once, above this seam.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <span>
 #include <string>
@@ -37,6 +38,8 @@ class Writer {
   // Returns "" or the vendor's reason for not sending.
   virtual std::string write(std::span<const std::uint8_t> cdr) = 0;
   virtual int matched() const = 0;
+  // Reliable writers: true once every matched reader acknowledged everything written.
+  virtual bool wait_acknowledged(std::chrono::milliseconds timeout) = 0;
 };
 
 class Reader {

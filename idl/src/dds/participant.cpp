@@ -342,6 +342,7 @@ const msg::TypeSupport& Endpoint::type() const { return core_->type(); }
 RawWriter::RawWriter(std::shared_ptr<detail::WriterCore> c) : Endpoint(c), writer_(c.get()) {}
 bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return writer_->write_cdr(cdr); }
 bool RawWriter::write_message(const void* msg) { return writer_->write_message(msg); }
+bool RawWriter::wait_acknowledged(std::chrono::milliseconds timeout) { return writer_->impl->wait_acknowledged(timeout); }
 
 RawReader::RawReader(std::shared_ptr<detail::ReaderCore> c) : Endpoint(c), reader_(c.get()) {}
 bool RawReader::take_cdr(std::vector<std::uint8_t>& cdr, SampleInfo* info) {

@@ -219,6 +219,10 @@ class FastWriter final : public Writer, public fdds::DataWriterListener {
     if (!writer_->write(&sample)) return "Fast DDS refused the sample (history full or too large)";
     return {};
   }
+  bool wait_acknowledged(std::chrono::milliseconds timeout) override {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) / 1000)) ==
+           ReturnCode_t::RETCODE_OK;
+  }
   int matched() const override {
     fdds::PublicationMatchedStatus st;
     writer_->get_publication_matched_status(st);

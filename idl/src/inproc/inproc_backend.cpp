@@ -184,6 +184,7 @@ class InprocWriter final : public Writer {
     std::lock_guard lock(domain_->m);
     return state_->matched;
   }
+  bool wait_acknowledged(std::chrono::milliseconds) override { return true; }  // delivery is synchronous
 
   static bool matches(const EndpointSpec& w, const EndpointSpec& r) {
     return same_topic(w, r) && incompatible_policy(w.qos, r.qos).empty();

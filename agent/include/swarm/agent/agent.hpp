@@ -57,17 +57,20 @@ class AgentCore {
 // What the sensors' detections say, as contacts.
 std::vector<Contact> contacts(const msg::Detections& d);
 
-// A teammate as its last AgentState reported it.
+// A teammate as its last AgentState reported it (at its last decision). A teammate that
+// reports Cooperate is asking for help against `threat`, from where it is.
 struct TeammateReport {
   std::uint16_t id = 0;
   msg::Motion2D motion;
+  State state = State::search;
+  std::uint16_t threat = 0;
   std::uint32_t tick = 0;
 };
 
 // The perception from the messages an agent gets, built the same way by the DDS node and
 // by the in-process runner (so both decide on exactly the same numbers): own pose,
-// detections, teammates' reports and open help requests, and the missiles left.
+// detections, teammates' reports (help requests included), and the missiles left.
 Perception perceive(const msg::VehiclePose& own, int missiles, const msg::Detections* detections,
-                    const std::vector<TeammateReport>& teammates, const std::vector<HelpRequest>& help);
+                    const std::vector<TeammateReport>& teammates);
 
 }  // namespace swarm::agent

@@ -88,6 +88,9 @@ class RawWriter : public Endpoint {
   RawWriter() = default;
   // False (with a logged reason) when the sample cannot be sent.
   bool write_cdr(std::span<const std::uint8_t> cdr);
+  // Reliable topics: waits until every matched reader acknowledged every sample (call it
+  // before destroying a writer whose last samples must arrive); false on timeout.
+  bool wait_acknowledged(std::chrono::milliseconds timeout);
 
  protected:
   friend class Participant;

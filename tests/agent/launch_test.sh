@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Whole matches as processes: `swarm launch` of a 3v3 manifest over DDS.
+#  1. In lockstep, every match equals the in-process run of the same seed and deciders
+#     (`swarm play`), hash for hash; a match ends with a winner; no process is left behind.
+#  2. In real time, `kill -9` of one agent mid-match: the match goes on, that vehicle brakes
+#     to a stop; Ctrl-C (SIGINT) then stops everything, with no orphans.
+# Usage: launch_test.sh BIN_DIR SOURCE_DIR
+set -u
+bin=$1
+cd "$2" || exit 1
+run=$(mktemp -d)
+trap 'rm -rf "$run"' EXIT
+passes=0
+failures=0
+check() {  # check NAME CONDITION-EXIT-CODE
+  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $1"; fi
+}
+leftovers() { pgrep -f -- "--domain $1( |$)" > /dev/null && return 1 || return 0; }
+
+d1=143
+out=$(timeout 150 "$bin/swarm-launch" deploy/manifests/3v3-pfsm.yaml --matches 3 --seed 1 --run-dir "$run/a" \
+      --domain $d1 --log-level warn 2>&1)
+check "launch exits 0" $?
+echo "$out" | tail -6
+dds=$(awk '/^match/ {print $2, $10}' "$run/a/bridge.log" | tr '\n' ' ')
+local=$("$bin/swarm-play" --red pfsm-drl --blue fsm --matches 3 --seed 1 | awk '/^match/ {print $2, $10}' | tr '\n' ' ')
+echo "over DDS:   $dds"
+echo "in process: $local"
+[[ -n "$dds" && "$dds" == "$local" ]]
+check "lockstep DDS matches equal the in-process ones" $?
+grep -qE "OUTCOME_(RED|BLUE)_WIN" <<<"$out"
+check "a match ends with a winner" $?
+leftovers $d1
+check "no process left after the matches" $?
+
+d2=144
+"$bin/swarm-launch" deploy/manifests/3v3-pfsm.yaml --realtime --speed 2 --keep-going --matches 1 --seed 1 \
+  --run-dir "$run/b" --domain $d2 --log-level warn > "$run/b.out" 2>&1 &
+launch=$!
+sleep 2
+victim=$(awk '$1 == "agent-02" {print $2}' "$run/b/pids.txt")
+bridge=$(awk '$1 == "bridge" {print $2}' "$run/b/pids.txt")
+kill -9 "$victim"
+sleep 2.5
+kill -0 "$bridge" 2>/dev/null
+check "the bridge runs on after an agent's kill -9" $?
+timeout 10 "$bin/swarm-echo" swarm/mocap/pose --domain $d2 --count 60 --timeout 5 > "$run/poses.txt" 2>/dev/null
+speed=$(awk '/^vehicle_id:/ {id = $2} /^  vx_mps:/ {vx = $2} /^  vy_mps:/ {if (id == 2) s = sqrt(vx * vx + $2 * $2)} END {print s}' "$run/poses.txt")
+echo "vehicle 2 speed after its agent died: ${speed:-no pose} m/s"
+[[ -n "$speed" ]] && awk -v s="$speed" 'BEGIN {exit !(s < 0.01)}'
+check "the orphaned vehicle braked to a stop" $?
+grep -q "agent-02 (pid $victim) died unexpectedly" "$run/b.out"
+check "launch reports the dead agent" $?
+kill -INT $launch
+wait $launch
+leftovers $d2
+check "Ctrl-C stops every process" $?
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
