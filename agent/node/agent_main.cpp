@@ -37,6 +37,7 @@ struct Inbox {
   std::map<std::uint16_t, std::vector<swarm::agent::TeammateReport>> mates;  // the last two, by id
   std::set<std::uint16_t> dead;  // destroyed this match
   int shots = 0;  // this match's launched missiles (the referee's SHOT events)
+  std::uint32_t events = 0;  // this match's combat events received
   std::optional<msg::TransitionMatrix> matrix;
   bool destroyed = false;
   std::uint32_t match_id = 0;
@@ -99,7 +100,12 @@ int main(int argc, char** argv) {
       in.detections = d;
       in.cv.notify_all();
     });
-    auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, {}, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
+    // Keep a few states per teammate: the one of the last decision must not be replaced by
+    // a newer one before the callback has seen it (keep-last 1 would do that).
+    swarm::dds::EndpointOptions history;
+    history.qos = swarm::dds::find_topic(swarm::dds::topic::kAgentState)->qos;
+    history.qos->depth = 4;
+    auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, history, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
       if (a.team != team || a.vehicle_id == uid) return;
       std::lock_guard lock(in.m);
       auto& list = in.mates[a.vehicle_id];
@@ -119,10 +125,11 @@ int main(int argc, char** argv) {
     auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
       if (e.match_id != in.match_id) return;
+      ++in.events;
+      in.cv.notify_all();
       if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
       if (e.kind == msg::CombatEventKind::kill) {
-        in.mates.erase(e.target_id);
-        in.dead.insert(e.target_id);
+        in.dead.insert(e.target_id);  // its reports stay, unused: a late one cannot revive it
         in.cv.notify_all();
       }
       if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
@@ -170,16 +177,23 @@ int main(int argc, char** argv) {
         in.match_id = c.match_id;
         in.destroyed = false;
         in.dead.clear();
-        in.mates.clear();
         in.shots = 0;
+        in.events = 0;
+        // Reports already here with a higher tick are the last match's (ticks restart at 0).
+        for (auto& [mid, list] : in.mates) std::erase_if(list, [&](const auto& r) { return r.tick > c.tick; });
         core.emplace(uid, team, id - first, size, config);
         spdlog::info("agent {}: match {} begins", id, c.match_id);
       }
+      // Lockstep barrier: what the referee said before this tick (kills, shots) first.
+      if (c.lockstep && !in.cv.wait_for(lock, 200ms, [&] { return in.events >= c.events_total; }))
+        spdlog::warn("agent {}: tick {}: {} of {} combat events after 200 ms", id, c.tick, in.events, c.events_total);
+      if (in.destroyed) continue;
       // The sensors for this tick come just before the clock; give them a moment.
       const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
-      in.cv.wait_for(lock, 20ms, [&] {
-        return in.detections && in.detections->tick == c.tick && in.mocap && in.mocap->stamp_ns == tick_ns;
-      });
+      if (!in.cv.wait_for(lock, 50ms, [&] {
+            return in.detections && in.detections->tick == c.tick && in.mocap && in.mocap->stamp_ns == tick_ns;
+          }) && c.lockstep)
+        spdlog::warn("agent {}: tick {}: no fresh detections or pose after 50 ms; deciding on older ones", id, c.tick);
       if (in.destroyed) continue;
       const double now_s = c.sim_time_s;
       auto fresh = [&](const std::optional<msg::VehiclePose>& q) {
@@ -200,8 +214,7 @@ int main(int argc, char** argv) {
       // before this tick: then both paths decide on the same reports.
       const auto period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(period_s / s.dt_s)));
       const std::uint32_t last_decision = c.tick == 0 ? 0 : (c.tick - 1) / period_ticks * period_ticks;
-      if (c.lockstep && c.tick > 0)  // in real time nobody waits: stale is what a real radio gives
-        in.cv.wait_for(lock, 200ms, [&] {
+      if (c.lockstep && c.tick > 0 && !in.cv.wait_for(lock, 200ms, [&] {
           for (int mate = first; mate < first + size; ++mate) {
             auto mid = static_cast<std::uint16_t>(mate);
             if (mid == uid || in.dead.count(mid)) continue;
@@ -209,10 +222,11 @@ int main(int argc, char** argv) {
             if (it == in.mates.end() || it->second.empty() || it->second.back().tick < last_decision) return false;
           }
           return true;
-        });
+        }))  // in real time nobody waits: stale reports are what a real radio gives
+        spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after 200 ms", id, c.tick, last_decision);
       std::vector<ag::TeammateReport> mates;
       for (const auto& [mid, list] : in.mates)
-        for (auto it = list.rbegin(); it != list.rend(); ++it)
+        for (auto it = list.rbegin(); it != list.rend() && !in.dead.count(mid); ++it)
           if (it->tick < c.tick) {
             mates.push_back(*it);
             break;

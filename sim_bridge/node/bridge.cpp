@@ -191,10 +191,11 @@ struct Bridge::Impl {
     auto next_wall = Clock::now();
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
     std::vector<msg::CombatEvent> events;
+    std::uint32_t events_total = 0;
     while (!w.finished() && !stop) {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
       publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
-      msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep};
+      msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep, events_total};
       clock_writer.write(c);
       std::vector<Command> cmds;
       std::vector<FireRequest> fires;
@@ -215,6 +216,7 @@ struct Bridge::Impl {
       }
       events.clear();
       step(scenario, w, cmds, fires, rng, events);
+      events_total += static_cast<std::uint32_t>(events.size());
       for (auto& e : events) {
         e.match_id = match_id;
         if (e.kind == msg::CombatEventKind::shot)

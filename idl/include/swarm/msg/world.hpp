@@ -80,6 +80,7 @@ struct SimClock {
   double sim_time_s = 0;
   float dt_s = 0;
   bool lockstep = false;
+  std::uint32_t events_total = 0;
 
   template <class Self, class V>
   static void fields(Self& m, V& v) {
@@ -88,6 +89,7 @@ struct SimClock {
     v.field("sim_time_s", m.sim_time_s);
     v.field("dt_s", m.dt_s);
     v.field("lockstep", m.lockstep);
+    v.field("events_total", m.events_total);
   }
   bool operator==(const SimClock&) const = default;
 };
