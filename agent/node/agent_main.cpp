@@ -142,6 +142,16 @@ int main(int argc, char** argv) {
     auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd);
     auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
     auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
+    auto obs_w = p.writer<msg::Observation>(swarm::dds::topic::kObservation, mine);
+    // The network's input (#5): this agent's recent steps, and each teammate's and each
+    // seen enemy's recent positions, `kWindow` steps deep.
+    constexpr std::size_t kWindow = 16;
+    std::deque<msg::ObservationStep> own_window;
+    std::map<std::uint16_t, std::deque<msg::ObservationStep>> windows;
+    auto push = [&](std::deque<msg::ObservationStep>& q, const msg::ObservationStep& st) {
+      q.push_back(st);
+      if (q.size() > kWindow) q.pop_front();
+    };
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
     // Every other agent reads and writes agent states: wait (bounded) until all have found
@@ -178,6 +188,8 @@ int main(int argc, char** argv) {
         in.destroyed = false;
         in.dead.clear();
         in.shots = 0;
+        own_window.clear();
+        windows.clear();
         in.events = 0;
         // Reports already here with a higher tick are the last match's (ticks restart at 0).
         for (auto& [mid, list] : in.mates) std::erase_if(list, [&](const auto& r) { return r.tick > c.tick; });
@@ -259,7 +271,27 @@ int main(int argc, char** argv) {
                           static_cast<float>(per.p.x), static_cast<float>(per.p.y), c.tick, 0};
         signal_w.write(t);
       }
+      {
+        const auto t = static_cast<float>(now_s);
+        push(own_window, {pose->motion, out.state, t});
+        for (const auto& m : mates) push(windows[m.id], {m.motion, m.state, t});
+        if (det)
+          for (const auto& d : det->seen)
+            if (d.team != team) push(windows[d.vehicle_id], {d.motion, msg::PfsmState::search, t});
+      }
       if (out.decided) {
+        msg::Observation o;
+        o.vehicle_id = uid;
+        o.team = team;
+        o.tick = c.tick;
+        o.missiles_left = static_cast<std::uint8_t>(std::max(0, per.missiles));
+        o.own_window.assign(own_window.begin(), own_window.end());
+        for (auto& [wid, q] : windows) {
+          bool mate = wid >= first && wid < first + size;
+          auto& list = mate ? o.teammates : o.enemies;
+          if (list.size() < 64 && !in.dead.count(wid)) list.push_back({wid, {q.begin(), q.end()}});
+        }
+        obs_w.write(o);
         msg::AgentState a;
         a.vehicle_id = uid;
         a.team = team;
