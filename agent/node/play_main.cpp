@@ -2,6 +2,7 @@
 // vehicle, no DDS): the fast path of the experiments. Prints each match and a summary.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenario_flags.hpp"
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
   std::string red = "pfsm-drl", blue = "fsm", log_level = "warn";
   std::uint64_t seed = 1;
   int matches = 20;
-  bool quiet = false;
+  bool quiet = false, timing = false;
   double period_s = 0.2;
   app.add_option("--red", red, "red's decider: pfsm-drl, pfsm-rl, fsm, ifelse")->capture_default_str();
   app.add_option("--blue", blue, "blue's decider")->capture_default_str();
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   app.add_option("--matches", matches, "matches to play")->capture_default_str();
   app.add_option("--decision-period", period_s, "seconds of sim time between decisions")->capture_default_str();
   app.add_flag("--quiet", quiet, "only the summary");
+  app.add_flag("--timing", timing, "measure each agent's tick (decision, action, DWA): median and p99");
   scenario.add(app);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&] {
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
     o.red.decider = swarm::agent::parse_decider(red);
     o.blue.decider = swarm::agent::parse_decider(blue);
     o.red.decision_period_s = o.blue.decision_period_s = period_s;
+    std::vector<double> tick_us;
+    if (timing) o.tick_us = &tick_us;
     int wins[3] = {0, 0, 0};
     double sw[2] = {0, 0}, osc[2] = {0, 0}, dead[2] = {0, 0};
     for (int k = 0; k < matches && !swarm::cli::g_stop; ++k) {
@@ -59,6 +63,11 @@ int main(int argc, char** argv) {
                 red.c_str(), blue.c_str(), matches, wins[0], 100 * wins[0] / n, 100 * rl, 100 * rh, wins[1], wins[2]);
     std::printf("switches/min red %.1f blue %.1f, oscillations per agent red %.2f blue %.2f, deadlock red %.1f%% blue %.1f%%\n",
                 sw[0] / n, sw[1] / n, osc[0] / n, osc[1] / n, 100 * dead[0] / n, 100 * dead[1] / n);
+    if (timing && !tick_us.empty()) {
+      std::sort(tick_us.begin(), tick_us.end());
+      std::printf("agent tick (decision + action + DWA), %zu ticks: median %.1f us, p99 %.1f us, max %.1f us\n",
+                  tick_us.size(), tick_us[tick_us.size() / 2], tick_us[tick_us.size() * 99 / 100], tick_us.back());
+    }
     return 0;
   });
 }

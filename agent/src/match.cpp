@@ -1,5 +1,6 @@
 #include "swarm/agent/match.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -54,7 +55,10 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
       }
       auto own = sim::pose_of(v, w.time_s);
       auto p = perceive(own, v.missiles, &seen[i], mates);
+      auto t0 = std::chrono::steady_clock::now();
       auto out = agents[i].tick(s, p, w.time_s);
+      if (o.tick_us)
+        o.tick_us->push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
       cmds[i] = out.command;
       if (out.fire_at) fires.push_back({v.id, *out.fire_at});
       if (out.decided)

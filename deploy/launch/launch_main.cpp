@@ -116,13 +116,16 @@ int main(int argc, char** argv) {
   CLI::App app{"Run the matches of a manifest: the sim bridge and one process per agent on DDS; print the results.",
                "swarm launch"};
   std::string manifest_path, run_dir, log_level = "info";
-  int matches = 0, domain = 0;
+  int matches = 0, domain = 0, team_size = 0;
+  double period_s = 0;
   std::int64_t seed = -1;
   bool record = false, keep_going = false, realtime = false;
   double speed = 0;
   double timeout_s = 1800;
   app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml)")->required();
   app.add_option("--matches", matches, "matches to play (overrides the manifest)");
+  app.add_option("--team-size", team_size, "vehicles per team (overrides the manifest)");
+  app.add_option("--decision-period", period_s, "seconds between decisions (overrides the manifest)");
   app.add_option("--seed", seed, "seed of the first match (overrides the manifest)");
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
   app.add_option("--domain", domain, "DDS domain id")->capture_default_str();
@@ -136,6 +139,8 @@ int main(int argc, char** argv) {
     swarm::cli::setup_logging(log_level);
     auto m = swarm::launch::load_manifest(manifest_path);
     if (matches > 0) m.matches = matches;
+    if (team_size > 0) m.team_size = team_size;
+    if (period_s > 0) m.decision_period_s = period_s;
     if (seed >= 0) m.seed = static_cast<std::uint64_t>(seed);
     if (record) m.record = true;
     if (realtime) m.lockstep = false;

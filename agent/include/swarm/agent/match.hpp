@@ -9,6 +9,8 @@ namespace swarm::agent {
 struct MatchOptions {
   std::uint64_t seed = 1;
   AgentConfig red, blue;  // each team's decider and settings
+  // If set, the wall time of every AgentCore::tick (decision, action and DWA), microseconds.
+  std::vector<double>* tick_us = nullptr;
 };
 
 struct TeamResult {
