@@ -35,7 +35,8 @@ leftovers $d1
 check "no process left after the matches" $?
 
 d2=144
-"$bin/swarm-launch" deploy/manifests/3v3-pfsm.yaml --realtime --speed 2 --keep-going --matches 1 --seed 1 \
+# (a scenario where missiles never hit, so the vehicle is still there to be looked at)
+"$bin/swarm-launch" tests/agent/braking.yaml --realtime --speed 2 --keep-going --matches 1 --seed 1 \
   --run-dir "$run/b" --domain $d2 --log-level warn > "$run/b.out" 2>&1 &
 launch=$!
 sleep 2
