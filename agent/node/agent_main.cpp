@@ -92,9 +92,17 @@ int main(int argc, char** argv) {
         in.cv.notify_all();
       };
     };
-    auto mocap_r = p.reader<msg::VehiclePose>(swarm::dds::topic::kMocapPose, {}, on_pose(false));
-    auto camera_r = p.reader<msg::VehiclePose>(swarm::dds::topic::kPerceptionPose, {}, on_pose(true));
-    auto det_r = p.reader<msg::Detections>(swarm::dds::topic::kDetections, {}, [&](const msg::Detections& d, const swarm::dds::SampleInfo&) {
+    // Only this vehicle's poses and detections are decoded (the others are dropped early).
+    swarm::dds::EndpointOptions own_pose, own_detections;
+    msg::VehiclePose key_pose;
+    key_pose.vehicle_id = uid;
+    own_pose.instance = swarm::dds::instance_of(key_pose);
+    msg::Detections key_det;
+    key_det.observer_id = uid;
+    own_detections.instance = swarm::dds::instance_of(key_det);
+    auto mocap_r = p.reader<msg::VehiclePose>(swarm::dds::topic::kMocapPose, own_pose, on_pose(false));
+    auto camera_r = p.reader<msg::VehiclePose>(swarm::dds::topic::kPerceptionPose, own_pose, on_pose(true));
+    auto det_r = p.reader<msg::Detections>(swarm::dds::topic::kDetections, own_detections, [&](const msg::Detections& d, const swarm::dds::SampleInfo&) {
       if (d.observer_id != uid) return;
       std::lock_guard lock(in.m);
       in.detections = d;

@@ -228,6 +228,39 @@ TEST_P(Contract, LivelinessFollowsTheWriter) {
   }));
 }
 
+TEST_P(Contract, AnInstanceFilterDeliversOneVehicle) {
+  VehiclePose mine;
+  mine.vehicle_id = 5;
+  auto opts = with(reliable_keep_all());
+  opts.instance = instance_of(mine);
+  std::atomic<int> got{0}, wrong{0};
+  auto cb = b_.reader<VehiclePose>("test/instance", opts, [&](const VehiclePose& p, const SampleInfo&) {
+    ++(p.vehicle_id == 5 ? got : wrong);
+  });
+  auto polled = b_.reader<VehiclePose>("test/instance", opts);
+  auto w = a_.writer<VehiclePose>("test/instance", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(2, 10s));
+  for (std::uint16_t id : {4, 5, 6, 5}) {
+    VehiclePose p;
+    p.vehicle_id = id;
+    w.write(p);
+  }
+  EXPECT_TRUE(test::eventually([&] { return got == 2; }));
+  int polled_n = 0;
+  EXPECT_TRUE(test::eventually([&] {
+    while (auto p = polled.take()) {
+      EXPECT_EQ(p->vehicle_id, 5);
+      ++polled_n;
+    }
+    return polled_n == 2;
+  }));
+  EXPECT_EQ(wrong, 0);
+  EndpointOptions unkeyed;
+  unkeyed.qos = reliable_keep_all();
+  unkeyed.instance = instance_of(mine);
+  EXPECT_THROW(b_.reader<msg::FireCommand>("test/instance_unkeyed", unkeyed), Error);
+}
+
 TEST_P(Contract, TableTopicsCheckTypeAndTeam) {
   EXPECT_THROW(a_.writer<AgentState>(topic::kMocapPose), Error);
   EXPECT_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition), Error);  // no partition

@@ -213,8 +213,8 @@ class WriterCore final : public EndpointCore {
 class ReaderCore final : public EndpointCore {
  public:
   ReaderCore(std::shared_ptr<ParticipantCore> p, std::string topic, const msg::TypeSupport& t,
-             RawReader::BytesCallback cb)
-      : EndpointCore(std::move(p), std::move(topic), t), callback_(std::move(cb)) {}
+             RawReader::BytesCallback cb, std::optional<msg::KeyHash> instance)
+      : EndpointCore(std::move(p), std::move(topic), t), callback_(std::move(cb)), instance_(instance) {}
   ~ReaderCore() {
     ready_ = false;
     impl.reset();
@@ -247,8 +247,10 @@ class ReaderCore final : public EndpointCore {
       pending_ = false;
       out.swap(pending_bytes_);
       si = pending_info_;
-    } else if (!impl->take(out, si)) {
-      return false;
+    } else {
+      do {
+        if (!impl->take(out, si)) return false;
+      } while (!wanted(out));
     }
     if (info) *info = si;
     ++samples_;
@@ -276,10 +278,9 @@ class ReaderCore final : public EndpointCore {
       }
       {
         std::lock_guard lock(take_m_);
-        if (pending_ || impl->take(pending_bytes_, pending_info_)) {
-          pending_ = true;
-          return true;
-        }
+        while (!pending_ && impl->take(pending_bytes_, pending_info_))
+          if (wanted(pending_bytes_)) pending_ = true;
+        if (pending_) return true;
       }
       std::unique_lock lock(notify_m_);
       if (!notify_cv_.wait_until(lock, deadline, [&] { return notifications_ != seen; })) return false;
@@ -300,6 +301,7 @@ class ReaderCore final : public EndpointCore {
       while (drain_requested_.exchange(false)) {
         SampleInfo info;
         while (impl->take(drain_buffer_, info)) {
+          if (!wanted(drain_buffer_)) continue;
           auto why = callback_(drain_buffer_, info);
           if (why.empty()) {
             ++samples_;
@@ -313,7 +315,16 @@ class ReaderCore final : public EndpointCore {
     }
   }
 
+  // The instance filter: a sample of another instance (or whose key does not decode, which
+  // the decoder will report) is not wanted.
+  bool wanted(std::span<const std::uint8_t> cdr) const {
+    if (!instance_) return true;
+    msg::KeyHash k{};
+    return !type_->key_hash(cdr, k).empty() || k == *instance_;
+  }
+
   RawReader::BytesCallback callback_;
+  std::optional<msg::KeyHash> instance_;
   std::atomic<bool> ready_{false};
   std::mutex take_m_;  // serialises take() by application threads
   bool pending_ = false;
@@ -424,7 +435,9 @@ RawWriter Participant::raw_writer(std::string_view topic, const msg::TypeSupport
 RawReader Participant::raw_reader(std::string_view topic, const msg::TypeSupport& type,
                                   const EndpointOptions& o, RawReader::BytesCallback on_data) {
   auto spec = make_spec(topic, type, o);
-  auto r = std::make_shared<detail::ReaderCore>(core_, spec.topic, type, std::move(on_data));
+  if (o.instance && !type.keyed)
+    throw Error(fmt::format("topic '{}': an instance filter needs a keyed type ({} has no key)", topic, type.name));
+  auto r = std::make_shared<detail::ReaderCore>(core_, spec.topic, type, std::move(on_data), o.instance);
   r->start(core_->impl->create_reader(spec, *r));
   return RawReader(std::move(r));
 }

@@ -44,7 +44,19 @@ struct ParticipantOptions {
 struct EndpointOptions {
   std::optional<Qos> qos;  // default: the topic table's QoS for this topic
   std::string partition;   // "" is the default partition; teams use "red" / "blue"
+  // Readers of keyed topics: deliver only this instance (key hash, see instance_of()).
+  // Other samples are dropped before they are decoded: cheap filtering, not on the wire.
+  std::optional<msg::KeyHash> instance;
 };
+
+// The key hash of a sample (the instance it belongs to): e.g. instance_of(VehiclePose{3}).
+template <class T>
+msg::KeyHash instance_of(const T& sample) {
+  std::vector<std::uint8_t> cdr;
+  msg::KeyHash k{};
+  if (msg::type_support<T>().encode(&sample, cdr).empty()) msg::type_support<T>().key_hash(cdr, k);
+  return k;
+}
 
 struct SampleInfo {
   std::int64_t source_timestamp_ns = 0;
