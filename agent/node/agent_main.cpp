@@ -181,6 +181,8 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     };
     std::uint32_t fires_total = 0, last_tick = UINT32_MAX;
+    msg::VelocityCommand last_cmd;
+    last_cmd.tick = UINT32_MAX;
     bool on_camera = false;
     int source_switches = 0;
     auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(run_s * 1000));
@@ -189,7 +191,11 @@ int main(int argc, char** argv) {
       if (!in.cv.wait_for(lock, 100ms, [&] { return !in.ticks.empty(); })) continue;
       auto c = in.ticks.back();  // a late agent answers the newest tick only
       in.ticks.clear();
-      if (c.tick == last_tick && c.match_id == in.match_id) continue;  // the bridge said it again
+      if (c.tick == last_tick && c.match_id == in.match_id) {
+        // The bridge said this tick again: our command was lost (best effort). Say it again.
+        if (last_cmd.tick == c.tick) vel_w.write(last_cmd);
+        continue;
+      }
       if (c.match_id != in.match_id) {  // a new match: a fresh brain
         if (core) report(in.match_id, *core);
         in.match_id = c.match_id;
@@ -205,15 +211,17 @@ int main(int argc, char** argv) {
         spdlog::info("agent {}: match {} begins", id, c.match_id);
       }
       // Lockstep barrier: what the referee said before this tick (kills, shots) first.
-      if (c.lockstep && !in.cv.wait_for(lock, 200ms, [&] { return in.events >= c.events_total; }))
-        spdlog::warn("agent {}: tick {}: {} of {} combat events after 200 ms", id, c.tick, in.events, c.events_total);
+      if (c.lockstep && !in.cv.wait_for(lock, 300ms, [&] { return in.events >= c.events_total; }))
+        spdlog::warn("agent {}: tick {}: {} of {} combat events after 300 ms", id, c.tick, in.events, c.events_total);
       if (in.destroyed) continue;
       // The sensors for this tick come just before the clock; give them a moment.
       const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
-      if (!in.cv.wait_for(lock, 50ms, [&] {
+      // (Lockstep waits longer: there a late sample changes the match, in real time it is news.)
+      const auto sensor_wait = c.lockstep ? 300ms : 20ms;
+      if (!in.cv.wait_for(lock, sensor_wait, [&] {
             return in.detections && in.detections->tick == c.tick && in.mocap && in.mocap->stamp_ns == tick_ns;
           }) && c.lockstep)
-        spdlog::warn("agent {}: tick {}: no fresh detections or pose after 50 ms; deciding on older ones", id, c.tick);
+        spdlog::warn("agent {}: tick {}: no fresh detections or pose after 300 ms; deciding on older ones", id, c.tick);
       if (in.destroyed) continue;
       const double now_s = c.sim_time_s;
       auto fresh = [&](const std::optional<msg::VehiclePose>& q) {
@@ -234,7 +242,7 @@ int main(int argc, char** argv) {
       // before this tick: then both paths decide on the same reports.
       const auto period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(period_s / s.dt_s)));
       const std::uint32_t last_decision = c.tick == 0 ? 0 : (c.tick - 1) / period_ticks * period_ticks;
-      if (c.lockstep && c.tick > 0 && !in.cv.wait_for(lock, 200ms, [&] {
+      if (c.lockstep && c.tick > 0 && !in.cv.wait_for(lock, 300ms, [&] {
           for (int mate = first; mate < first + size; ++mate) {
             auto mid = static_cast<std::uint16_t>(mate);
             if (mid == uid || in.dead.count(mid)) continue;
@@ -243,7 +251,7 @@ int main(int argc, char** argv) {
           }
           return true;
         }))  // in real time nobody waits: stale reports are what a real radio gives
-        spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after 200 ms", id, c.tick, last_decision);
+        spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after 300 ms", id, c.tick, last_decision);
       std::vector<ag::TeammateReport> mates;
       for (const auto& [mid, list] : in.mates)
         for (auto it = list.rbegin(); it != list.rend() && !in.dead.count(mid); ++it)
@@ -274,6 +282,7 @@ int main(int argc, char** argv) {
       v.vy_mps = static_cast<float>(out.command.vy_mps);
       v.fires_total = fires_total;
       vel_w.write(v);
+      last_cmd = v;
       if (out.help) {
         msg::TeamSignal t{uid, team, msg::SignalKind::help_request, out.help->threat, 0,
                           static_cast<float>(per.p.x), static_cast<float>(per.p.y), c.tick, 0};

@@ -146,7 +146,7 @@ TEST(mcap_reader, RefusesANonMcapFile) {
     EXPECT_NE(what.find("68 65 6c 6c"), std::string::npos) << what;  // "hell"
   }
   EXPECT_THROW(Reader(dir.file("missing.mcap")), Error);
-  test::write_all(path, {});
+  test::write_all(path, std::vector<std::uint8_t>{});
   EXPECT_THROW(Reader{path}, Error);
 }
 
