@@ -17,10 +17,13 @@ struct Verb {
 
 // Known verbs, in the order `swarm --help` shows them. Later nodes add theirs here.
 constexpr Verb kVerbs[] = {
+    {"launch", "run a manifest's matches: the bridge and one process per agent, with a result table"},
+    {"agent", "one vehicle's PFSM decision making as its own DDS participant"},
+    {"play", "matches between deciders in process (no DDS): win rates, jitter, deadlock"},
     {"demo", "two participants on different DDS vendors talking (the quick check)"},
     {"topics", "list the topics, their types and QoS"},
     {"echo", "print the samples of a topic as text"},
-    {"bench", "benchmarks (bench latency: round trip per vendor pair)"},
+    {"bench", "benchmarks: bench latency (round trip per vendor pair), bench sim (steps/s, ticks/s)"},
     {"record", "record topics into MCAP files (--recover rescues a cut-off file)"},
     {"replay", "publish an MCAP recording with its recorded timing"},
     {"info", "describe an MCAP file: time span, topics, types, counts, rates"},

@@ -30,7 +30,7 @@ cd "$src" || exit 1
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info bridge sim scripted; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
@@ -47,6 +47,12 @@ expect 2 "interface 'nope0' does not exist" -- "$bin/swarm" echo swarm/mocap/pos
 expect 2 "team topic: give the team's partition" -- "$bin/swarm" echo swarm/decision/transition
 expect 2 "--log-level: unknown level 'loud'" -- "$bin/swarm" echo swarm/mocap/pose --log-level loud
 expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --count 1 --timeout 0.2
+expect 2 "unknown decider 'mcts'" -- "$bin/swarm" play --red mcts
+expect 2 "--team: expected red or blue" -- "$bin/swarm" agent --id 1 --team green
+expect 2 "--id 9: team red has ids 1..3" -- "$bin/swarm" agent --id 9 --team red
+expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" launch nope.yaml
+printf 'name: x\nteam_size: 3\nred: {decider: chess}\n' > "$tmp/m.yaml"
+expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "$tmp/m.yaml"
 # Two processes, two vendors: echo on one prints what the demo talker on the other writes.
 expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone
 expect 0 "received 3 samples from the cyclone talker" -- "$bin/swarm" demo --count 3 --talker cyclone --listener fast
