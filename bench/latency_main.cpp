@@ -178,29 +178,6 @@ bool poll_until(const std::function<bool()>& f, std::chrono::milliseconds t) {
   return f();
 }
 
-class FastRawPinger final : public Pinger {
- public:
-  explicit FastRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl::FireCommand& c) { reply_.arrived(c.tick()); }) {}
-  bool ready(std::chrono::milliseconds t) override { return poll_until([&] { return dds_.matched(); }, t); }
-  bool ping(std::uint32_t i) override {
-    swarm_idl::FireCommand c;
-    c.tick(i);
-    dds_.write(c);
-    return reply_.wait_for(i, 1s);
-  }
-
- private:
-  Reply reply_;
-  FastRaw dds_;
-};
-
-void fast_raw_pong(int domain) {
-  FastRaw* self = nullptr;
-  FastRaw dds(domain, kPongTopic, kPingTopic, [&self](swarm_idl::FireCommand& c) { self->write(c); });
-  self = &dds;
-  while (!swarm::cli::g_stop) std::this_thread::sleep_for(20ms);
-}
-
 // Cyclone DDS through its C API and idlc's types, under the backend's configuration.
 class CycloneRaw {
  public:
@@ -244,28 +221,39 @@ class CycloneRaw {
   dds_entity_t domain_ = 0, pp_ = 0, writer_ = 0, reader_ = 0;
 };
 
-class CycloneRawPinger final : public Pinger {
+// The ping and pong sides over a vendor's own API, the same for both vendors.
+std::uint32_t tick_of(const swarm_idl::FireCommand& c) { return c.tick(); }
+std::uint32_t tick_of(const swarm_idl_FireCommand& c) { return c.tick; }
+void set_tick(swarm_idl::FireCommand& c, std::uint32_t t) { c.tick(t); }
+void set_tick(swarm_idl_FireCommand& c, std::uint32_t t) { c.tick = t; }
+
+template <class Dds, class Sample>
+class RawPinger final : public Pinger {
  public:
-  explicit CycloneRawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](swarm_idl_FireCommand& c) { reply_.arrived(c.tick); }) {}
+  explicit RawPinger(int domain) : dds_(domain, kPingTopic, kPongTopic, [this](Sample& c) { reply_.arrived(tick_of(c)); }) {}
   bool ready(std::chrono::milliseconds t) override { return poll_until([&] { return dds_.matched(); }, t); }
   bool ping(std::uint32_t i) override {
-    swarm_idl_FireCommand c{};
-    c.tick = i;
+    Sample c{};
+    set_tick(c, i);
     dds_.write(c);
     return reply_.wait_for(i, 1s);
   }
 
  private:
   Reply reply_;
-  CycloneRaw dds_;
+  Dds dds_;
 };
 
-void cyclone_raw_pong(int domain) {
-  CycloneRaw* self = nullptr;
-  CycloneRaw dds(domain, kPongTopic, kPingTopic, [&self](swarm_idl_FireCommand& c) { self->write(c); });
+template <class Dds, class Sample>
+void raw_pong(int domain) {
+  Dds* self = nullptr;
+  Dds dds(domain, kPongTopic, kPingTopic, [&self](Sample& c) { self->write(c); });
   self = &dds;
   while (!swarm::cli::g_stop) std::this_thread::sleep_for(20ms);
 }
+
+using FastRawPinger = RawPinger<FastRaw, swarm_idl::FireCommand>;
+using CycloneRawPinger = RawPinger<CycloneRaw, swarm_idl_FireCommand>;
 
 // Plain UDP on loopback: the floor. The pong learns the ping's port from its first datagram.
 class UdpPinger final : public Pinger {
@@ -412,8 +400,8 @@ int main(int argc, char** argv) {
     if (*pong) {
       if (kind == "udp") udp_pong(arg);
       else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);
-      else if (kind == "fast-raw") fast_raw_pong(arg);
-      else if (kind == "cyclone-raw") cyclone_raw_pong(arg);
+      else if (kind == "fast-raw") raw_pong<FastRaw, swarm_idl::FireCommand>(arg);
+      else if (kind == "cyclone-raw") raw_pong<CycloneRaw, swarm_idl_FireCommand>(arg);
       return 0;
     }
     std::printf("swarm bench latency: round trip of a 16-byte sample (swarm_idl::FireCommand), reliable keep-all,\n"

@@ -102,12 +102,15 @@ struct Bridge::Impl {
       pose_writer.write(delayed.front().second);
       delayed.pop_front();
     }
-    if (detections)
-      for (auto& d : detect_all(s, w)) {
-        if (!w.find(d.observer_id)->alive) continue;
-        d.stamp_ns = sim_ns(w.time_s);
-        detection_writer.write(d);
-      }
+    if (detections) publish_detections(w);
+  }
+
+  void publish_detections(const WorldState& w) {
+    for (auto& d : detect_all(scenario, w)) {
+      if (!w.find(d.observer_id)->alive) continue;
+      d.stamp_ns = sim_ns(w.time_s);
+      detection_writer.write(d);
+    }
   }
 
   // What a vehicle that joined late needs to answer this tick: its pose and detections again
@@ -115,11 +118,7 @@ struct Bridge::Impl {
   void republish(const WorldState& w) {
     for (const auto& v : w.vehicles)
       if (v.alive) pose_writer.write(pose_of(v, w.time_s));
-    for (auto& d : detect_all(scenario, w)) {
-      if (!w.find(d.observer_id)->alive) continue;
-      d.stamp_ns = sim_ns(w.time_s);
-      detection_writer.write(d);
-    }
+    publish_detections(w);
   }
 
   // Gathers this tick's commands: lockstep waits for them (bounded), real time takes the
