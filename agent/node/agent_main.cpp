@@ -15,6 +15,7 @@
 
 #include "scenario_flags.hpp"
 #include "swarm/agent/agent.hpp"
+#include "swarm/agent/observation.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/agent.hpp"
@@ -39,6 +40,7 @@ struct Inbox {
   int shots = 0;  // this match's launched missiles (the referee's SHOT events)
   std::uint32_t events = 0;  // this match's combat events received
   std::optional<msg::TransitionMatrix> matrix;
+  std::vector<std::uint16_t> killed;  // kills not yet taken out of the observation window
   bool destroyed = false;
   std::uint32_t match_id = 0;
 };
@@ -51,13 +53,16 @@ int main(int argc, char** argv) {
   swarm::sim::ScenarioFlags scenario;
   std::string log_level = "info", team_name, decider_name = "fsm", policy_file;
   int id = 0;
-  double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0;
+  double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0, matrix_wait_ms = 50;
   app.add_option("--id", id, "vehicle id (1..N: red first, then blue)")->required();
   app.add_option("--team", team_name, "red or blue")->required();
   app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm or ifelse")->capture_default_str();
   app.add_option("--policy", policy_file, "pfsm-rl: the linear policy file (default: the rule template)");
   app.add_option("--decision-period", period_s, "seconds of sim time between decisions")->capture_default_str();
   app.add_option("--pose-timeout", pose_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
+      ->capture_default_str();
+  app.add_option("--matrix-wait", matrix_wait_ms,
+                 "pfsm-drl: milliseconds to wait for the command center's P at a decision (then P^t; lockstep waits 300)")
       ->capture_default_str();
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
   scenario.add(app);
@@ -75,7 +80,8 @@ int main(int argc, char** argv) {
     ag::AgentConfig config;
     config.decider = ag::parse_decider(decider_name);
     config.decision_period_s = period_s;
-    auto external = std::make_shared<ag::ExternalMatrix>(1.0);
+    // A served P answers one decision's observation: it is used for that decision only.
+    auto external = std::make_shared<ag::ExternalMatrix>(0.5 * period_s);
     config.decider_config.external = external;
     if (!policy_file.empty()) config.decider_config.policy = ag::load_linear_policy(policy_file);
 
@@ -129,6 +135,7 @@ int main(int argc, char** argv) {
       if (m.vehicle_id != uid) return;
       std::lock_guard lock(in.m);
       in.matrix = m;
+      in.cv.notify_all();
     });
     auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
@@ -138,6 +145,7 @@ int main(int argc, char** argv) {
       if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
       if (e.kind == msg::CombatEventKind::kill) {
         in.dead.insert(e.target_id);  // its reports stay, unused: a late one cannot revive it
+        in.killed.push_back(e.target_id);
         in.cv.notify_all();
       }
       if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
@@ -151,15 +159,10 @@ int main(int argc, char** argv) {
     auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
     auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
     auto obs_w = p.writer<msg::Observation>(swarm::dds::topic::kObservation, mine);
-    // The network's input (#5): this agent's recent steps, and each teammate's and each
-    // seen enemy's recent positions, `kWindow` steps deep.
-    constexpr std::size_t kWindow = 16;
-    std::deque<msg::ObservationStep> own_window;
-    std::map<std::uint16_t, std::deque<msg::ObservationStep>> windows;
-    auto push = [&](std::deque<msg::ObservationStep>& q, const msg::ObservationStep& st) {
-      q.push_back(st);
-      if (q.size() > kWindow) q.pop_front();
-    };
+    // The network's input: this agent's recent steps, and each teammate's and each seen
+    // enemy's (the same window the in-process runner keeps).
+    ag::ObservationWindow window;
+    std::uint32_t model_version = 0, served = 0, missed = 0;
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
     // Every other agent reads and writes agent states: wait (bounded) until all have found
@@ -201,9 +204,9 @@ int main(int argc, char** argv) {
         in.match_id = c.match_id;
         in.destroyed = false;
         in.dead.clear();
+        in.killed.clear();
         in.shots = 0;
-        own_window.clear();
-        windows.clear();
+        window.clear();
         in.events = 0;
         // Reports already here with a higher tick are the last match's (ticks restart at 0).
         for (auto& [mid, list] : in.mates) std::erase_if(list, [&](const auto& r) { return r.tick > c.tick; });
@@ -261,13 +264,32 @@ int main(int argc, char** argv) {
           }
       const msg::Detections* det = in.detections && in.detections->tick == c.tick ? &*in.detections : nullptr;
       auto per = ag::perceive(*pose, s.missiles - in.shots, det, mates);
-      if (in.matrix) {
-        ag::Matrix m;
-        std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
-        external->set(m, now_s);  // its age counts from when it arrived
-        in.matrix.reset();
-      }
+      for (auto k : in.killed) window.forget(k);
+      in.killed.clear();
+      window.push(now_s, pose->motion, core->state(), mates, det, team);
+      external->clear();
       external->now(now_s);
+      if (core->decision_due(now_s)) {
+        // The observation goes out before the decision; pfsm-drl waits (bounded) for the
+        // command center's P for it, and decides on P^t without one.
+        obs_w.write(ag::observe(s, *core, per, window, c.tick));
+        if (config.decider == ag::DeciderKind::pfsm_drl && obs_w.matched() > 0) {
+          const auto wait = c.lockstep ? 300ms : std::chrono::milliseconds(static_cast<long>(matrix_wait_ms));
+          if (in.cv.wait_for(lock, wait, [&] { return in.matrix && in.matrix->tick == c.tick; })) {
+            ag::Matrix m;
+            std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
+            external->set(m, now_s);
+            ++served;
+            if (in.matrix->model_version != model_version) {
+              spdlog::info("agent {}: P from model version {}", id, in.matrix->model_version);
+              model_version = in.matrix->model_version;
+            }
+          } else if (++missed == 1 || missed % 50 == 0) {
+            spdlog::warn("agent {}: tick {}: no P from the command center after {} ms: deciding on P^t ({} times)", id,
+                         c.tick, std::chrono::duration_cast<std::chrono::milliseconds>(wait).count(), missed);
+          }
+        }
+      }
       lock.unlock();
 
       auto out = core->tick(s, per, now_s);
@@ -288,27 +310,7 @@ int main(int argc, char** argv) {
                           static_cast<float>(per.p.x), static_cast<float>(per.p.y), c.tick, 0};
         signal_w.write(t);
       }
-      {
-        const auto t = static_cast<float>(now_s);
-        push(own_window, {pose->motion, out.state, t});
-        for (const auto& m : mates) push(windows[m.id], {m.motion, m.state, t});
-        if (det)
-          for (const auto& d : det->seen)
-            if (d.team != team) push(windows[d.vehicle_id], {d.motion, msg::PfsmState::search, t});
-      }
       if (out.decided) {
-        msg::Observation o;
-        o.vehicle_id = uid;
-        o.team = team;
-        o.tick = c.tick;
-        o.missiles_left = static_cast<std::uint8_t>(std::max(0, per.missiles));
-        o.own_window.assign(own_window.begin(), own_window.end());
-        for (auto& [wid, q] : windows) {
-          bool mate = wid >= first && wid < first + size;
-          auto& list = mate ? o.teammates : o.enemies;
-          if (list.size() < 64 && !in.dead.count(wid)) list.push_back({wid, {q.begin(), q.end()}});
-        }
-        obs_w.write(o);
         msg::AgentState a;
         a.vehicle_id = uid;
         a.team = team;
@@ -326,9 +328,10 @@ int main(int argc, char** argv) {
     }
     if (core) report(in.match_id, *core);
     auto f = core ? core->figures() : ag::BehaviourFigures{};
-    spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches",
+    spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches, "
+                 "{} P served, {} decisions without one",
                  id, f.switches_per_min, f.oscillations, 100 * f.deadlock_fraction,
-                 core ? core->decider().rejected_matrices() : 0, source_switches);
+                 core ? core->decider().rejected_matrices() : 0, source_switches, served, missed);
     return 0;
   });
 }

@@ -1,5 +1,7 @@
 #include "swarm/agent/match.hpp"
 
+#include "swarm/agent/observation.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -23,11 +25,25 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
   sim::Rng rng(o.seed);
   auto w = sim::initial_world(s, rng);
   std::vector<AgentCore> agents;
-  for (const auto& v : w.vehicles) {
+  std::vector<ObservationWindow> windows(w.vehicles.size());
+  std::vector<std::shared_ptr<ExternalMatrix>> external(w.vehicles.size());
+  auto server_of = [&](msg::Team t) { return t == msg::Team::red ? o.red_server : o.blue_server; };
+  for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+    const auto& v = w.vehicles[i];
     bool red = v.team == msg::Team::red;
     int rank = red ? v.id - 1 : v.id - 1 - s.red.count;
-    agents.emplace_back(v.id, v.team, rank, red ? s.red.count : s.blue.count, red ? o.red : o.blue);
+    auto config = red ? o.red : o.blue;
+    if (config.decider == DeciderKind::pfsm_drl && server_of(v.team)) {
+      // Its own source of P, valid for the decision it was served for only.
+      external[i] = std::make_shared<ExternalMatrix>(0.5 * config.decision_period_s);
+      config.decider_config.external = external[i];
+    }
+    agents.emplace_back(v.id, v.team, rank, red ? s.red.count : s.blue.count, std::move(config));
   }
+  std::vector<Perception> percepts(w.vehicles.size());
+  std::vector<msg::Observation> asks;
+  std::vector<std::size_t> asking;
+  std::vector<std::optional<Matrix>> served;
   // What the DDS agents have from each other: the state each reported at its last decision,
   // used from the tick after it was sent.
   std::map<std::uint16_t, std::vector<TeammateReport>> reports;  // by vehicle: the last two
@@ -38,6 +54,7 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
   while (!w.finished()) {
     auto seen = sim::detect_all(s, w);
     fires.clear();
+    std::vector<std::vector<TeammateReport>> mates_of(w.vehicles.size());
     std::vector<std::pair<std::uint16_t, TeammateReport>> new_reports;
     for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
       const auto& v = w.vehicles[i];
@@ -54,7 +71,36 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
           }
       }
       auto own = sim::pose_of(v, w.time_s);
-      auto p = perceive(own, v.missiles, &seen[i], mates);
+      percepts[i] = perceive(own, v.missiles, &seen[i], mates);
+      windows[i].push(w.time_s, own.motion, agents[i].state(), mates, &seen[i], v.team);
+      mates_of[i] = std::move(mates);
+    }
+    // The network's turn: each team's deciding agents, batched, before they decide.
+    for (auto team : {msg::Team::red, msg::Team::blue}) {
+      auto* server = server_of(team);
+      if (!server) continue;
+      asks.clear();
+      asking.clear();
+      for (std::size_t i = 0; i < w.vehicles.size(); ++i)
+        if (external[i] && w.vehicles[i].alive && w.vehicles[i].team == team && agents[i].decision_due(w.time_s)) {
+          asks.push_back(observe(s, agents[i], percepts[i], windows[i], w.tick));
+          asking.push_back(i);
+        }
+      if (asks.empty()) continue;
+      served.assign(asks.size(), std::nullopt);
+      server->serve(asks, served);
+      for (std::size_t k = 0; k < asking.size(); ++k) {
+        auto& ext = *external[asking[k]];
+        ext.now(w.time_s);
+        if (served[k]) ext.set(*served[k], w.time_s);
+        else ext.clear();  // nothing served: P^t
+      }
+    }
+    for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+      const auto& v = w.vehicles[i];
+      if (!v.alive) continue;
+      const auto& p = percepts[i];
+      auto own = sim::pose_of(v, w.time_s);
       auto t0 = std::chrono::steady_clock::now();
       auto out = agents[i].tick(s, p, w.time_s);
       if (o.tick_us)
@@ -71,7 +117,11 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
     }
     events.clear();
     sim::step(s, w, cmds, fires, rng, events);
+    for (auto team : {msg::Team::red, msg::Team::blue})
+      if (auto* server = server_of(team)) server->step_done(w, events);
     for (const auto& e : events) {
+      if (e.kind == msg::CombatEventKind::kill)
+        for (auto& win : windows) win.forget(e.target_id);
       auto* shooter = w.find(e.shooter_id);
       if (!shooter) continue;
       auto& team = shooter->team == msg::Team::red ? r.red : r.blue;

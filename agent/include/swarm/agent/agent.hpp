@@ -37,7 +37,11 @@ class AgentCore {
   AgentOutput tick(const sim::Scenario& s, const Perception& p, double time_s);
 
   std::uint16_t id() const { return id_; }
+  msg::Team team() const { return team_; }
   State state() const { return state_; }
+  const AgentConfig& config() const { return config_; }
+  // Whether tick() at `time_s` will decide (the node asks the command center for P first).
+  bool decision_due(double time_s) const { return time_s + 1e-9 >= next_decision_s_; }
   const Decider& decider() const { return *decider_; }
   BehaviourFigures figures() const { return metrics_.figures(); }
 

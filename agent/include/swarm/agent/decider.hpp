@@ -72,6 +72,7 @@ class ExternalMatrix {
     p_ = p;
     at_s_ = time_s;
   }
+  void clear() { p_.reset(); }
   void now(double time_s) { now_s_ = time_s; }
   std::optional<Matrix> get() const {
     if (!p_ || now_s_ - at_s_ > max_age_s_) return std::nullopt;

@@ -3,14 +3,32 @@
 #pragma once
 
 #include "swarm/agent/agent.hpp"
+#include "swarm/msg/agent.hpp"
+#include "swarm/msg/world.hpp"
 
 namespace swarm::agent {
+
+// Serves P in process to one team's pfsm-drl agents: the trainer's or the evaluator's network
+// (over DDS the command center does it, from the same observations). It also sees every step
+// (for rewards). Called on the match's thread.
+class MatrixServer {
+ public:
+  virtual ~MatrixServer() = default;
+  // The observations of the team's agents that decide this tick, in vehicle order; fill one
+  // P per observation (nullopt: the agent decides on P^t).
+  virtual void serve(const std::vector<msg::Observation>& obs, std::vector<std::optional<Matrix>>& p) = 0;
+  // After each step: the world and the referee's events of that step.
+  virtual void step_done(const sim::WorldState&, const std::vector<msg::CombatEvent>&) {}
+};
 
 struct MatchOptions {
   std::uint64_t seed = 1;
   AgentConfig red, blue;  // each team's decider and settings
   // If set, the wall time of every AgentCore::tick (decision, action and DWA), microseconds.
   std::vector<double>* tick_us = nullptr;
+  // In-process P for each team's pfsm-drl agents (P^t for them if null).
+  MatrixServer* red_server = nullptr;
+  MatrixServer* blue_server = nullptr;
 };
 
 struct TeamResult {

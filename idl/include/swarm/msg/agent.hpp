@@ -74,6 +74,9 @@ struct Observation {
   Team team = Team::red;
   std::uint32_t tick = 0;
   std::uint8_t missiles_left = 0;
+  PfsmState state = PfsmState::search;
+  std::array<float, 25> template_p{};
+  std::array<float, 8> conditions{};
   std::vector<ObservationStep> own_window;
   std::vector<TrackWindow> teammates;
   std::vector<TrackWindow> enemies;
@@ -84,6 +87,9 @@ struct Observation {
     v.field("team", m.team);
     v.field("tick", m.tick);
     v.field("missiles_left", m.missiles_left);
+    v.field("state", m.state);
+    v.field("template_p", m.template_p);
+    v.field("conditions", m.conditions);
     v.field("own_window", m.own_window, Bound{32});
     v.field("teammates", m.teammates, Bound{64});
     v.field("enemies", m.enemies, Bound{64});
