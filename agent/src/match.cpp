@@ -106,6 +106,7 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
       if (o.tick_us)
         o.tick_us->push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
       cmds[i] = out.command;
+      if (o.states) o.states->push_back({w.time_s, v.id, out.state});
       if (out.fire_at) fires.push_back({v.id, *out.fire_at});
       if (out.decided)
         new_reports.push_back({v.id, {v.id, own.motion, out.state, out.help ? out.help->threat : std::uint16_t{0}, w.tick}});

@@ -29,7 +29,7 @@ std::span<const TopicInfo> topics() {
        false, "velocity set-point per vehicle"},
       {topic::kFireCmd, ts<FireCommand>(), qos::command(), false, "missile launches"},
       {topic::kAgentState, ts<AgentState>(), qos::state(), false, "each agent's PFSM state"},
-      {topic::kObservation, ts<Observation>(), qos::telemetry(), true,
+      {topic::kObservation, ts<Observation>(), qos::command(), true,
        "the network's input window per agent"},
       {topic::kTeamSignal, ts<TeamSignal>(), qos::command(), true, "help requests and answers"},
       {topic::kTransition, ts<TransitionMatrix>(), qos::with_deadline(qos::state(), kTransitionDeadlineS),

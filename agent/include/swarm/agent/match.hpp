@@ -29,6 +29,13 @@ struct MatchOptions {
   // In-process P for each team's pfsm-drl agents (P^t for them if null).
   MatrixServer* red_server = nullptr;
   MatrixServer* blue_server = nullptr;
+  // If set, every live agent's state at every tick (for state timelines).
+  struct StateSample {
+    double time_s;
+    std::uint16_t id;
+    State state;
+  };
+  std::vector<StateSample>* states = nullptr;
 };
 
 struct TeamResult {

@@ -1,0 +1,56 @@
+// PPO (actor-critic, GAE, clipped surrogate) on the compound network, with the paper's loss
+// regularisers, and checkpoints that resume exactly (network, both optimisers, the trainer's
+// random generator and episode). Not thread-safe.
+#pragma once
+
+#include <random>
+#include <string>
+
+#include "swarm/cc/reward.hpp"
+
+namespace swarm::cc {
+
+struct UpdateStats {
+  double policy_loss = 0, value_loss = 0, entropy = 0, template_distance = 0, approx_kl = 0;
+  std::int64_t samples = 0;
+};
+
+class Ppo {
+ public:
+  explicit Ppo(const TrainConfig& config);
+  PolicyNet& net() { return net_; }
+  const TrainConfig& config() const { return config_; }
+
+  // Advantages by GAE over each trajectory, then `epochs` passes of minibatch updates.
+  UpdateStats update(const std::vector<Trajectory>& data, std::mt19937_64& rng);
+
+  // The loss terms of one minibatch (exposed for the tests).
+  struct Loss {
+    torch::Tensor total, policy, value, entropy, template_distance, offdiagonal;
+  };
+  Loss loss(const Batch& b, const torch::Tensor& actions, const torch::Tensor& old_logp, const torch::Tensor& advantages,
+            const torch::Tensor& returns);
+
+  // Checkpoint: everything to resume, written atomically (a reader never sees half a file).
+  void save(const std::string& path, int episode, const std::mt19937_64& rng) const;
+  // Returns the episode to resume from; restores `rng`.
+  int load(const std::string& path, std::mt19937_64& rng);
+
+ private:
+  TrainConfig config_;
+  PolicyNet net_;
+  std::unique_ptr<torch::optim::Adam> actor_, critic_;
+};
+
+// The network alone from a checkpoint (for serving and evaluation), and its version (the
+// episode it was saved after). Throws swarm::Error naming the file.
+struct LoadedModel {
+  PolicyNet net{nullptr};
+  std::uint32_t version = 0;
+};
+LoadedModel load_model(const std::string& path);
+
+// The linear policy (PFSM-RL) as agent/'s LinearPolicy, for `swarm agent --policy`.
+agent::LinearPolicy export_linear(PolicyNet& net);
+
+}  // namespace swarm::cc

@@ -1,0 +1,62 @@
+// The reward of one team's agents, per decision (config.hpp's RewardConfig), and the server
+// that collects decisions for PPO or only keeps the score. One RolloutServer per team and
+// match: it answers the match runner's MatrixServer calls with the network's P (sampling the
+// row in training, as-is in evaluation), and turns the referee's events into rewards.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <random>
+
+#include "swarm/agent/match.hpp"
+#include "swarm/cc/network.hpp"
+
+namespace swarm::cc {
+
+struct Sample {  // one decision of one agent
+  msg::Observation obs;
+  int action = 0;     // the successor state taken
+  float logp = 0;     // log P(state, action) when it was taken
+  float value = 0;
+  float reward = 0;   // from this decision to the next
+  bool last = false;  // the agent's last decision of the match (destroyed, or the match ended)
+};
+using Trajectory = std::vector<Sample>;
+
+class RolloutServer final : public agent::MatrixServer {
+ public:
+  // `net` may be null (no network: only the score is kept). `sample`: draw the successor
+  // from the row (training); otherwise the agent takes P's argmax (evaluation).
+  RolloutServer(msg::Team team, const RewardConfig& reward, PolicyNet* net, bool sample, std::uint64_t seed);
+
+  void serve(const std::vector<msg::Observation>& obs, std::vector<std::optional<agent::Matrix>>& p) override;
+  void step_done(const sim::WorldState& w, const std::vector<msg::CombatEvent>& events) override;
+
+  // After the match: each agent's decisions (only if a network served them).
+  std::vector<Trajectory> take_trajectories();
+  // The mean over the team's agents of their summed reward (combat and outcome terms, and
+  // the P terms for agents the network served).
+  double mean_reward() const;
+  double inference_ms() const { return inference_ms_; }
+
+ private:
+  struct Agent {
+    Trajectory steps;
+    double total = 0;       // everything this agent earned
+    float pending = 0;      // earned since its last decision, before it has one
+    bool done = false;
+    std::optional<int> left;  // the state it last switched out of, and when
+    float left_at = 0;
+  };
+  void add(std::uint16_t id, double r);
+  msg::Team team_;
+  RewardConfig reward_;
+  PolicyNet* net_;
+  bool sample_;
+  std::mt19937_64 rng_;
+  std::map<std::uint16_t, Agent> agents_;
+  double inference_ms_ = 0;
+  bool ended_ = false;
+};
+
+}  // namespace swarm::cc

@@ -1,0 +1,218 @@
+#include "swarm/cc/ppo.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "swarm/dds/error.hpp"
+
+namespace swarm::cc {
+namespace {
+
+torch::Tensor scalar(double v) { return torch::tensor({v}, torch::kFloat64); }
+
+void write_network(torch::serialize::OutputArchive& ar, const NetworkConfig& n, bool linear) {
+  ar.write("stream_hidden", scalar(n.stream_hidden));
+  ar.write("hidden", scalar(n.hidden));
+  ar.write("attention_tau_m", scalar(n.attention_tau_m));
+  ar.write("template_weight", scalar(n.template_weight));
+  ar.write("linear", scalar(linear ? 1 : 0));
+}
+
+double read_scalar(torch::serialize::InputArchive& ar, const char* key) {
+  torch::Tensor t;
+  ar.read(key, t);
+  return t.item<double>();
+}
+
+std::pair<NetworkConfig, bool> read_network(torch::serialize::InputArchive& ar) {
+  NetworkConfig n;
+  n.stream_hidden = static_cast<int>(read_scalar(ar, "stream_hidden"));
+  n.hidden = static_cast<int>(read_scalar(ar, "hidden"));
+  n.attention_tau_m = read_scalar(ar, "attention_tau_m");
+  n.template_weight = read_scalar(ar, "template_weight");
+  return {n, read_scalar(ar, "linear") != 0};
+}
+
+template <class F>
+auto guarded(const std::string& path, const char* what, F&& f) {
+  try {
+    return f();
+  } catch (const c10::Error& e) {
+    std::string msg = e.what_without_backtrace();
+    throw Error(fmt::format("{}: cannot {} ({})", path, what, msg.substr(0, msg.find('\n'))));
+  }
+}
+
+}  // namespace
+
+Ppo::Ppo(const TrainConfig& config) : config_(config) {
+  torch::manual_seed(config_.seed);
+  net_ = PolicyNet(config_.network, config_.linear);
+  actor_ = std::make_unique<torch::optim::Adam>(net_->actor_parameters(), torch::optim::AdamOptions(config_.ppo.actor_lr));
+  critic_ = std::make_unique<torch::optim::Adam>(net_->critic_parameters(), torch::optim::AdamOptions(config_.ppo.critic_lr));
+}
+
+Ppo::Loss Ppo::loss(const Batch& b, const torch::Tensor& actions, const torch::Tensor& old_logp, const torch::Tensor& advantages,
+                    const torch::Tensor& returns) {
+  const auto& c = config_.ppo;
+  auto out = net_->forward(b);
+  auto logp = out.logp_row.gather(1, actions.view({-1, 1})).squeeze(1);
+  auto ratio = torch::exp(logp - old_logp);
+  auto surrogate = torch::min(ratio * advantages, torch::clamp(ratio, 1 - c.clip, 1 + c.clip) * advantages);
+  Loss l;
+  l.policy = -surrogate.mean();
+  l.entropy = -(out.logp_row.exp() * out.logp_row).sum(1).mean();
+  l.value = torch::mse_loss(out.value, returns);
+  l.template_distance = (out.p - b.template_p).pow(2).sum(1).mean();
+  auto diag = out.p.view({-1, kStates, kStates}).diagonal(0, 1, 2);  // [B, 5]
+  l.offdiagonal = (1 - diag).mean();
+  l.total = l.policy - c.entropy * l.entropy + c.lambda1 * l.offdiagonal + c.lambda2 * l.template_distance + l.value;
+  return l;
+}
+
+UpdateStats Ppo::update(const std::vector<Trajectory>& data, std::mt19937_64& rng) {
+  const auto& c = config_.ppo;
+  std::vector<const msg::Observation*> obs;
+  std::vector<std::int64_t> actions;
+  std::vector<float> old_logp, adv, ret;
+  for (const auto& traj : data) {
+    std::vector<float> a(traj.size());
+    float gae = 0;
+    for (std::size_t k = traj.size(); k-- > 0;) {
+      const auto& s = traj[k];
+      const bool terminal = s.last || k + 1 == traj.size();
+      const float next = terminal ? 0.0f : traj[k + 1].value;
+      const float delta = s.reward + static_cast<float>(c.gamma) * next - s.value;
+      gae = delta + (terminal ? 0.0f : static_cast<float>(c.gamma * c.gae_lambda) * gae);
+      a[k] = gae;
+    }
+    for (std::size_t k = 0; k < traj.size(); ++k) {
+      obs.push_back(&traj[k].obs);
+      actions.push_back(traj[k].action);
+      old_logp.push_back(traj[k].logp);
+      adv.push_back(a[k]);
+      ret.push_back(a[k] + traj[k].value);
+    }
+  }
+  UpdateStats st;
+  st.samples = static_cast<std::int64_t>(obs.size());
+  if (obs.empty()) return st;
+  auto all = make_batch(obs, net_->normaliser());
+  auto t_actions = torch::tensor(actions, torch::kInt64);
+  auto t_old = torch::tensor(old_logp);
+  auto t_adv = torch::tensor(adv);
+  t_adv = (t_adv - t_adv.mean()) / (t_adv.std() + 1e-8);
+  auto t_ret = torch::tensor(ret);
+  std::vector<std::int64_t> order(obs.size());
+  int batches = 0;
+  for (int epoch = 0; epoch < c.epochs; ++epoch) {
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t at = 0; at < order.size(); at += static_cast<std::size_t>(c.minibatch)) {
+      auto n = std::min<std::size_t>(static_cast<std::size_t>(c.minibatch), order.size() - at);
+      auto idx = torch::tensor(std::vector<std::int64_t>(order.begin() + static_cast<std::ptrdiff_t>(at),
+                                                         order.begin() + static_cast<std::ptrdiff_t>(at + n)), torch::kInt64);
+      auto l = loss(all.index(idx), t_actions.index_select(0, idx), t_old.index_select(0, idx), t_adv.index_select(0, idx),
+                    t_ret.index_select(0, idx));
+      actor_->zero_grad();
+      critic_->zero_grad();
+      l.total.backward();
+      torch::nn::utils::clip_grad_norm_(net_->parameters(), c.max_grad_norm);
+      actor_->step();
+      critic_->step();
+      {
+        torch::NoGradGuard g;
+        auto out = net_->forward(all.index(idx));
+        auto logp = out.logp_row.gather(1, t_actions.index_select(0, idx).view({-1, 1})).squeeze(1);
+        st.approx_kl += (t_old.index_select(0, idx) - logp).mean().item<double>();
+      }
+      st.policy_loss += l.policy.item<double>();
+      st.value_loss += l.value.item<double>();
+      st.entropy += l.entropy.item<double>();
+      st.template_distance += l.template_distance.item<double>();
+      ++batches;
+    }
+  }
+  for (double* v : {&st.policy_loss, &st.value_loss, &st.entropy, &st.template_distance, &st.approx_kl}) *v /= batches;
+  return st;
+}
+
+void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng) const {
+  torch::serialize::OutputArchive ar, net, actor, critic;
+  net_->save(net);
+  actor_->save(actor);
+  critic_->save(critic);
+  ar.write("net", net);
+  ar.write("actor", actor);
+  ar.write("critic", critic);
+  write_network(ar, config_.network, config_.linear);
+  ar.write("episode", scalar(episode));
+  std::ostringstream r;
+  r << rng;
+  auto text = r.str();
+  ar.write("rng", torch::from_blob(text.data(), {static_cast<std::int64_t>(text.size())}, torch::kUInt8).clone());
+  auto tmp = path + ".tmp";
+  guarded(path, "write the checkpoint", [&] {
+    ar.save_to(tmp);
+    return 0;
+  });
+  std::filesystem::rename(tmp, path);
+}
+
+int Ppo::load(const std::string& path, std::mt19937_64& rng) {
+  return guarded(path, "read the checkpoint", [&] {
+    torch::serialize::InputArchive ar, net, actor, critic;
+    ar.load_from(path);
+    auto [n, linear] = read_network(ar);
+    if (n.stream_hidden != config_.network.stream_hidden || n.hidden != config_.network.hidden || linear != config_.linear)
+      throw Error(fmt::format("{}: the checkpoint's network (stream_hidden {}, hidden {}, {}) is not the config's", path,
+                              n.stream_hidden, n.hidden, linear ? "linear" : "compound"));
+    ar.read("net", net);
+    ar.read("actor", actor);
+    ar.read("critic", critic);
+    net_->load(net);
+    actor_->load(actor);
+    critic_->load(critic);
+    torch::Tensor t;
+    ar.read("rng", t);
+    std::string text(reinterpret_cast<const char*>(t.data_ptr<std::uint8_t>()), static_cast<std::size_t>(t.numel()));
+    std::istringstream in(text);
+    in >> rng;
+    return static_cast<int>(read_scalar(ar, "episode"));
+  });
+}
+
+LoadedModel load_model(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such model file", path));
+  return guarded(path, "read the model", [&] {
+    torch::serialize::InputArchive ar, net;
+    ar.load_from(path);
+    auto [n, linear] = read_network(ar);
+    LoadedModel m;
+    m.net = PolicyNet(n, linear);
+    ar.read("net", net);
+    m.net->load(net);
+    m.net->eval();
+    m.version = static_cast<std::uint32_t>(read_scalar(ar, "episode"));
+    return m;
+  });
+}
+
+agent::LinearPolicy export_linear(PolicyNet& net) {
+  if (!net->linear()) throw Error("export_linear: the network is not the linear policy (train with linear: true)");
+  auto* layer = net->policy_head()->ptr(0)->as<torch::nn::Linear>();
+  auto w = layer->weight.detach().contiguous();
+  auto b = layer->bias.detach().contiguous();
+  agent::LinearPolicy p;
+  for (int k = 0; k < kStates * kStates; ++k) {
+    for (int i = 0; i < agent::kFeatures; ++i) p.w[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = w[k][i].item<float>();
+    p.w[static_cast<std::size_t>(k)][agent::kFeatures] = b[k].item<float>();
+  }
+  return p;
+}
+
+}  // namespace swarm::cc

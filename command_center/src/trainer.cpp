@@ -1,0 +1,100 @@
+#include "swarm/cc/trainer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+namespace swarm::cc {
+
+std::uint64_t match_seed(std::uint64_t seed, int episode, int match) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(episode) * 1000003ull + static_cast<std::uint64_t>(match);
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  return x % 1000000007ull + 1;
+}
+
+Trainer::Trainer(TrainConfig config, sim::Scenario scenario)
+    : config_(std::move(config)), scenario_(std::move(scenario)), ppo_(config_), rng_(config_.seed) {}
+
+EpisodeLog Trainer::episode(int e) {
+  auto t0 = std::chrono::steady_clock::now();
+  EpisodeLog log;
+  log.episode = e;
+  log.team_size = config_.team_sizes[static_cast<std::size_t>(e) % config_.team_sizes.size()];
+  auto s = scenario_;
+  s.red.count = s.blue.count = log.team_size;
+  agent::MatchOptions o;
+  o.red.decider = agent::DeciderKind::pfsm_drl;
+  o.red.decision_period_s = config_.decision_period_s;
+  o.blue.decider = agent::parse_decider(config_.enemy);
+  o.blue.decision_period_s = config_.decision_period_s;
+  std::vector<Trajectory> data;
+  double reward = 0, inference = 0;
+  std::int64_t calls = 0;
+  auto& net = ppo_.net();
+  net->eval();
+  for (int m = 0; m < config_.matches_per_episode; ++m) {
+    o.seed = match_seed(config_.seed, e, m);
+    RolloutServer server(msg::Team::red, config_.reward, &net, true, rng_());
+    o.red_server = &server;
+    auto r = agent::play_match(s, o);
+    log.wins += r.outcome == msg::MatchOutcome::red_win;
+    log.losses += r.outcome == msg::MatchOutcome::blue_win;
+    log.draws += r.outcome == msg::MatchOutcome::draw;
+    reward += server.mean_reward();
+    inference += server.inference_ms();
+    for (auto& t : server.take_trajectories()) {
+      calls += static_cast<std::int64_t>(t.size());
+      data.push_back(std::move(t));
+    }
+  }
+  log.matches = config_.matches_per_episode;
+  log.mean_reward = reward / log.matches;
+  log.inference_ms = calls ? inference / static_cast<double>(calls) : 0;
+  if (e == 0) {
+    // The normaliser: mean and std of position and velocity over all agents' observed steps.
+    double n = 0, sx = 0, sy = 0, sp = 0, sv = 0;
+    for (const auto& t : data)
+      for (const auto& smp : t)
+        for (const auto& st : smp.obs.own_window) {
+          n += 1;
+          sx += st.motion.x_m;
+          sy += st.motion.y_m;
+        }
+    if (n > 0) {
+      Normaliser nm;
+      nm.mean_x = static_cast<float>(sx / n);
+      nm.mean_y = static_cast<float>(sy / n);
+      for (const auto& t : data)
+        for (const auto& smp : t)
+          for (const auto& st : smp.obs.own_window) {
+            sp += std::pow(st.motion.x_m - nm.mean_x, 2) + std::pow(st.motion.y_m - nm.mean_y, 2);
+            sv += std::pow(st.motion.vx_mps, 2) + std::pow(st.motion.vy_mps, 2);
+          }
+      nm.std_p = static_cast<float>(std::max(0.1, std::sqrt(sp / (2 * n))));
+      nm.std_v = static_cast<float>(std::max(0.05, std::sqrt(sv / (2 * n))));
+      net->set_normaliser(nm);
+    }
+  }
+  net->train();
+  auto t1 = std::chrono::steady_clock::now();
+  log.update = ppo_.update(data, rng_);
+  log.update_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  net->eval();
+  log.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return log;
+}
+
+void Trainer::run(const std::string& checkpoint, bool resume, const std::function<void(const EpisodeLog&)>& on_episode,
+                  const std::atomic<bool>* stop) {
+  if (resume && !checkpoint.empty() && std::filesystem::exists(checkpoint)) next_ = ppo_.load(checkpoint, rng_);
+  while (next_ < config_.episodes && !(stop && *stop)) {
+    auto log = episode(next_);
+    ++next_;
+    if (!checkpoint.empty()) ppo_.save(checkpoint, next_, rng_);
+    if (on_episode) on_episode(log);
+  }
+}
+
+}  // namespace swarm::cc
