@@ -40,6 +40,11 @@ torch::Tensor pad_to(const torch::Tensor& t, std::int64_t dim1) {
 
 }  // namespace
 
+torch::Tensor attention_weights(const torch::Tensor& dist, const torch::Tensor& mask, double tau) {
+  auto w = torch::softmax((-dist / tau).masked_fill(~mask, kMasked), 1);
+  return w * mask.to(w.scalar_type());
+}
+
 torch::Tensor allowed_mask() {
   auto m = torch::zeros({kStates * kStates}, torch::kBool);
   auto a = m.accessor<bool, 1>();
@@ -166,7 +171,7 @@ PolicyNetImpl::PolicyNetImpl(NetworkConfig config, bool linear) : config_(config
   auto* last = policy_->ptr(policy_->size() - 1)->as<nn::Linear>();
   last->weight.zero_();
   last->bias.zero_();
-  mask_ = register_buffer("mask", allowed_mask());
+  mask_ = allowed_mask();  // from the code, not the file (and never converted by to())
   norm_ = register_buffer("normaliser", torch::tensor({11.0f, 7.5f, 5.0f, 1.0f}));
 }
 
@@ -180,7 +185,7 @@ PolicyNetImpl::Stream PolicyNetImpl::make_stream(const std::string& name) {
 }
 
 torch::Tensor PolicyNetImpl::run_stream(Stream& s, const torch::Tensor& x) {
-  if (x.size(0) == 0) return torch::zeros({0, config_.stream_hidden});
+  if (x.size(0) == 0) return torch::zeros({0, config_.stream_hidden}, x.options());
   auto h = torch::relu(s.conv->forward(x.transpose(1, 2)));    // [N, H, T]
   h = torch::max_pool1d(h, 2).transpose(1, 2);                 // [N, T/2, H]
   h = torch::relu(s.fc->forward(h));
@@ -197,17 +202,16 @@ Output PolicyNetImpl::forward(const Batch& b) {
   } else {
     auto r_a = run_stream(agent_, b.own);
     const auto E = b.enemies.size(1);
-    torch::Tensor r_e = torch::zeros({B, config_.stream_hidden});
+    torch::Tensor r_e = torch::zeros({B, config_.stream_hidden}, b.own.options());
     if (E > 0) {
       auto e = run_stream(enemy_, b.enemies.reshape({B * E, kWindow, kStepFeatures})).reshape({B, E, -1});
-      auto m = b.enemy_mask.to(torch::kFloat).unsqueeze(2);
+      auto m = b.enemy_mask.to(e.scalar_type()).unsqueeze(2);
       r_e = (e * m).sum(1) / m.sum(1).clamp_min(1.0);  // mean over the enemies seen
     }
-    torch::Tensor r_t = torch::zeros({B, config_.stream_hidden});
+    torch::Tensor r_t = torch::zeros({B, config_.stream_hidden}, b.own.options());
     if (b.mates.size(1) > 0) {
       auto e = mate_embed_->forward(b.mates);                                           // [B, M, H]
-      auto w = torch::softmax((-b.mate_dist / config_.attention_tau_m).masked_fill(~b.mate_mask, kMasked), 1);
-      w = w * b.mate_mask.to(torch::kFloat);                                             // no teammate: all 0
+      auto w = attention_weights(b.mate_dist, b.mate_mask, config_.attention_tau_m);
       r_t = torch::bmm(w.unsqueeze(1), e).squeeze(1);
     }
     r_t = mate_fc_->forward(r_t);
@@ -225,7 +229,8 @@ Output PolicyNetImpl::forward(const Batch& b) {
 }
 
 Normaliser PolicyNetImpl::normaliser() const {
-  auto a = norm_.accessor<float, 1>();
+  auto f = norm_.to(torch::kFloat);
+  auto a = f.accessor<float, 1>();
   return {a[0], a[1], a[2], a[3]};
 }
 

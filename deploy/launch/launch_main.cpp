@@ -167,6 +167,13 @@ int main(int argc, char** argv) {
       std::ofstream(fs::path(run_dir) / "pids.txt", std::ios::app) << name << " " << pid << "\n";
       spdlog::debug("launch: {} is pid {}", name, pid);
     };
+    // Each pfsm-drl team with a model gets its command center, started first.
+    for (const auto* t : {&m.red, &m.blue})
+      if (!t->model.empty())
+        launch(fmt::format("center-{}", t == &m.red ? "red" : "blue"),
+               {"center", "--team", t == &m.red ? "red" : "blue", "--model", t->model, "--backend", m.backend, "--domain",
+                std::to_string(domain), "--log-level", log_level},
+               false);
     for (int i = 1; i <= 2 * m.team_size; ++i) {
       bool red = i <= m.team_size;
       const auto& t = red ? m.red : m.blue;

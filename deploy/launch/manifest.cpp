@@ -33,11 +33,14 @@ TeamEntry team(const std::string& path, const YAML::Node& root, const std::strin
   if (!n.IsMap()) fail(path, n, fmt::format("field '{}' must be a mapping like {{decider: fsm}}", key));
   for (const auto& kv : n) {
     auto k = kv.first.as<std::string>();
-    if (k != "decider" && k != "policy") fail(path, kv.first, fmt::format("unknown field '{}.{}'", key, k));
+    if (k != "decider" && k != "policy" && k != "model") fail(path, kv.first, fmt::format("unknown field '{}.{}'", key, k));
   }
   TeamEntry t;
   t.decider = get<std::string>(path, n, "decider", fallback.decider);
   t.policy = get<std::string>(path, n, "policy", "");
+  t.model = get<std::string>(path, n, "model", "");
+  if (!t.model.empty() && t.decider != "pfsm-drl")
+    fail(path, n["model"], fmt::format("field '{}.model': only pfsm-drl takes P from a command center", key));
   static const std::set<std::string> deciders{"pfsm-drl", "pfsm-rl", "fsm", "ifelse"};
   if (!deciders.count(t.decider))
     fail(path, n["decider"], fmt::format("field '{}.decider': unknown decider '{}' (pfsm-drl, pfsm-rl, fsm, ifelse)", key, t.decider));

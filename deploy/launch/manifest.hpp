@@ -9,6 +9,7 @@ namespace swarm::launch {
 struct TeamEntry {
   std::string decider = "fsm";
   std::string policy;  // pfsm-rl policy file
+  std::string model;   // pfsm-drl: the command center's model (swarm center runs for the team)
 };
 
 struct Manifest {
@@ -21,7 +22,7 @@ struct Manifest {
   double speed = 1.0;  // real time: sim seconds per wall second
   std::string backend = "cyclone";
   double decision_period_s = 0.2;
-  TeamEntry red, blue{"ifelse", {}};
+  TeamEntry red, blue{"ifelse", {}, {}};
   bool record = false;
 };
 

@@ -83,10 +83,14 @@ class PolicyNetImpl : public torch::nn::Module {
   Stream agent_{}, enemy_{};
   torch::nn::Sequential mate_embed_{nullptr}, mate_fc_{nullptr};
   torch::nn::Sequential policy_{nullptr}, critic_{nullptr};
-  torch::Tensor mask_;   // [25] allowed transitions (buffer)
+  torch::Tensor mask_;   // [25] allowed transitions
   torch::Tensor norm_;   // [4] normaliser (buffer)
 };
 TORCH_MODULE(PolicyNet);
+
+// TeammateNet's relational attention: alpha_ij = softmax_j(-d_ij / tau) over the real
+// teammates ([B, M] each; a row without teammates is all zero).
+torch::Tensor attention_weights(const torch::Tensor& dist, const torch::Tensor& mask, double tau);
 
 // The allowed-transition mask of agent/pfsm.hpp as a [25] bool tensor.
 torch::Tensor allowed_mask();

@@ -1,0 +1,120 @@
+// The compound network: P is row-stochastic and respects the mask for any team size, the
+// attention weights sum to 1, P starts as the (softened) rule template, and the linear policy
+// exports to the agent's LinearPolicy with the same P.
+#include <gtest/gtest.h>
+
+#include "observations.hpp"
+#include "swarm/agent/pfsm.hpp"
+#include "swarm/cc/network.hpp"
+#include "swarm/cc/ppo.hpp"
+
+namespace {
+
+using namespace swarm;
+
+std::vector<const msg::Observation*> pointers(const std::vector<msg::Observation>& v) {
+  std::vector<const msg::Observation*> p;
+  for (const auto& o : v) p.push_back(&o);
+  return p;
+}
+
+void expect_valid(const torch::Tensor& P) {
+  auto p = P.contiguous();
+  for (std::int64_t b = 0; b < p.size(0); ++b) {
+    agent::Matrix m;
+    std::copy(p[b].data_ptr<float>(), p[b].data_ptr<float>() + 25, m.begin());
+    EXPECT_EQ(agent::check_matrix(m), "") << "sample " << b;
+    for (auto from : agent::kAllStates)
+      for (auto to : agent::kAllStates) {
+        if (!agent::allowed(from, to)) {
+          EXPECT_EQ(agent::at(m, from, to), 0.0f);
+        }
+      }
+  }
+}
+
+TEST(Network, RowsSumToOneAndRespectTheMaskFor1To20TeammatesAndEnemies) {
+  torch::manual_seed(3);
+  cc::NetworkConfig small;
+  small.stream_hidden = 16;
+  small.hidden = 32;
+  cc::PolicyNet net(small);
+  // A non-zero head, so that P is not just the template.
+  torch::NoGradGuard g;
+  for (auto& p : net->parameters()) p.normal_(0, 0.5);
+  std::mt19937_64 rng(1);
+  for (int n : {0, 1, 2, 5, 9, 20}) {
+    std::vector<msg::Observation> obs;
+    for (int k = 0; k < 4; ++k) obs.push_back(test::random_observation(rng, std::max(0, n - k), n));
+    auto out = net->forward(cc::make_batch(pointers(obs), {}));
+    ASSERT_EQ(out.p.size(0), 4);
+    EXPECT_TRUE(torch::isfinite(out.p).all().item<bool>()) << n;
+    EXPECT_TRUE(torch::isfinite(out.value).all().item<bool>()) << n;
+    expect_valid(out.p);
+  }
+}
+
+TEST(Network, OneNetworkServesAnyBatchTheSameWay) {
+  // An agent's P does not depend on who else is in the batch (padding is masked).
+  torch::manual_seed(4);
+  cc::NetworkConfig small;
+  small.stream_hidden = 16;
+  small.hidden = 32;
+  cc::PolicyNet net(small);
+  torch::NoGradGuard g;
+  for (auto& p : net->parameters()) p.normal_(0, 0.5);
+  std::mt19937_64 rng(2);
+  std::vector<msg::Observation> obs{test::random_observation(rng, 2, 1), test::random_observation(rng, 9, 12)};
+  auto alone = net->forward(cc::make_batch({&obs[0]}, {})).p;
+  auto together = net->forward(cc::make_batch(pointers(obs), {})).p;
+  EXPECT_TRUE(torch::allclose(alone[0], together[0], 1e-5, 1e-6));
+}
+
+TEST(Network, AttentionWeightsSumToOneOverRealTeammates) {
+  auto dist = torch::tensor({{1.0f, 3.0f, 0.5f, 9.0f}, {2.0f, 2.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}});
+  auto mask = torch::tensor({{true, true, true, false}, {true, true, false, false}, {false, false, false, false}});
+  auto w = cc::attention_weights(dist, mask, 2.0);
+  EXPECT_NEAR(w[0].sum().item<float>(), 1.0f, 1e-6);
+  EXPECT_NEAR(w[1].sum().item<float>(), 1.0f, 1e-6);
+  EXPECT_EQ(w[2].sum().item<float>(), 0.0f);  // no teammate: no attention
+  EXPECT_EQ(w[0][3].item<float>(), 0.0f);     // padding gets none
+  EXPECT_GT(w[0][2].item<float>(), w[0][0].item<float>());  // nearer teammates weigh more
+  EXPECT_GT(w[0][0].item<float>(), w[0][1].item<float>());
+  EXPECT_NEAR(w[1][0].item<float>(), 0.5f, 1e-6);
+}
+
+TEST(Network, StartsWithTheRuleTemplatesDecisions) {
+  // The head's last layer starts at zero: P is P^t softened, with P^t's argmax in every row.
+  cc::PolicyNet net(cc::NetworkConfig{});
+  std::mt19937_64 rng(5);
+  std::vector<msg::Observation> obs;
+  for (int k = 0; k < 16; ++k) obs.push_back(test::random_observation(rng, k % 4, k % 3));
+  torch::NoGradGuard g;
+  auto P = net->forward(cc::make_batch(pointers(obs), {})).p.contiguous();
+  for (std::size_t b = 0; b < obs.size(); ++b) {
+    agent::Matrix served, rule;
+    std::copy(P[static_cast<std::int64_t>(b)].data_ptr<float>(), P[static_cast<std::int64_t>(b)].data_ptr<float>() + 25, served.begin());
+    std::copy(obs[b].template_p.begin(), obs[b].template_p.end(), rule.begin());
+    for (auto s : agent::kAllStates) EXPECT_EQ(agent::pfsm_step(served, s), agent::pfsm_step(rule, s)) << b;
+  }
+}
+
+TEST(Network, LinearPolicyExportsToTheAgentsFormatWithTheSameP) {
+  torch::manual_seed(6);
+  cc::PolicyNet net(cc::NetworkConfig{}, true);
+  {
+    torch::NoGradGuard g;
+    for (auto& p : net->parameters()) p.normal_(0, 1);
+  }
+  auto policy = cc::export_linear(net);
+  std::mt19937_64 rng(7);
+  auto o = test::random_observation(rng, 2, 2);
+  torch::NoGradGuard g;
+  auto P = net->forward(cc::make_batch({&o}, {})).p.contiguous();
+  std::array<float, agent::kFeatures> f;
+  std::copy(o.conditions.begin(), o.conditions.end(), f.begin());
+  auto m = policy.matrix(f);
+  for (int k = 0; k < 25; ++k) EXPECT_NEAR(m[static_cast<std::size_t>(k)], P[0][k].item<float>(), 1e-5) << k;
+}
+
+}  // namespace
