@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   swarm::sim::ScenarioFlags scenario;
   std::string log_level = "info", team_name, decider_name = "fsm", policy_file;
   int id = 0;
-  double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0, matrix_wait_ms = 50;
+  double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0, matrix_wait_ms = 50, center_wait_s = 0;
   app.add_option("--id", id, "vehicle id (1..N: red first, then blue)")->required();
   app.add_option("--team", team_name, "red or blue")->required();
   app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm or ifelse")->capture_default_str();
@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--matrix-wait", matrix_wait_ms,
                  "pfsm-drl: milliseconds to wait for the command center's P at a decision (then P^t; lockstep waits 300)")
+      ->capture_default_str();
+  app.add_option("--wait-center", center_wait_s, "pfsm-drl: seconds to wait at start for the team's command center")
       ->capture_default_str();
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
   scenario.add(app);
@@ -162,7 +164,7 @@ int main(int argc, char** argv) {
     // The network's input: this agent's recent steps, and each teammate's and each seen
     // enemy's (the same window the in-process runner keeps).
     ag::ObservationWindow window;
-    std::uint32_t model_version = 0, served = 0, missed = 0;
+    std::uint32_t model_version = 0, served = 0, missed = 0, missed_run = 0;
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
     // Every other agent reads and writes agent states: wait (bounded) until all have found
@@ -172,6 +174,14 @@ int main(int argc, char** argv) {
       spdlog::warn("agent {}: not every other agent found after 10 s ({} writers, {} readers of agent states)", id,
                    state_r.matched(), state_w.matched());
 
+    if (center_wait_s > 0 && config.decider == ag::DeciderKind::pfsm_drl) {
+      auto wait = std::chrono::milliseconds(static_cast<long>(center_wait_s * 1000));
+      if (!obs_w.wait_matched(1, wait) || !matrix_r.wait_matched(1, wait))
+        spdlog::warn("agent {}: no command center for team {} after {} s: deciding on P^t until one serves", id, team_name,
+                     center_wait_s);
+      else
+        spdlog::info("agent {}: command center found", id);
+    }
     std::optional<ag::AgentCore> core;
     // One machine-readable line per match (swarm launch reads them), from the same
     // BehaviourMetrics the in-process runner uses.
@@ -280,13 +290,18 @@ int main(int argc, char** argv) {
             std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
             external->set(m, now_s);
             ++served;
+            if (missed_run > 0)
+              spdlog::info("agent {}: P from the command center again after {} decisions on P^t", id, missed_run);
+            missed_run = 0;
             if (in.matrix->model_version != model_version) {
               spdlog::info("agent {}: P from model version {}", id, in.matrix->model_version);
               model_version = in.matrix->model_version;
             }
-          } else if (++missed == 1 || missed % 50 == 0) {
-            spdlog::warn("agent {}: tick {}: no P from the command center after {} ms: deciding on P^t ({} times)", id,
-                         c.tick, std::chrono::duration_cast<std::chrono::milliseconds>(wait).count(), missed);
+          } else {
+            ++missed;
+            if (++missed_run == 1 || missed % 50 == 0)
+              spdlog::warn("agent {}: tick {}: no P from the command center after {} ms: deciding on P^t ({} times)", id,
+                           c.tick, std::chrono::duration_cast<std::chrono::milliseconds>(wait).count(), missed);
           }
         }
       }
