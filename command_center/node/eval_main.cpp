@@ -4,7 +4,10 @@
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <map>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 
@@ -27,6 +30,74 @@ std::string outcome_name(swarm::msg::MatchOutcome o) {
   }
 }
 
+// Key-value pairs of the lines of `file` that start with `head` ("match 1 seed 1 outcome ...").
+std::vector<std::map<std::string, std::string>> lines_of(const std::string& file, const std::string& head) {
+  std::vector<std::map<std::string, std::string>> v;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    std::string k, val;
+    if (!(ss >> k) || k != head) continue;
+    std::map<std::string, std::string> m;
+    ss >> val;
+    m[head] = val;
+    while (ss >> k >> val) m[k] = val;
+    v.push_back(std::move(m));
+  }
+  return v;
+}
+
+// The same games through the DDS processes: `swarm launch` of a generated manifest (lockstep).
+cc::EvalRow dds_row(const std::string& decider, int size, int games, std::uint64_t seed, const std::string& model,
+                    const std::string& policy, const std::string& enemy, double period_s, const std::string& scenario,
+                    const std::string& dir, int domain) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  auto manifest = dir + "/manifest.yaml";
+  std::ofstream m(manifest);
+  m << "name: eval-" << decider << "-" << size << "\nscenario: " << scenario << "\nteam_size: " << size
+    << "\nmatches: " << games << "\nseed: " << seed << "\nlockstep: true\nbackend: cyclone\ndecision_period_s: " << period_s
+    << "\nred: {decider: " << decider;
+  if (decider == "pfsm-drl" && !model.empty()) m << ", model: " << fs::absolute(model).string();
+  if (decider == "pfsm-rl" && !policy.empty()) m << ", policy: " << fs::absolute(policy).string();
+  m << "}\nblue: {decider: " << enemy << "}\n";
+  m.close();
+  auto bin = fs::read_symlink("/proc/self/exe").parent_path();
+  auto cmd = fmt::format("'{}' '{}' --run-dir '{}/run' --domain {} --log-level warn > '{}/launch.out' 2>&1",
+                         (bin / "swarm-launch").string(), manifest, dir, domain, dir);
+  if (std::system(cmd.c_str()) != 0) throw swarm::Error(fmt::format("--dds: {} failed (see {}/launch.out)", cmd, dir));
+  cc::EvalRow row;
+  row.decider = decider;
+  row.team_size = size;
+  std::map<std::string, std::vector<std::map<std::string, std::string>>> figures;
+  for (int i = 1; i <= size; ++i)
+    for (auto& f : lines_of(fmt::format("{}/run/agent-{:02d}.log", dir, i), "figures")) figures[f["figures"]].push_back(f);
+  for (auto& x : lines_of(dir + "/run/bridge.log", "match")) {
+    cc::GameFigures g;
+    g.seed = std::stoull(x["seed"]);
+    auto o = x["outcome"];
+    g.outcome = o == "OUTCOME_RED_WIN" ? swarm::msg::MatchOutcome::red_win
+                : o == "OUTCOME_BLUE_WIN" ? swarm::msg::MatchOutcome::blue_win : swarm::msg::MatchOutcome::draw;
+    g.ticks = static_cast<std::uint32_t>(std::stoul(x["ticks"]));
+    g.shots = std::stoi(x["red_shots"]);
+    g.shots_d = g.shots;
+    g.red_alive = std::stoi(x["red_alive"]);
+    g.blue_alive = std::stoi(x["blue_alive"]);
+    g.reward = std::nan("");  // the reward needs the in-process referee's events per agent
+    const auto& fs_ = figures[x["match"]];
+    for (const auto& f : fs_) {
+      g.switches_per_min += std::stod(f.at("switches_per_min")) / static_cast<double>(fs_.size());
+      g.oscillations += std::stod(f.at("oscillations")) / static_cast<double>(fs_.size());
+      g.deadlock += std::stod(f.at("deadlock")) / static_cast<double>(fs_.size());
+    }
+    row.games.push_back(g);
+  }
+  if (static_cast<int>(row.games.size()) != games)
+    throw swarm::Error(fmt::format("--dds: {} of {} matches reported (see {}/run/bridge.log)", row.games.size(), games, dir));
+  return row;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,7 +108,8 @@ int main(int argc, char** argv) {
   int games = 50;
   std::uint64_t seed = 100000;
   double period_s = 0.2;
-  bool no_plots = false;
+  bool no_plots = false, dds = false;
+  int domain = 60;
   swarm::sim::ScenarioFlags scenario;
   app.add_option("--model", model_file, "pfsm-drl's network (swarm train's checkpoint); P^t without one");
   app.add_option("--policy", linear_file, "pfsm-rl's linear policy (swarm train --linear --export-linear); P^t without one");
@@ -52,6 +124,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_file, "training config whose reward weights score the games (default: deploy/train/ppo.yaml)");
   app.add_option("-o,--output", out_dir, "report folder")->capture_default_str();
   app.add_flag("--no-plots", no_plots, "write the tables only");
+  app.add_flag("--dds", dds, "play through the DDS processes (swarm launch, lockstep) instead of in process");
+  app.add_option("--domain", domain, "--dds: the DDS domain id")->capture_default_str();
   scenario.add(app);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
@@ -80,7 +154,8 @@ int main(int argc, char** argv) {
     csv << "decider,team_size,seed,outcome,ticks,reward,shots,red_alive,blue_alive,switches_per_min,oscillations,deadlock,"
            "cooperate,support\n";
     std::ofstream md(out_dir + "/results.md");
-    md << "# Ablation: red's decider against the " << enemy << " (blue), " << games << " games each\n\n"
+    md << "# Ablation: red's decider against the " << enemy << " (blue), " << games << " games each"
+       << (dds ? ", through the DDS processes (lockstep)" : ", in process") << "\n\n"
        << "Scenario " << s.name << "; model " << (model_file.empty() ? "none (P^t)" : model_file) << " (version "
        << (model ? model->version : 0) << "); linear policy " << (linear_file.empty() ? "none (P^t)" : linear_file)
        << "; seeds " << seed << ".." << seed + static_cast<std::uint64_t>(games) - 1 << ".\n\n"
@@ -89,7 +164,10 @@ int main(int argc, char** argv) {
     for (int size : sizes)
       for (const auto& d : deciders) {
         auto kind = ag::parse_decider(d);
-        auto row = cc::evaluate(s, kind, setup, size, games, seed);
+        auto row = dds ? dds_row(d, size, games, seed, model_file, linear_file, enemy, period_s,
+                                 scenario.file.empty() ? "deploy/scenarios/paper-3v3.yaml" : scenario.file,
+                                 fmt::format("{}/dds/{}-{}", out_dir, d, size), domain)
+                       : cc::evaluate(s, kind, setup, size, games, seed);
         auto [lo, hi] = cc::wilson(row.wins(), games);
         for (const auto& g : row.games)
           csv << fmt::format("{},{},{},{},{},{:.4f},{},{},{},{:.3f},{:.3f},{:.5f},{:.4f},{:.4f}\n", d, size, g.seed,

@@ -3,7 +3,7 @@
 # explains each term.
 seed: 1
 episodes: 100              # the paper's 100
-matches_per_episode: 16    # ours: one PPO update per 16 matches
+matches_per_episode: 4     # ours: one PPO update per 4 matches
 team_sizes: [3, 5, 10]     # ours: a curriculum over the paper's sizes, one per episode in turn
 enemy: fsm
 decision_period_s: 0.2     # ours
