@@ -180,6 +180,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> args{"agent", "--id", std::to_string(i), "--team", red ? "red" : "blue", "--decider",
                                     t.decider, "--decision-period", fmt::format("{}", m.decision_period_s)};
       if (!t.policy.empty()) args.insert(args.end(), {"--policy", t.policy});
+      if (!t.model.empty()) args.insert(args.end(), {"--wait-center", "20"});
       args.insert(args.end(), common.begin(), common.end());
       launch(fmt::format("agent-{:02d}", i), args, false);
     }
