@@ -38,6 +38,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(idl)
+add_subdirectory(perception)
 add_subdirectory(sim_bridge)
 add_subdirectory(agent)
 add_subdirectory(deploy)

@@ -7,6 +7,8 @@ target_link_libraries(swarm_sim PUBLIC swarm_msg PRIVATE yaml-cpp fmt::fmt)
 target_include_directories(swarm_sim PRIVATE ${PROJECT_SOURCE_DIR}/idl/include)
 swarm_warnings(swarm_sim)
 
+add_subdirectory(camera)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node/CMakeLists.txt)
   add_subdirectory(node)
 endif()

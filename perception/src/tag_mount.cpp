@@ -1,0 +1,17 @@
+#include "swarm/perception/tag_mount.hpp"
+
+#include <cmath>
+
+namespace swarm::perception {
+
+cv::Vec3d tag_point_in_arena(const TagMount& m, double vx, double vy, double yaw, double tx, double ty) {
+  // in the tag's own frame: forward is -ty (the top edge), left is -tx (seen from above)
+  const double h = m.size_m / 2, fwd = -ty * h, left = -tx * h;
+  const double ty_rad = m.yaw_deg * CV_PI / 180;
+  // in the vehicle frame
+  const double px = m.x_m + fwd * std::cos(ty_rad) - left * std::sin(ty_rad);
+  const double py = m.y_m + fwd * std::sin(ty_rad) + left * std::cos(ty_rad);
+  return {vx + px * std::cos(yaw) - py * std::sin(yaw), vy + px * std::sin(yaw) + py * std::cos(yaw), m.z_m};
+}
+
+}  // namespace swarm::perception
