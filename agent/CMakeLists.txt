@@ -13,7 +13,7 @@ endif()
 
 # The decision core: PFSM, mask, rule template, the four deciders, state actions, metrics,
 # the agent core and the in-process match runner. Pure: no DDS, no clock.
-add_library(swarm_agent STATIC src/pfsm.cpp src/conditions.cpp src/decider.cpp src/actions.cpp src/metrics.cpp
+add_library(swarm_agent STATIC src/pfsm.cpp src/conditions.cpp src/decider.cpp src/actions.cpp src/metrics.cpp src/pose_fusion.cpp
                                src/agent.cpp src/match.cpp)
 target_include_directories(swarm_agent PUBLIC include)
 target_link_libraries(swarm_agent PUBLIC swarm_dwa swarm_sim PRIVATE fmt::fmt)

@@ -15,6 +15,7 @@
 
 #include "scenario_flags.hpp"
 #include "swarm/agent/agent.hpp"
+#include "swarm/agent/pose_fusion.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/agent.hpp"
@@ -51,13 +52,19 @@ int main(int argc, char** argv) {
   swarm::sim::ScenarioFlags scenario;
   std::string log_level = "info", team_name, decider_name = "fsm", policy_file;
   int id = 0;
-  double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0;
+  double period_s = 0.2, run_s = 0;
+  ag::PoseFusionConfig fusion_config;
   app.add_option("--id", id, "vehicle id (1..N: red first, then blue)")->required();
   app.add_option("--team", team_name, "red or blue")->required();
   app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm or ifelse")->capture_default_str();
   app.add_option("--policy", policy_file, "pfsm-rl: the linear policy file (default: the rule template)");
   app.add_option("--decision-period", period_s, "seconds of sim time between decisions")->capture_default_str();
-  app.add_option("--pose-timeout", pose_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
+  app.add_option("--pose-timeout", fusion_config.mocap_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
+      ->capture_default_str();
+  app.add_option("--camera-timeout", fusion_config.camera_timeout_s, "a camera pose older than this (sim s) is not used")
+      ->capture_default_str();
+  app.add_option("--fusion-blend", fusion_config.blend_s,
+                 "after a pose source switch, the sources' offset fades out over this long (sim s)")
       ->capture_default_str();
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
   scenario.add(app);
@@ -183,8 +190,7 @@ int main(int argc, char** argv) {
     std::uint32_t fires_total = 0, last_tick = UINT32_MAX;
     msg::VelocityCommand last_cmd;
     last_cmd.tick = UINT32_MAX;
-    bool on_camera = false;
-    int source_switches = 0;
+    ag::PoseFusion fusion(fusion_config);
     auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(run_s * 1000));
     while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end)) {
       std::unique_lock lock(in.m);
@@ -208,6 +214,7 @@ int main(int argc, char** argv) {
         // Reports already here with a higher tick are the last match's (ticks restart at 0).
         for (auto& [mid, list] : in.mates) std::erase_if(list, [&](const auto& r) { return r.tick > c.tick; });
         core.emplace(uid, team, id - first, size, config);
+        fusion.reset();
         spdlog::info("agent {}: match {} begins", id, c.match_id);
       }
       // Lockstep barrier: what the referee said before this tick (kills, shots) first.
@@ -218,25 +225,23 @@ int main(int argc, char** argv) {
       const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
       // (Lockstep waits longer: there a late sample changes the match, in real time it is news.)
       const auto sensor_wait = c.lockstep ? 300ms : 20ms;
+      // On the camera (mocap is out), this tick's camera pose is the one to wait for.
+      const bool on_camera = fusion.choice() == ag::PoseChoice::camera;
+      auto pose_now = [&](const std::optional<msg::VehiclePose>& q) { return q && q->stamp_ns == tick_ns; };
       if (!in.cv.wait_for(lock, sensor_wait, [&] {
-            return in.detections && in.detections->tick == c.tick && in.mocap && in.mocap->stamp_ns == tick_ns;
-          }) && c.lockstep)
+            return in.detections && in.detections->tick == c.tick && (pose_now(in.mocap) || (on_camera && pose_now(in.camera)));
+          }) && c.lockstep && !on_camera)
         spdlog::warn("agent {}: tick {}: no fresh detections or pose after 300 ms; deciding on older ones", id, c.tick);
       if (in.destroyed) continue;
       const double now_s = c.sim_time_s;
-      auto fresh = [&](const std::optional<msg::VehiclePose>& q) {
-        return q && now_s - static_cast<double>(q->stamp_ns) * 1e-9 <= pose_timeout_s;
-      };
-      const msg::VehiclePose* pose = fresh(in.mocap) ? &*in.mocap : fresh(in.camera) ? &*in.camera : nullptr;
-      if (!pose) continue;  // nothing to act on yet: the bridge says the tick again, or brakes us
+      auto fused = fusion.update(in.mocap, in.camera, now_s);
+      if (!fused) continue;  // nothing to act on yet: the bridge says the tick again, or brakes us
+      const msg::VehiclePose* pose = &*fused;
       last_tick = c.tick;
-      bool camera_now = pose == &*in.camera;
-      if (camera_now != on_camera) {
-        ++source_switches;
-        spdlog::warn("agent {}: pose source {} -> {} at {:.1f} s ({} switches)", id, on_camera ? "camera" : "mocap",
-                     camera_now ? "camera" : "mocap", now_s, source_switches);
-        on_camera = camera_now;
-      }
+      if (const auto& sw = fusion.last_switch())
+        spdlog::warn("agent {}: pose source {} -> {} at {:.1f} s ({} switches; the sources disagree by {:.3f} m, {:.1f} deg)",
+                     id, ag::label(sw->from), ag::label(sw->to), now_s, fusion.switches(), sw->disagreement_m,
+                     sw->disagreement_rad * 180 / M_PI);
       // Reports count from the tick after they were sent, as in process. Every teammate
       // reports at each decision, so wait (briefly) for the reports of the last decision
       // before this tick: then both paths decide on the same reports.
@@ -328,7 +333,7 @@ int main(int argc, char** argv) {
     auto f = core ? core->figures() : ag::BehaviourFigures{};
     spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches",
                  id, f.switches_per_min, f.oscillations, 100 * f.deadlock_fraction,
-                 core ? core->decider().rejected_matrices() : 0, source_switches);
+                 core ? core->decider().rejected_matrices() : 0, fusion.switches());
     return 0;
   });
 }

@@ -179,6 +179,11 @@ int main(int argc, char** argv) {
     if (m.record)
       launch("record", {"record", "-a", "-o", (fs::path(run_dir) / "match.mcap").string(), "--backend", m.backend,
                         "--domain", std::to_string(domain)}, false);
+    if (m.perception) {
+      std::vector<std::string> args{"perception", "--camera", "topic"};
+      args.insert(args.end(), common.begin(), common.end());
+      launch("perception", args, false);
+    }
     std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
     if (m.lockstep) bridge.push_back("--lockstep");
     else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});

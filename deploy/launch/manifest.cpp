@@ -57,7 +57,7 @@ Manifest load_manifest(const std::string& path) {
   }
   if (!root.IsMap()) throw Error(fmt::format("manifest {}: must be a YAML mapping", path));
   static const std::set<std::string> known{"name", "scenario", "team_size", "matches", "seed", "lockstep",
-                                           "backend", "decision_period_s", "red", "blue", "record", "speed"};
+                                           "backend", "decision_period_s", "red", "blue", "record", "speed", "perception"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) fail(path, kv.first, fmt::format("unknown field '{}'", kv.first.as<std::string>()));
   Manifest m;
@@ -71,6 +71,7 @@ Manifest load_manifest(const std::string& path) {
   m.backend = get<std::string>(path, root, "backend", m.backend);
   m.decision_period_s = get<double>(path, root, "decision_period_s", m.decision_period_s);
   m.record = get<bool>(path, root, "record", m.record);
+  m.perception = get<bool>(path, root, "perception", m.perception);
   m.red = team(path, root, "red", m.red);
   m.blue = team(path, root, "blue", m.blue);
   if (m.team_size < 1 || m.team_size > 100) fail(path, root["team_size"], "field 'team_size' must be in 1..100");

@@ -23,6 +23,7 @@ struct Manifest {
   double decision_period_s = 0.2;
   TeamEntry red, blue{"ifelse", {}};
   bool record = false;
+  bool perception = false;  // `swarm perception` on the scenario's synthetic camera (issue #7)
 };
 
 // Throws swarm::Error naming the file, line and field.

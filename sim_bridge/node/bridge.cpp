@@ -7,11 +7,16 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
+#include "swarm/msg/camera.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
+#include "swarm/perception/frame_message.hpp"
+#include "swarm/perception/perception_config.hpp"
 #include "swarm/sim/world.hpp"
+#include "swarm/sim_camera/synthetic_camera.hpp"
 
 namespace swarm::sim {
 
@@ -27,6 +32,7 @@ struct Bridge::Impl {
   dds::Writer<msg::MatchStatus> status_writer;
   dds::Writer<msg::CombatEvent> event_writer;
   dds::Writer<msg::SimClock> clock_writer;
+  dds::Writer<msg::CameraFrame> frame_writer;
   dds::Reader<msg::VelocityCommand> velocity_reader;
   dds::Reader<msg::FireCommand> fire_reader;
 
@@ -46,7 +52,27 @@ struct Bridge::Impl {
   Rng mocap_rng{0};
   std::deque<std::pair<double, msg::VehiclePose>> delayed;  // (due sim time, pose)
 
+  // The synthetic overhead camera, when the scenario has one.
+  std::optional<sim_camera::SyntheticCamera> camera;
+  int tag_offset = 0;  // tag id = vehicle id - the config's id_offset
+  std::uint32_t frames = 0;
+
   Impl(dds::Participant& p, Scenario s, BridgeOptions o) : participant(p), scenario(std::move(s)), options(o) {
+    if (scenario.camera.enabled) {
+      auto c = perception::load_perception_config(scenario.camera.config);
+      std::vector<std::vector<cv::Point2d>> obstacles;
+      for (const auto& poly : scenario.obstacles) {
+        obstacles.emplace_back();
+        for (const auto& v : poly.vertices()) obstacles.back().emplace_back(v.x, v.y);
+      }
+      const auto& cs = scenario.camera;
+      camera.emplace(c.camera, c.tag, sim_camera::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, o.seed},
+                     obstacles, scenario.vehicle_radius_m);
+      tag_offset = c.id_offset;
+      frame_writer = p.writer<msg::CameraFrame>(dds::topic::kCameraImage);
+      spdlog::info("bridge: synthetic camera {} at {} Hz, {}x{} ({})", cs.camera_id, cs.rate_hz, c.camera.intrinsics.width_px,
+                   c.camera.intrinsics.height_px, cs.config);
+    }
     pose_writer = p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
     detection_writer = p.writer<msg::Detections>(dds::topic::kDetections);
     status_writer = p.writer<msg::MatchStatus>(dds::topic::kMatchStatus);
@@ -83,11 +109,19 @@ struct Bridge::Impl {
     status_writer.write(st);
   }
 
+  // What the overhead camera sees now: every live vehicle's tag at its true pose.
+  void publish_frame(const WorldState& w) {
+    std::vector<sim_camera::TagInView> tags;
+    for (const auto& v : w.vehicles)
+      if (v.alive) tags.push_back({v.id - tag_offset, v.p.x, v.p.y, v.yaw_rad});
+    frame_writer.write(perception::to_message(camera->render(tags), static_cast<std::uint16_t>(scenario.camera.camera_id),
+                                              frames++, sim_ns(w.time_s)));
+  }
+
   void publish_sensors(const WorldState& w, bool poses, bool detections) {
     const auto& s = scenario;
     if (poses) {
-      bool dropout = s.mocap_dropout_start_s >= 0 && w.time_s >= s.mocap_dropout_start_s &&
-                     w.time_s < s.mocap_dropout_start_s + s.mocap_dropout_duration_s;
+      bool dropout = s.mocap_dropout(w.time_s);
       for (const auto& v : w.vehicles) {
         if (!v.alive || dropout) continue;
         auto p = pose_of(v, w.time_s);
@@ -117,7 +151,7 @@ struct Bridge::Impl {
   // (without the mocap latency queue: these are repeats of what was already due).
   void republish(const WorldState& w) {
     for (const auto& v : w.vehicles)
-      if (v.alive) pose_writer.write(pose_of(v, w.time_s));
+      if (v.alive && !scenario.mocap_dropout(w.time_s)) pose_writer.write(pose_of(v, w.time_s));
     publish_detections(w);
   }
 
@@ -187,6 +221,7 @@ struct Bridge::Impl {
     const double dt = scenario.dt_s;
     auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
     const int pose_every = every(scenario.pose_rate_hz), det_every = every(scenario.detection_rate_hz);
+    const int frame_every = every(scenario.camera.rate_hz);
     auto next_wall = Clock::now();
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
     std::vector<msg::CombatEvent> events;
@@ -194,6 +229,7 @@ struct Bridge::Impl {
     while (!w.finished() && !stop) {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
       publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
+      if (camera && w.tick % frame_every == 0) publish_frame(w);
       msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep, events_total};
       clock_writer.write(c);
       std::vector<Command> cmds;

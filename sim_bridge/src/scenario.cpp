@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -163,6 +164,18 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
       s.mocap_dropout_duration_s = b.number("mocap_dropout_duration_s", 0, 1e6);
       s.command_timeout_s = b.number("command_timeout_s", 1e-3, 1e3);
       s.lockstep_timeout_s = b.number("lockstep_timeout_s", 1e-3, 1e3);
+    }
+    if (f.has("camera")) {
+      auto c = f.sub("camera");
+      s.camera.enabled = true;
+      std::filesystem::path config = c.text("config");
+      if (config.is_relative()) config = std::filesystem::path(source).parent_path() / config;
+      s.camera.config = config.lexically_normal().string();
+      if (c.has("rate_hz")) s.camera.rate_hz = c.number("rate_hz", 0.01, 1e3);
+      if (c.has("camera_id")) s.camera.camera_id = c.integer("camera_id", 0, 65535);
+      if (c.has("exposure")) s.camera.exposure = c.number("exposure", 0.01, 100);
+      if (c.has("blur_sigma_px")) s.camera.blur_sigma_px = c.number("blur_sigma_px", 0, 100);
+      if (c.has("noise_sigma")) s.camera.noise_sigma = c.number("noise_sigma", 0, 255);
     }
   }
   validate(s, source);

@@ -17,6 +17,19 @@ struct TeamSpec {
   Box start;  // start region
 };
 
+// The bridge's synthetic overhead camera (issue #7): off unless the file has a `camera`
+// section. Its geometry (calibration, pose, tags) is the perception config it names, the
+// very file `swarm perception` reads, so the two always agree.
+struct SyntheticCameraSpec {
+  bool enabled = false;
+  std::string config;       // a perception config, resolved against the scenario's folder
+  double rate_hz = 10;
+  int camera_id = 0;
+  double exposure = 1.0;    // imaging: gain, Gaussian blur, Gaussian noise (grey levels)
+  double blur_sigma_px = 0;
+  double noise_sigma = 0;
+};
+
 struct Scenario {
   std::string name = "paper-3v3";
   double width_m = 22;
@@ -52,6 +65,12 @@ struct Scenario {
   double mocap_dropout_duration_s = 0;
   double command_timeout_s = 0.5;     // no command for this long: the vehicle brakes
   double lockstep_timeout_s = 1.0;    // lockstep: step anyway after this long
+  SyntheticCameraSpec camera;
+
+  // True while the mocap dropout window covers sim time `t_s`.
+  bool mocap_dropout(double t_s) const {
+    return mocap_dropout_start_s >= 0 && t_s >= mocap_dropout_start_s && t_s < mocap_dropout_start_s + mocap_dropout_duration_s;
+  }
 
   int vehicle_count() const { return red.count + blue.count; }
 };
