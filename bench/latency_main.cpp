@@ -37,6 +37,7 @@
 #include "swarm/cli/cli.hpp"
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/command.hpp"
+#include "perception_bench.hpp"
 #include "sim_bench.hpp"
 
 extern char** environ;
@@ -385,6 +386,12 @@ int main(int argc, char** argv) {
   sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
   sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
   sim->add_option("--ticks", lockstep_ticks, "lockstep ticks per match")->capture_default_str();
+  auto* perception = app.add_subcommand("perception", "AprilTag detection + pose ms per frame (640x480, 1280x720; 1 and 2 threads) and end-to-end latency through swarm perception");
+  std::string perception_config = SWARM_SOURCE_DIR "/deploy/perception/sim-overhead.yaml";
+  int perception_frames = 100, perception_domain = 210;
+  perception->add_option("--config", perception_config, "perception config")->capture_default_str();
+  perception->add_option("--frames", perception_frames, "frames per measurement")->capture_default_str();
+  perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")->capture_default_str();
   auto* pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
   pong->group("");
   std::string kind;
@@ -397,6 +404,7 @@ int main(int argc, char** argv) {
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
     if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
+    if (*perception) return swarm::bench::run_perception_bench(perception_config, perception_frames, perception_domain);
     if (*pong) {
       if (kind == "udp") udp_pong(arg);
       else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);

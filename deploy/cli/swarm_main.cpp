@@ -23,7 +23,7 @@ constexpr Verb kVerbs[] = {
     {"demo", "two participants on different DDS vendors talking (the quick check)"},
     {"topics", "list the topics, their types and QoS"},
     {"echo", "print the samples of a topic as text"},
-    {"bench", "benchmarks: bench latency (round trip per vendor pair), bench sim (steps/s, ticks/s)"},
+    {"bench", "benchmarks: bench latency (round trip per vendor pair), bench sim (steps/s, ticks/s), bench perception"},
     {"record", "record topics into MCAP files (--recover rescues a cut-off file)"},
     {"replay", "publish an MCAP recording with its recorded timing"},
     {"info", "describe an MCAP file: time span, topics, types, counts, rates"},
@@ -31,6 +31,7 @@ constexpr Verb kVerbs[] = {
     {"bridge", "the sim bridge: a simulated world on DDS in place of the hardware"},
     {"sim", "headless matches in process with scripted vehicles (quick checks)"},
     {"scripted", "scripted vehicles over DDS, answering the bridge's clock"},
+    {"perception", "AprilTag localisation of one camera: vehicle poses on swarm/perception/pose"},
 };
 
 std::filesystem::path self_dir() {

@@ -18,9 +18,10 @@ detector:
   threads: 1
   refine_edges: true
   sigma: 0.0
-  sharpening: 0.25
+  sharpening: 0.5
   max_hamming: 1
   min_decision_margin: 20
+  min_white_black_diff: 30   # flat tiles skipped: sensor noise costs 10x without it
 pose:
   method: plane    # plane (the tag's known height) or pnp (6-DoF, then projected)
   min_quality: 0.05

@@ -119,6 +119,7 @@ PerceptionConfig load_perception_config(const std::string& path) {
     d.sharpening = s.value("sharpening", d.sharpening, 0.0, 10.0);
     d.max_hamming = s.value("max_hamming", d.max_hamming, 0, 3);
     d.min_decision_margin = s.value("min_decision_margin", d.min_decision_margin, 0.0, 1000.0);
+    d.min_white_black_diff = s.value("min_white_black_diff", d.min_white_black_diff, 0, 255);
     s.no_unknown();
   }
   {

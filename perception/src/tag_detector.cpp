@@ -26,6 +26,7 @@ TagDetector::TagDetector(const DetectorConfig& c) : impl_(std::make_unique<Impl>
   impl_->detector->nthreads = c.threads;
   impl_->detector->refine_edges = c.refine_edges;
   impl_->detector->decode_sharpening = c.sharpening;
+  impl_->detector->qtp.min_white_black_diff = c.min_white_black_diff;
 }
 
 TagDetector::~TagDetector() {

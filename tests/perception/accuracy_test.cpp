@@ -113,7 +113,7 @@ TEST(Accuracy, HeavyBlurLosesDetectionsNotPoses) {
   auto config = sp::load_perception_config(kConfig);
   std::printf("blur sigma (px) -> detection rate, worst position error (cm)\n");
   double last_rate = 1;
-  for (double sigma : {1.0, 2.0, 3.0, 5.0}) {
+  for (double sigma : {0.5, 1.0, 2.0, 3.0, 5.0}) {
     sc::ImagingOptions im;
     im.blur_sigma_px = sigma;
     auto e = run(config, im, 10, 4);

@@ -15,9 +15,12 @@ struct DetectorConfig {
   int threads = 1;
   bool refine_edges = true;
   double sigma = 0.0;             // quad_sigma: Gaussian blur before segmentation
-  double sharpening = 0.25;       // decode_sharpening
+  double sharpening = 0.5;        // decode_sharpening (libapriltag: 0.25; more decodes blurred small tags)
   int max_hamming = 1;            // bit errors corrected (tag36h11 allows up to 3; more errors, more false hits)
   double min_decision_margin = 20;  // weaker decodes are dropped
+  // Thresholding: a tile whose grey range is under this is "flat" and skipped. Sensor noise
+  // over the floor otherwise makes thousands of tiny segments (libapriltag's default is 5).
+  int min_white_black_diff = 30;
 };
 
 struct TagObservation {
