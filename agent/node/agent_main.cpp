@@ -239,7 +239,7 @@ int main(int argc, char** argv) {
       const msg::VehiclePose* pose = &*fused;
       last_tick = c.tick;
       if (const auto& sw = fusion.last_switch())
-        spdlog::warn("agent {}: pose source {} -> {} at {:.1f} s ({} switches; the sources disagree by {:.3f} m, {:.1f} deg)",
+        spdlog::warn("agent {}: pose source {} -> {} at {:.1f} s ({} switches; the new source is {:.3f} m, {:.1f} deg from the last pose)",
                      id, ag::label(sw->from), ag::label(sw->to), now_s, fusion.switches(), sw->disagreement_m,
                      sw->disagreement_rad * 180 / M_PI);
       // Reports count from the tick after they were sent, as in process. Every teammate

@@ -140,3 +140,18 @@ TEST(Accuracy, WrongFrameSizeIsRefusedWithAMessage) {
   auto bad = loc.process(cv::Mat(720, 1280, CV_16UC1, cv::Scalar(128)));
   EXPECT_FALSE(bad.error.empty());
 }
+
+// For perception_cli_test.sh: with SWARM_FRAME_DIR set, writes five frames of the default
+// camera (ten vehicles each) and, as the third file, one 640x480 image.
+TEST(Accuracy, WritesAFolderOfFrames) {
+  const char* dir = std::getenv("SWARM_FRAME_DIR");
+  if (!dir) GTEST_SKIP() << "SWARM_FRAME_DIR not set";
+  auto config = sp::load_perception_config(kConfig);
+  sc::SyntheticCamera cam(config.camera, config.tag, {});
+  std::vector<sc::TagInView> truth;
+  for (int k = 0; k < 10; ++k) truth.push_back({k + 1, 2.0 + 2.0 * k, 4.0 + (k % 2) * 6, 0.3 * k});
+  for (int i = 0; i < 6; ++i) {
+    auto name = std::string(dir) + "/frame" + std::to_string(i) + ".png";
+    ASSERT_TRUE(cv::imwrite(name, i == 2 ? cv::Mat(480, 640, CV_8UC1, cv::Scalar(100)) : cam.render(truth)));
+  }
+}

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# A lockstep 3v3 match with motion capture out from 5 s to 15 s (deploy/manifests/3v3-dropout.yaml):
+# the bridge renders the overhead camera, `swarm perception` localises the tags, and
+#  - every agent switches to the camera at the dropout, and the ones still alive switch back
+#    at its end (the log shows each switch with the sources' disagreement);
+#  - the agents keep deciding meanwhile: no lockstep tick runs without every command;
+#  - the match ends normally, perception saw no bad frame, no process is left behind.
+# Usage: dropout_test.sh BIN_DIR SOURCE_DIR
+set -u
+bin=$1
+cd "$2" || exit 1
+run=$(mktemp -d)
+trap 'rm -rf "$run"' EXIT
+passes=0
+failures=0
+check() {  # check NAME CONDITION-EXIT-CODE
+  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $1"; fi
+}
+d=147
+out=$(timeout 200 "$bin/swarm-launch" deploy/manifests/3v3-dropout.yaml --run-dir "$run/a" --domain $d --log-level info 2>&1)
+check "launch exits 0" $?
+echo "$out" | tail -4
+grep -h "pose source" "$run"/a/agent-*.log | sed 's/^\[[^]]*\] //'
+match=$(grep "^match" "$run/a/bridge.log")
+echo "$match"
+grep -qE "outcome OUTCOME_(RED_WIN|BLUE_WIN|DRAW)" <<<"$match"
+check "the match ends normally" $?
+late=$(awk '{for (i = 1; i < NF; i++) if ($i == "late_ticks") print $(i + 1)}' <<<"$match")
+[[ -n "$late" && "$late" -eq 0 ]]
+check "no tick ran without every live agent's command (late ticks: ${late:-?})" $?
+ticks=$(awk '{for (i = 1; i < NF; i++) if ($i == "ticks") print $(i + 1)}' <<<"$match")
+[[ -n "$ticks" && "$ticks" -gt 150 ]]
+check "the match outlasts the dropout (${ticks:-?} ticks)" $?
+for i in 1 2 3 4 5 6; do
+  grep -q "agent $i: pose source mocap -> camera at 5\.[0-9] s" "$run/a/agent-0$i.log"
+  check "agent $i switches to the camera at the dropout" $?
+done
+# Those not destroyed before 15 s (tick 150) switch back when mocap returns.
+back=0
+for i in 1 2 3 4 5 6; do
+  kill_tick=$(grep -oE "tick [0-9]+: vehicle $i destroyed" "$run/a/bridge.log" | awk '{print $2 + 0}')
+  if [[ -z "$kill_tick" || "$kill_tick" -ge 150 ]]; then
+    grep -q "agent $i: pose source camera -> mocap at 15\.[0-9] s" "$run/a/agent-0$i.log"
+    check "agent $i (alive at 15 s) switches back to mocap" $?
+    back=$((back + 1))
+  fi
+done
+[[ $back -ge 1 ]]
+check "some agent outlives the dropout ($back)" $?
+grep -h "switches/min" "$run"/a/agent-*.log | grep -qE "[12] pose source switches"
+check "the agents count their switches" $?
+p=$(grep "^perception frames" "$run/a/perception.log")
+echo "$p"
+grep -qE "^perception frames [0-9]+ bad 0 poses [1-9][0-9]+ " <<<"$p"
+check "perception published poses from good frames" $?
+pgrep -f -- "--domain $d( |$)" > /dev/null
+[[ $? -ne 0 ]]
+check "no process left after the match" $?
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
