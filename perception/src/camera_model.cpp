@@ -37,11 +37,12 @@ Intrinsics load_calibration(const std::string& path) {
     *out = static_cast<int>(n);
   }
   cv::Mat k, d;
-  try {
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> d;
-  } catch (const cv::Exception& e) {
-    throw Error(fmt::format("calibration {}: malformed matrix: {}", path, e.err));
+  for (auto [field, out] : {std::pair{"camera_matrix", &k}, std::pair{"distortion_coefficients", &d}}) {
+    try {
+      fs[field] >> *out;
+    } catch (const cv::Exception& e) {
+      throw fail(field, fmt::format("malformed matrix ({})", e.err));
+    }
   }
   if (fs["camera_matrix"].empty()) throw fail("camera_matrix", "missing");
   if (k.rows != 3 || k.cols != 3) throw fail("camera_matrix", fmt::format("must be 3x3, got {}x{}", k.rows, k.cols));

@@ -11,11 +11,7 @@ bin=$1
 cd "$2" || exit 1
 run=$(mktemp -d)
 trap 'rm -rf "$run"' EXIT
-passes=0
-failures=0
-check() {  # check NAME CONDITION-EXIT-CODE
-  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $1"; fi
-}
+source tests/support/checks.sh
 d=147
 out=$(timeout 200 "$bin/swarm-launch" deploy/manifests/3v3-dropout.yaml --run-dir "$run/a" --domain $d --log-level info 2>&1)
 check "launch exits 0" $?

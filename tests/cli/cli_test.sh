@@ -4,29 +4,11 @@
 set -u
 bin=$1
 src=$2
-failures=0
-passes=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# expect CODE TEXT -- COMMAND...: COMMAND exits with CODE and prints TEXT (stdout or stderr).
-expect() {
-  local code=$1 text=$2
-  shift 3
-  local out rc
-  out=$(timeout 60 "$@" 2>&1)
-  rc=$?
-  if [[ $rc -ne $code ]] || ! grep -qF -- "$text" <<<"$out"; then
-    echo "FAIL: $* -> exit $rc (want $code), output:"
-    sed 's/^/    /' <<<"$out" | head -20
-    echo "    (wanted: $text)"
-    failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
-
 cd "$src" || exit 1
+source tests/support/checks.sh
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets

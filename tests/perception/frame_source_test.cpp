@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "swarm/dds/error.hpp"
 #include "swarm/perception/frame_message.hpp"
@@ -72,4 +73,25 @@ TEST(FrameMessage, RoundTripAndInconsistentSamples) {
   EXPECT_FALSE(sp::view_of(m).error.empty());
   EXPECT_THROW(sp::to_message(cv::Mat(2000, 2000, CV_8UC1), 0, 0, 0), swarm::Error);
   EXPECT_THROW(sp::to_message(cv::Mat(2, 2, CV_32FC1), 0, 0, 0), swarm::Error);
+}
+
+TEST(FrameSource, VideoFileThroughOpenCv) {
+  swarm::test::TempDir d;
+  const auto file = d.file("clip.avi");
+  {
+    cv::VideoWriter w(file, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48), false);
+    if (!w.isOpened()) GTEST_SKIP() << "this OpenCV cannot write MJPG .avi";
+    for (int i = 0; i < 5; ++i) w.write(cv::Mat(48, 64, CV_8UC1, cv::Scalar(40 * i)));
+  }
+  auto s = sp::open_source(file, nullptr);
+  int n = 0;
+  while (auto f = s->next(10ms)) {
+    ASSERT_TRUE(f->error.empty());
+    EXPECT_EQ(f->image.cols, 64);
+    EXPECT_NEAR(cv::mean(f->image)[0], 40 * n, 6);
+    EXPECT_EQ(f->sequence, static_cast<std::uint32_t>(n));
+    ++n;
+  }
+  EXPECT_EQ(n, 5);
+  EXPECT_TRUE(s->finished());
 }

@@ -9,24 +9,8 @@ bin=$1
 cd "$2" || exit 1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
 d=146
-expect() {  # expect CODE TEXT -- COMMAND...
-  local code=$1 text=$2
-  shift 3
-  local out rc
-  out=$(timeout 60 "$@" 2>&1)
-  rc=$?
-  if [[ $rc -ne $code ]] || ! grep -qF -- "$text" <<<"$out"; then
-    echo "FAIL: $* -> exit $rc (want $code), output:"
-    sed 's/^/    /' <<<"$out" | head -20
-    echo "    (wanted: $text)"
-    failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
+source tests/support/checks.sh
 
 expect 0 "--camera" -- "$bin/swarm" perception --help
 expect 2 "camera /dev/video-none: no such device or file" -- "$bin/swarm-perception" --camera /dev/video-none --domain $d
@@ -42,12 +26,12 @@ expect 1 "no frame from topic" -- "$bin/swarm-perception" --camera topic --timeo
 mkdir -p "$tmp/frames"
 SWARM_FRAME_DIR="$tmp/frames" "$bin/accuracy_test" --gtest_filter=*WritesAFolderOfFrames* > "$tmp/gen.txt" 2>&1
 ls "$tmp/frames" | grep -q png
-[[ $? -eq 0 ]] && passes=$((passes + 1)) || { failures=$((failures + 1)); echo "FAIL: no frames written"; cat "$tmp/gen.txt"; }
+check "the frames are written" $?
 out=$(timeout 60 "$bin/swarm-perception" --camera "folder:$tmp/frames" --domain $d 2>&1)
 rc=$?
 echo "$out" | grep -E "skipped|^perception frames"
 [[ $rc -eq 0 ]] && grep -q "frame 2 skipped: frame is 640x480" <<<"$out" && grep -qE "^perception frames 6 bad 1 poses 50 " <<<"$out"
-[[ $? -eq 0 ]] && passes=$((passes + 1)) || { failures=$((failures + 1)); echo "FAIL: the folder run (exit $rc)"; }
+check "the folder run: 6 frames, the 640x480 one skipped, 50 poses (exit $rc)" $?
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -80,5 +80,27 @@ TEST(Scenario, UnknownFieldsAndBadYamlAreRefused) {
   EXPECT_NE(error_of(b).find("field 'weapon.missiles': must be an integer"), std::string::npos) << error_of(b);
 }
 
+TEST(Scenario, CameraIsOffByDefaultAndReadFromItsSection) {
+  auto paper = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml");
+  EXPECT_FALSE(paper.camera.enabled);
+  EXPECT_FALSE(paper.mocap_dropout(10.0));
+  auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/dropout-3v3.yaml");
+  EXPECT_TRUE(s.camera.enabled);
+  EXPECT_EQ(s.camera.rate_hz, 10);
+  // relative to the scenario's folder
+  EXPECT_EQ(std::filesystem::path(s.camera.config).lexically_normal(),
+            std::filesystem::path(SWARM_SOURCE_DIR "/deploy/perception/sim-overhead.yaml").lexically_normal());
+  EXPECT_FALSE(s.mocap_dropout(4.9));
+  EXPECT_TRUE(s.mocap_dropout(5.0));
+  EXPECT_TRUE(s.mocap_dropout(14.9));
+  EXPECT_FALSE(s.mocap_dropout(15.0));
+  auto bad = paper_text() + "camera: {config: x.yaml, rate_hz: 0}\n";
+  EXPECT_NE(error_of(bad).find("field 'camera.rate_hz': 0 is out of range"), std::string::npos) << error_of(bad);
+  auto unknown = paper_text() + "camera: {config: x.yaml, fps: 3}\n";
+  EXPECT_NE(error_of(unknown).find("unknown field 'fps'"), std::string::npos) << error_of(unknown);
+  auto missing = paper_text() + "camera: {rate_hz: 3}\n";
+  EXPECT_NE(error_of(missing).find("missing field 'config'"), std::string::npos) << error_of(missing);
+}
+
 }  // namespace
 }  // namespace swarm::sim
