@@ -57,7 +57,7 @@ target_include_directories(scenario_test PRIVATE ${PROJECT_SOURCE_DIR}/idl/inclu
 add_test(NAME lockstep_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(lockstep_test PROPERTIES LABELS integration TIMEOUT 120)
 
-swarm_test(bridge_test SOURCES sim/bridge_test.cpp LIBS swarm_bridge)
+swarm_test(bridge_test SOURCES sim/bridge_test.cpp LIBS swarm_bridge swarm_perception_io)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/agent/CMakeLists.txt)
   add_subdirectory(agent)

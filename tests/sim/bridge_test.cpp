@@ -1,14 +1,21 @@
 // The bridge node on the in-process transport (no sockets): braking on lost commands,
-// mocap dropout, and several matches in a row with their own seeds.
+// mocap dropout (also in lockstep's re-sends), several matches in a row with their own
+// seeds, and the synthetic camera's frames, localised where mocap says the vehicles are.
 #include "bridge.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
 #include <thread>
 
 #include "../support/dds_helpers.hpp"
+#include "swarm/msg/camera.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
+#include "swarm/perception/frame_message.hpp"
+#include "swarm/perception/localiser.hpp"
 
 namespace swarm::sim {
 namespace {
@@ -133,6 +140,92 @@ TEST(Bridge, MatchesInARowEachWithItsSeed) {
     EXPECT_EQ(m.ticks, 20u);
   }
   EXPECT_NE(results[0].world_hash, results[1].world_hash);
+}
+
+TEST(Bridge, LockstepResendsKeepTheDropout) {
+  auto s = duel_scenario();
+  s.mocap_dropout_start_s = 0;
+  s.mocap_dropout_duration_s = 0.5;
+  s.lockstep_timeout_s = 0.25;  // nobody answers: each tick re-sends twice, then runs late
+  BridgeOptions o;
+  o.lockstep = true;
+  o.start_timeout_s = 0.3;
+  Running r(43, s, o);
+  std::mutex m;
+  std::vector<double> stamps;
+  auto reader = r.test_side.reader<msg::VehiclePose>(dds::topic::kMocapPose, {}, [&](const msg::VehiclePose& p, const dds::SampleInfo&) {
+    std::lock_guard lock(m);
+    stamps.push_back(static_cast<double>(p.stamp_ns) * 1e-9);
+  });
+  EXPECT_TRUE(test::eventually([&] {
+    std::lock_guard lock(m);
+    return std::count_if(stamps.begin(), stamps.end(), [](double t) { return t > 0.55; }) >= 4;
+  }, 10s));
+  std::lock_guard lock(m);
+  EXPECT_EQ(std::count_if(stamps.begin(), stamps.end(), [](double t) { return t < 0.5 - 1e-9; }), 0);
+}
+
+TEST(Bridge, SyntheticCameraFramesShowTheVehiclesWhereMocapSaysTheyAre) {
+  auto s = duel_scenario();
+  s.camera.enabled = true;
+  s.camera.config = SWARM_SOURCE_DIR "/deploy/perception/sim-overhead.yaml";
+  s.camera.rate_hz = 5;  // every other tick
+  BridgeOptions o;
+  o.speed = 5;
+  Running r(44, s, o);
+  std::mutex m;
+  std::map<std::int64_t, std::map<int, msg::VehiclePose>> mocap;  // by stamp, by id
+  std::vector<msg::CameraFrame> frames;
+  auto poses = r.test_side.reader<msg::VehiclePose>(dds::topic::kMocapPose, {}, [&](const msg::VehiclePose& p, const dds::SampleInfo&) {
+    std::lock_guard lock(m);
+    mocap[p.stamp_ns][p.vehicle_id] = p;
+  });
+  auto camera = r.test_side.reader<msg::CameraFrame>(dds::topic::kCameraImage, {}, [&](const msg::CameraFrame& f, const dds::SampleInfo&) {
+    std::lock_guard lock(m);
+    frames.push_back(f);
+  });
+  auto w = r.test_side.writer<msg::VelocityCommand>(dds::topic::kVelocityCmd);
+  EXPECT_TRUE(test::eventually([&] {
+    for (std::uint16_t id : {1, 2}) {  // keep them moving
+      msg::VelocityCommand c;
+      c.vehicle_id = id;
+      c.vx_mps = id == 1 ? 0.6f : -0.6f;
+      c.vy_mps = 0.3f;
+      w.write(c);
+    }
+    std::lock_guard lock(m);
+    return frames.size() >= 6;
+  }, 10s));
+  r.stop = true;
+  auto config = perception::load_perception_config(s.camera.config);
+  perception::Localiser loc(config);
+  std::lock_guard lock(m);
+  ASSERT_GE(frames.size(), 6u);
+  int checked = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto& f = frames[i];
+    EXPECT_EQ(f.format, msg::PixelFormat::mono8);
+    EXPECT_EQ(f.width_px, 1280);
+    EXPECT_EQ(f.height_px, 720);
+    if (i > 0) {
+      EXPECT_EQ(f.stamp_ns - frames[i - 1].stamp_ns, 200'000'000);  // 5 Hz of sim time
+    }
+    auto v = perception::view_of(f);
+    ASSERT_TRUE(v.error.empty()) << v.error;
+    auto result = loc.process(v.image);
+    ASSERT_TRUE(result.error.empty()) << result.error;
+    EXPECT_EQ(result.vehicles.size(), 2u) << "frame " << i;
+    auto truth = mocap.find(f.stamp_ns);
+    if (truth == mocap.end()) continue;
+    for (const auto& fix : result.vehicles) {
+      auto t = truth->second.find(fix.vehicle_id);
+      ASSERT_NE(t, truth->second.end());
+      EXPECT_LT(std::hypot(fix.estimate.x_m - t->second.motion.x_m, fix.estimate.y_m - t->second.motion.y_m), 0.02);
+      EXPECT_LT(std::abs(std::remainder(fix.estimate.yaw_rad - t->second.yaw_rad, 2 * M_PI)), M_PI / 180);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 8);
 }
 
 }  // namespace
