@@ -54,10 +54,12 @@ int main(int argc, char** argv) {
                  "topic[:ID] (the camera topic), a V4L2 device (/dev/video0, device:PATH or an index), a video file, "
                  "or a folder of images (folder:DIR)")
       ->capture_default_str();
-  app.add_option("--config", config_file, "perception config (default: deploy/perception/sim-overhead.yaml)");
+  app.add_option("--config", config_file,
+                 "perception config (default: the --scenario's camera config if it has one, else "
+                 "deploy/perception/sim-overhead.yaml)");
   app.add_option("--calibration", calibration, "camera calibration in OpenCV's format (overrides the config's)");
-  app.add_option("--threads", threads, "detector threads (overrides the config)");
-  app.add_option("--decimate", decimate, "detector quad decimation (overrides the config)");
+  app.add_option("--threads", threads, "detector threads (overrides the config)")->check(CLI::Range(1, 64));
+  app.add_option("--decimate", decimate, "detector quad decimation (overrides the config)")->check(CLI::Range(1.0, 8.0));
   app.add_option("--method", method, "pose method: plane or pnp (overrides the config)");
   app.add_option("--folder-rate", folder_rate_hz, "a folder's frames: their time stamps' rate in Hz")->capture_default_str();
   app.add_option("--count", count, "stop after this many frames (0: no limit)");
@@ -69,6 +71,10 @@ int main(int argc, char** argv) {
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
     auto s = scenario.load();  // the teams: ids 1..red are red
+    if (config_file.empty() && s.camera.enabled) {
+      config_file = s.camera.config;  // the scenario's synthetic camera: the file it renders from
+      if (camera == "topic") camera = fmt::format("topic:{}", s.camera.camera_id);
+    }
     if (config_file.empty()) {
       config_file = "deploy/perception/sim-overhead.yaml";
 #ifdef SWARM_SOURCE_DIR

@@ -20,6 +20,7 @@ expect 2 "field 'camera_matrix': missing" -- "$bin/swarm-perception" --calibrati
 printf 'calibration: nope.yaml\ncamera_to_arena: {position_m: [0, 0, 5], rpy_deg: [180, 0, 0]}\n' > "$tmp/cfg.yaml"
 expect 2 "cfg.yaml:1:14: field 'calibration'" -- "$bin/swarm-perception" --config "$tmp/cfg.yaml" --domain $d
 expect 2 "--method: expected plane or pnp" -- "$bin/swarm-perception" --method magic --domain $d
+expect 2 "--threads" -- "$bin/swarm-perception" --threads 0 --domain $d
 expect 1 "no frame from topic" -- "$bin/swarm-perception" --camera topic --timeout 1 --domain $d
 
 # A folder: 5 synthetic frames (the accuracy test's renderer) and one 640x480 image.
