@@ -1,6 +1,7 @@
 // The sim bridge node: owns one world and plays the hardware's part over DDS. It publishes
 // mocap poses (with the scenario's noise, latency and dropout), each vehicle's detections,
-// match status, combat events and the sim clock, and takes velocity and fire commands.
+// the synthetic overhead camera's frames (when the scenario has a camera), match status,
+// combat events and the sim clock, and takes velocity and fire commands.
 // Real time: fixed rate on the wall clock. Lockstep: a tick runs as soon as every live
 // vehicle's command for it (and every fire command that command counts) has arrived, or
 // after the scenario's lockstep timeout. A vehicle without commands brakes to a stop.
