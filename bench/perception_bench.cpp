@@ -169,6 +169,11 @@ int latency(const std::string& config_file, const sp::PerceptionConfig& config, 
 
 int run_perception_bench(const std::string& config_file, int frames, int domain) {
   auto config = sp::load_perception_config(config_file);
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {  // the figures mean little on a busy machine
+    char load[64] = {};
+    if (std::fgets(load, sizeof load, f)) std::printf("load average at the start: %s", load);
+    std::fclose(f);
+  }
   config.detector.threads = 1;
   frame_costs(config, frames);
   return latency(config_file, config, frames, domain);
