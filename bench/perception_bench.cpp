@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +57,13 @@ std::vector<sc::TagInView> ten_in_view(const sp::CameraModel& cam, std::mt19937&
   return v;
 }
 
+// CPU time of the whole process (every detector thread), in ms.
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 struct Case {
   const char* name;
   int width, height;
@@ -66,7 +74,9 @@ struct Case {
 void frame_costs(const sp::PerceptionConfig& base, int frames) {
   std::printf("detect + pose per frame (Localiser::process), %d synthetic frames per row, 10 tags of %.2f m in view\n", frames,
               base.tag.size_m);
-  std::printf("%-34s %7s %8s %8s %8s %8s %9s\n", "camera", "threads", "median", "p90", "mean", "max", "tags/frame");
+  std::printf("wall-clock ms, and the process's CPU ms (all its threads): on a shared machine the CPU time is the cost\n");
+  std::printf("%-34s %7s %8s %8s %8s %8s %9s %9s %10s\n", "camera", "threads", "median", "p90", "mean", "max", "cpu med",
+              "cpu mean", "tags/frame");
   const Case cases[] = {{"640x480, tags ~25 px", 640, 480, 6.0, 0},
                         {"640x480, tags ~25 px, noise 2", 640, 480, 6.0, 2},
                         {"1280x720, tags ~25 px", 1280, 720, 12.0, 0},
@@ -90,18 +100,23 @@ void frame_costs(const sp::PerceptionConfig& base, int frames) {
       config.detector.threads = threads;
       sp::Localiser loc(config);
       loc.process(images[0]);  // warm-up: the worker pool, the first allocations
-      std::vector<double> ms;
+      std::vector<double> ms, cpu;
       double tags = 0;
       for (const auto& image : images) {
+        const double c0 = cpu_ms();
         auto t0 = Clock::now();
         auto r = loc.process(image);
         ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        cpu.push_back(cpu_ms() - c0);
         tags += static_cast<double>(r.vehicles.size());
       }
-      double mean = 0;
-      for (double m : ms) mean += m / static_cast<double>(ms.size());
-      std::printf("%-34s %7d %8.2f %8.2f %8.2f %8.2f %9.2f\n", c.name, threads, quantile(ms, 0.5), quantile(ms, 0.9), mean,
-                  quantile(ms, 1), tags / frames);
+      auto mean = [](const std::vector<double>& v) {
+        double m = 0;
+        for (double x : v) m += x / static_cast<double>(v.size());
+        return m;
+      };
+      std::printf("%-34s %7d %8.2f %8.2f %8.2f %8.2f %9.2f %9.2f %10.2f\n", c.name, threads, quantile(ms, 0.5), quantile(ms, 0.9),
+                  mean(ms), quantile(ms, 1), quantile(cpu, 0.5), mean(cpu), tags / frames);
     }
   }
   std::printf("(target: under 5 ms per 640x480 frame on one core with 10 tags; figures in ms)\n\n");
