@@ -161,6 +161,8 @@ TEST(Bridge, LockstepResendsKeepTheDropout) {
     std::lock_guard lock(m);
     return std::count_if(stamps.begin(), stamps.end(), [](double t) { return t > 0.55; }) >= 4;
   }, 10s));
+  r.stop = true;
+  r.wait();  // (before the reader goes)
   std::lock_guard lock(m);
   EXPECT_EQ(std::count_if(stamps.begin(), stamps.end(), [](double t) { return t < 0.5 - 1e-9; }), 0);
 }
@@ -197,6 +199,7 @@ TEST(Bridge, SyntheticCameraFramesShowTheVehiclesWhereMocapSaysTheyAre) {
     return frames.size() >= 6;
   }, 10s));
   r.stop = true;
+  r.wait();  // no write may race the readers' destruction at the end of this scope
   auto config = perception::load_perception_config(s.camera.config);
   perception::Localiser loc(config);
   std::lock_guard lock(m);
