@@ -191,6 +191,7 @@ int main(int argc, char** argv) {
     msg::VelocityCommand last_cmd;
     last_cmd.tick = UINT32_MAX;
     ag::PoseFusion fusion(fusion_config);
+    bool mocap_missed = false;  // the last tick's mocap pose did not come
     auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(run_s * 1000));
     while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end)) {
       std::unique_lock lock(in.m);
@@ -225,13 +226,15 @@ int main(int argc, char** argv) {
       const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
       // (Lockstep waits longer: there a late sample changes the match, in real time it is news.)
       const auto sensor_wait = c.lockstep ? 300ms : 20ms;
-      // On the camera (mocap is out), this tick's camera pose is the one to wait for.
-      const bool on_camera = fusion.choice() == ag::PoseChoice::camera;
+      // Once mocap has missed a tick (it is out, or on the camera already), this tick's camera
+      // pose is as good a reason to stop waiting as this tick's mocap.
+      const bool mocap_out = (mocap_missed && in.camera) || fusion.choice() == ag::PoseChoice::camera;
       auto pose_now = [&](const std::optional<msg::VehiclePose>& q) { return q && q->stamp_ns == tick_ns; };
       if (!in.cv.wait_for(lock, sensor_wait, [&] {
-            return in.detections && in.detections->tick == c.tick && (pose_now(in.mocap) || (on_camera && pose_now(in.camera)));
-          }) && c.lockstep && !on_camera)
+            return in.detections && in.detections->tick == c.tick && (pose_now(in.mocap) || (mocap_out && pose_now(in.camera)));
+          }) && c.lockstep && !mocap_out)
         spdlog::warn("agent {}: tick {}: no fresh detections or pose after 300 ms; deciding on older ones", id, c.tick);
+      mocap_missed = !pose_now(in.mocap);
       if (in.destroyed) continue;
       const double now_s = c.sim_time_s;
       auto fused = fusion.update(in.mocap, in.camera, now_s);
