@@ -48,7 +48,7 @@ Errors run(const sp::PerceptionConfig& config, const sc::ImagingOptions& imaging
                        (u01(rng) * 2 - 1) * CV_PI});
     }
     cv::Mat frame = cam.render(truth);
-    if (f == 0 && std::getenv("SWARM_DUMP_FRAME")) cv::imwrite(std::getenv("SWARM_DUMP_FRAME"), frame);
+    if (f == 0 && std::getenv("SWARM_DUMP_FRAME")) cv::imwrite(std::getenv("SWARM_DUMP_FRAME"), frame);  // to look at one
     auto r = loc.process(frame);
     EXPECT_TRUE(r.error.empty()) << r.error;
     e.expected += static_cast<int>(truth.size());
