@@ -27,15 +27,19 @@ check "no tick ran without every live agent's command (late ticks: ${late:-?})" 
 ticks=$(awk '{for (i = 1; i < NF; i++) if ($i == "ticks") print $(i + 1)}' <<<"$match")
 [[ -n "$ticks" && "$ticks" -gt 150 ]]
 check "the match outlasts the dropout (${ticks:-?} ticks)" $?
+kill_tick() { grep -oE "tick [0-9]+: vehicle $1 destroyed" "$run/a/bridge.log" | awk '{print $2 + 0}'; }
+# Those alive at 5.4 s (tick 54) have switched to the camera by then.
 for i in 1 2 3 4 5 6; do
+  k=$(kill_tick $i)
+  [[ -n "$k" && "$k" -lt 54 ]] && continue
   grep -q "agent $i: pose source mocap -> camera at 5\.[0-9] s" "$run/a/agent-0$i.log"
   check "agent $i switches to the camera at the dropout" $?
 done
 # Those not destroyed before 15 s (tick 150) switch back when mocap returns.
 back=0
 for i in 1 2 3 4 5 6; do
-  kill_tick=$(grep -oE "tick [0-9]+: vehicle $i destroyed" "$run/a/bridge.log" | awk '{print $2 + 0}')
-  if [[ -z "$kill_tick" || "$kill_tick" -ge 150 ]]; then
+  k=$(kill_tick $i)
+  if [[ -z "$k" || "$k" -ge 150 ]]; then
     grep -q "agent $i: pose source camera -> mocap at 15\.[0-9] s" "$run/a/agent-0$i.log"
     check "agent $i (alive at 15 s) switches back to mocap" $?
     back=$((back + 1))
