@@ -14,7 +14,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Trains the network that serves P (PPO, in process, against the FSM enemy).", "swarm train"};
-  std::string config_file, out = "runs/model.pt", log_file, linear_out, log_level = "info";
+  std::string config_file, out = "runs/model.pt", log_file, linear_out, model_out, log_level = "info";
   int episodes = 0, threads = 0, matches = 0;
   std::vector<int> sizes;
   std::uint64_t seed = 0;
@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "torch threads (overrides the config)");
   app.add_flag("--resume", resume, "continue from OUTPUT if it exists");
   app.add_flag("--linear", linear, "train PFSM-RL's linear policy instead of the network");
+  app.add_option("--export-model", model_out, "also write the network alone (no optimiser state: smaller) at the end");
   app.add_option("--export-linear", linear_out, "with --linear: also write the policy for `swarm agent --policy`");
   scenario.add(app);
   swarm::cli::add_log_flag(app, log_level);
@@ -84,6 +85,10 @@ int main(int argc, char** argv) {
     }, &swarm::cli::g_stop);
     std::fprintf(stderr, "\n");
     if (swarm::cli::g_stop) spdlog::warn("stopped at episode {}; continue with --resume", trainer.next_episode());
+    if (!model_out.empty()) {
+      trainer.ppo().save_model(model_out, trainer.next_episode());
+      spdlog::info("model written to {}", model_out);
+    }
     if (!linear_out.empty()) {
       swarm::agent::LinearPolicy p = swarm::cc::export_linear(trainer.ppo().net());
       swarm::agent::save_linear_policy(p, linear_out);

@@ -163,6 +163,20 @@ void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng)
   std::filesystem::rename(tmp, path);
 }
 
+void Ppo::save_model(const std::string& path, int episode) const {
+  torch::serialize::OutputArchive ar, net;
+  net_->save(net);
+  ar.write("net", net);
+  write_network(ar, config_.network, config_.linear);
+  ar.write("episode", scalar(episode));
+  auto tmp = path + ".tmp";
+  guarded(path, "write the model", [&] {
+    ar.save_to(tmp);
+    return 0;
+  });
+  std::filesystem::rename(tmp, path);
+}
+
 int Ppo::load(const std::string& path, std::mt19937_64& rng) {
   return guarded(path, "read the checkpoint", [&] {
     torch::serialize::InputArchive ar, net, actor, critic;

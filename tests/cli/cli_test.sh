@@ -12,7 +12,7 @@ source tests/support/checks.sh
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info render bridge sim scripted agent play launch perception; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch perception train center eval; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
@@ -32,6 +32,12 @@ expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/mocap/pose --backend in
 expect 2 "unknown decider 'mcts'" -- "$bin/swarm" play --red mcts
 expect 2 "--team: expected red or blue" -- "$bin/swarm" agent --id 1 --team green
 expect 2 "--id 9: team red has ids 1..3" -- "$bin/swarm" agent --id 9 --team red
+expect 2 "nope.pt: no such model file" -- "$bin/swarm" center --team red --model nope.pt
+expect 2 "--team: expected red or blue" -- "$bin/swarm" center --team green --model nope.pt
+expect 2 "nope.pt: no such model file" -- "$bin/swarm" eval --model nope.pt
+expect 2 "unknown decider 'chess'" -- "$bin/swarm" eval --deciders chess --no-plots -o "$tmp/ev"
+printf 'ppo:\n  clip: 0.2\n  gama: 0.9\n' > "$tmp/t.yaml"
+expect 2 "$tmp/t.yaml:3:3: field 'ppo.gama': unknown field" -- "$bin/swarm" train --config "$tmp/t.yaml" -o "$tmp/t.pt"
 expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" launch nope.yaml
 printf 'name: x\nteam_size: 3\nred: {decider: chess}\n' > "$tmp/m.yaml"
 expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "$tmp/m.yaml"

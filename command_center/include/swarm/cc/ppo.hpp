@@ -33,6 +33,8 @@ class Ppo {
 
   // Checkpoint: everything to resume, written atomically (a reader never sees half a file).
   void save(const std::string& path, int episode, const std::mt19937_64& rng) const;
+  // The network alone (what `swarm center` and `swarm eval` read; no optimiser state).
+  void save_model(const std::string& path, int episode) const;
   // Returns the episode to resume from; restores `rng`.
   int load(const std::string& path, std::mt19937_64& rng);
 
