@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "swarm/agent/match.hpp"
 #include "swarm/agent/pfsm.hpp"
 #include "swarm/cc/ppo.hpp"
 #include "swarm/cli/cli.hpp"
@@ -24,6 +25,56 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
+// Observations of a whole team from real matches (FSM vs FSM, in process): each agent's
+// window, teammates and enemies as a decision sees them.
+class Collector final : public swarm::agent::MatrixServer {
+ public:
+  void serve(const std::vector<msg::Observation>& obs, std::vector<std::optional<swarm::agent::Matrix>>&) override {
+    if (obs.size() == want && batches.size() < 200) batches.push_back(obs);
+  }
+  std::size_t want = 0;
+  std::vector<std::vector<msg::Observation>> batches;
+};
+
+int run_bench(const std::string& model_file) {
+  auto model = swarm::cc::load_model(model_file);
+  auto s = swarm::sim::load_scenario(std::string(SWARM_SOURCE_DIR) + "/deploy/scenarios/paper-3v3.yaml");
+  std::printf("batched inference of %s (version %u): one call per team decision, ms\n", model_file.c_str(), model.version);
+  std::printf("%-6s %-8s %8s %8s %8s %9s\n", "team", "threads", "median", "p99", "max", "enemies");
+  for (int n : {3, 5, 10, 20}) {
+    s.red.count = s.blue.count = n;
+    Collector c;
+    c.want = static_cast<std::size_t>(n);
+    swarm::agent::MatchOptions o;
+    o.red.decider = swarm::agent::DeciderKind::pfsm_drl;
+    o.blue.decider = swarm::agent::DeciderKind::fsm;
+    o.red_server = &c;
+    for (std::uint64_t seed = 1; c.batches.size() < 200 && seed < 50; ++seed) {
+      o.seed = seed;
+      swarm::agent::play_match(s, o);
+    }
+    double enemies = 0, count = 0;
+    for (const auto& b : c.batches)
+      for (const auto& x : b) enemies += static_cast<double>(x.enemies.size()), count += 1;
+    for (int threads : {1, 2}) {
+      torch::set_num_threads(threads);
+      std::vector<double> ms;
+      for (int rep = 0; rep < 3; ++rep)
+        for (const auto& b : c.batches) {
+          std::vector<const msg::Observation*> ptrs;
+          for (const auto& x : b) ptrs.push_back(&x);
+          auto t0 = std::chrono::steady_clock::now();
+          torch::NoGradGuard g;
+          auto out = model.net->forward(swarm::cc::make_batch(ptrs, model.net->normaliser()));
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+      std::printf("%-6s %-8d %8.3f %8.3f %8.3f %9.2f\n", fmt::format("{}v{}", n, n).c_str(), threads, percentile(ms, 0.5),
+                  percentile(ms, 0.99), percentile(ms, 1.0), count > 0 ? enemies / count : 0.0);
+    }
+  }
+  return swarm::cli::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,7 +83,9 @@ int main(int argc, char** argv) {
   std::string team_name, model_file, log_level = "info";
   int threads = 1;
   double window_ms = 2, reload_s = 1, run_s = 0, stats_s = 10;
-  app.add_option("--team", team_name, "red or blue")->required();
+  bool bench = false;
+  app.add_option("--team", team_name, "red or blue (required unless --bench)");
+  app.add_flag("--bench", bench, "measure batched inference for teams of 3, 5, 10 and 20 (1 and 2 threads) and exit");
   app.add_option("--model", model_file, "checkpoint written by swarm train")->required();
   app.add_option("--batch-window", window_ms, "milliseconds to gather a batch after its first observation")->capture_default_str();
   app.add_option("--reload-period", reload_s, "seconds between checks of the model file for a new version")->capture_default_str();
@@ -43,6 +96,7 @@ int main(int argc, char** argv) {
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
+    if (bench) return run_bench(model_file);
     if (team_name != "red" && team_name != "blue") throw swarm::Error("--team: expected red or blue, got '" + team_name + "'");
     torch::set_num_threads(threads);
     auto model = swarm::cc::load_model(model_file);
