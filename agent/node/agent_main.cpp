@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
         in.cv.notify_all();
       };
     };
-    // Only this vehicle's poses and detections are decoded (the others are dropped early).
+    // Only this vehicle's poses and detections reach it: each vehicle's travel in a partition of
+    // its own (TopicInfo::instance_partition), and a reader with `instance` joins only that one.
     swarm::dds::EndpointOptions own_pose, own_detections;
     msg::VehiclePose key_pose;
     key_pose.vehicle_id = uid;
@@ -109,8 +110,9 @@ int main(int argc, char** argv) {
       in.cv.notify_all();
     });
     // Keep a few states per teammate: the one of the last decision must not be replaced by
-    // a newer one before the callback has seen it (keep-last 1 would do that).
-    swarm::dds::EndpointOptions history;
+    // a newer one before the callback has seen it (keep-last 1 would do that). Agent states
+    // travel in the team's partition: the other team's never reach this agent.
+    swarm::dds::EndpointOptions history = mine;
     history.qos = swarm::dds::find_topic(swarm::dds::topic::kAgentState)->qos;
     history.qos->depth = 4;
     auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, history, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
     });
     auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd);
     auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
-    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
+    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState, mine);
     auto obs_w = p.writer<msg::Observation>(swarm::dds::topic::kObservation, mine);
     // The network's input (#5): this agent's recent steps, and each teammate's and each
     // seen enemy's recent positions, `kWindow` steps deep.
@@ -162,11 +164,11 @@ int main(int argc, char** argv) {
     };
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
-    // Every other agent reads and writes agent states: wait (bounded) until all have found
+    // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
-    const int others = s.vehicle_count() - 1;
+    const int others = size - 1;
     if (!state_r.wait_matched(others, 10s) || !state_w.wait_matched(others, 10s))
-      spdlog::warn("agent {}: not every other agent found after 10 s ({} writers, {} readers of agent states)", id,
+      spdlog::warn("agent {}: not every teammate found after 10 s ({} writers, {} readers of agent states)", id,
                    state_r.matched(), state_w.matched());
 
     std::optional<ag::AgentCore> core;
@@ -325,6 +327,12 @@ int main(int argc, char** argv) {
       }
     }
     if (core) report(in.match_id, *core);
+    // What it wrote, per topic (compare with a recorder's counts).
+    std::printf("published agent-%d", id);
+    for (const swarm::dds::Endpoint* w : std::initializer_list<const swarm::dds::Endpoint*>{&vel_w, &fire_w, &state_w, &obs_w, &signal_w})
+      std::printf(" %s %llu", w->topic().c_str(), static_cast<unsigned long long>(w->stats().samples));
+    std::printf("\n");
+    std::fflush(stdout);
     auto f = core ? core->figures() : ag::BehaviourFigures{};
     spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches",
                  id, f.switches_per_min, f.oscillations, 100 * f.deadlock_fraction,

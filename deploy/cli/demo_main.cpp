@@ -25,6 +25,11 @@ using namespace std::chrono_literals;
 int talk(const swarm::cli::DdsFlags& dds, int count, double rate_hz) {
   auto participant = swarm::dds::Participant::create(dds.options("swarm-demo-talker"));
   auto writer = participant.writer<swarm::msg::VehiclePose>(swarm::dds::topic::kMocapPose);
+  for (std::uint16_t id = 1; id <= 3; ++id) {  // each vehicle's pose has a partition of its own
+    swarm::msg::VehiclePose key;
+    key.vehicle_id = id;
+    writer.register_instance(key);
+  }
   spdlog::info("talker: {}", participant.describe());
   // Best effort: what is written before the listener has matched is lost. Wait (bounded).
   if (!writer.wait_matched(1, std::chrono::seconds(10))) spdlog::warn("talker: no listener after 10 s; publishing anyway");

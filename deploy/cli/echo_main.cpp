@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   int count = 0;
   double timeout_s = 0;
   app.add_option("topic", topic, "topic name (swarm topics lists them)")->required();
-  app.add_option("--partition", partition, "DDS partition (team topics: red or blue)");
+  app.add_option("--partition", partition,
+                 "DDS partition or pattern (default: every one; team topics red, blue or '*', per-vehicle topics "
+                 "vehicle/<id>)");
   app.add_option("--count", count, "exit after this many samples (0: until Ctrl-C)");
   app.add_option("--timeout", timeout_s, "give up after this many seconds (0: never); exit 1 if --count was not reached");
   swarm::cli::add_dds_flags(app, dds);
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
     if (!info) throw swarm::Error("unknown topic '" + topic + "' (swarm topics lists them)");
     auto participant = swarm::dds::Participant::create(dds.options("swarm-echo"));
     swarm::dds::EndpointOptions eo;
-    eo.partition = partition;
+    eo.partition = partition.empty() && info->per_team ? "*" : partition;  // per-vehicle: every vehicle
     auto reader = participant.raw_reader(topic, *info->type, eo);
     spdlog::info("echo {} ({}) on {}", topic, info->type->name, participant.describe());
     auto deadline = std::chrono::steady_clock::now() +

@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
     for (const auto& t : swarm::dds::topics()) {
       if (!only.empty() && t.name != only) continue;
       found = true;
+      std::string scope = t.per_team ? ", per team" : "";
+      if (!t.instance_partition.empty()) scope += ", per instance (partition " + std::string(t.instance_partition) + "<key>)";
       std::printf("%-26s %-28s %s%s\n", std::string(t.name).c_str(), std::string(t.type->name).c_str(),
-                  swarm::dds::describe(t.qos).c_str(), t.per_team ? ", per team" : "");
+                  swarm::dds::describe(t.qos).c_str(), scope.c_str());
       if (show_idl) std::printf("%s\n", t.type->idl().c_str());
     }
     if (!found) throw swarm::Error("unknown topic '" + only + "' (swarm topics lists them)");

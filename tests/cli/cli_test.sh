@@ -44,7 +44,7 @@ printf 'kind: lan\ninterface: eth0\ndiscovery: [multicast\n' > "$tmp/bad.yaml"
 expect 2 "$tmp/bad.yaml:4:1: malformed YAML" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/bad.yaml"
 printf 'kind: lan\ninterface: nope0\ndiscovery: multicast\n' > "$tmp/nope.yaml"
 expect 2 "interface 'nope0' does not exist" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/nope.yaml"
-expect 2 "team topic: give the team's partition" -- "$bin/swarm" echo swarm/decision/transition
+expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/decision/transition --backend inproc --count 1 --timeout 0.2  # every team
 expect 2 "--log-level: unknown level 'loud'" -- "$bin/swarm" echo swarm/mocap/pose --log-level loud
 expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --count 1 --timeout 0.2
 expect 2 "unknown decider 'mcts'" -- "$bin/swarm" play --red mcts

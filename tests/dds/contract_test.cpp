@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <set>
+#include <thread>
 
 #include "../support/dds_helpers.hpp"
 #include "../support/fill.hpp"
@@ -159,6 +161,11 @@ TEST_P(Contract, DeadlineMissIsReportedOnBothSides) {
   EXPECT_TRUE(r.take_wait(5s));
   EXPECT_TRUE(events_b_.wait_for(EventKind::requested_deadline_missed, 5s, "test/deadline"));
   EXPECT_TRUE(events_.wait_for(EventKind::offered_deadline_missed, 5s, "test/deadline"));
+  // Every miss is counted (the log shows only some): about one per 0.1 s without a sample.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_GE(r.stats().deadline_missed, 2u);
+  EXPECT_GE(w.stats().deadline_missed, 2u);
+  EXPECT_LE(r.stats().deadline_missed, 60u);
 }
 
 TEST_P(Contract, MalformedSamplesAreCountedAndDropped) {
@@ -261,9 +268,71 @@ TEST_P(Contract, AnInstanceFilterDeliversOneVehicle) {
   EXPECT_THROW(b_.reader<msg::FireCommand>("test/instance_unkeyed", unkeyed), Error);
 }
 
+TEST_P(Contract, APatternPartitionReadsEveryTeam) {
+  auto all = b_.reader<AgentState>("test/teams", with(reliable_keep_all(), "*"));
+  auto red = a_.writer<AgentState>("test/teams", with(reliable_keep_all(), "red"));
+  auto blue = a_.writer<AgentState>("test/teams", with(reliable_keep_all(), "blue"));
+  ASSERT_TRUE(red.wait_matched(1, 10s));
+  ASSERT_TRUE(blue.wait_matched(1, 10s));
+  red.write(filled<AgentState>(1));
+  blue.write(filled<AgentState>(2));
+  std::set<int> ids;
+  EXPECT_TRUE(test::eventually([&] {
+    while (auto p = all.take()) ids.insert(p->vehicle_id);
+    return ids.size() == 2;
+  }));
+  EXPECT_EQ(all.matched(), 2);
+}
+
+// The bridge's side of the agents' scaling: DDS itself keeps vehicle 4's and 6's poses away
+// from vehicle 5's reader (it never matches their writers), while a reader of every vehicle
+// (swarm echo, swarm record) gets them all.
+TEST_P(Contract, PerInstanceTopicsSendEachReaderItsInstanceOnly) {
+  const auto q = reliable_keep_all();  // the table's QoS is best effort: keep the test exact
+  VehiclePose five;
+  five.vehicle_id = 5;
+  auto own = with(q);
+  own.instance = instance_of(five);
+  std::atomic<int> mine{0}, others{0};
+  auto r5 = b_.reader<VehiclePose>(topic::kMocapPose, own, [&](const VehiclePose& p, const SampleInfo&) {
+    ++(p.vehicle_id == 5 ? mine : others);
+  });
+  auto all = b_.reader<VehiclePose>(topic::kMocapPose, with(q));
+  auto six = b_.reader<VehiclePose>(topic::kMocapPose, with(q, "vehicle/6"));
+  auto w = a_.writer<VehiclePose>(topic::kMocapPose, with(q));
+  EXPECT_EQ(w.matched(), 0);  // no instance registered yet
+  for (std::uint16_t id : {4, 5, 6}) {
+    VehiclePose p;
+    p.vehicle_id = id;
+    ASSERT_TRUE(w.register_instance(p));
+  }
+  ASSERT_TRUE(w.wait_matched(1, 10s));  // every instance has a reader (4: only `all`)
+  ASSERT_TRUE(all.wait_matched(3, 10s));
+  EXPECT_TRUE(test::eventually([&] { return r5.matched() == 1 && six.matched() == 1; }));
+  for (std::uint16_t id : {4, 5, 6, 5}) {
+    VehiclePose p;
+    p.vehicle_id = id;
+    ASSERT_TRUE(w.write(p));
+  }
+  EXPECT_TRUE(w.wait_acknowledged(5s));
+  EXPECT_TRUE(test::eventually([&] { return mine == 2; }));
+  std::multiset<int> every, sixes;
+  EXPECT_TRUE(test::eventually([&] {
+    while (auto p = all.take()) every.insert(p->vehicle_id);
+    while (auto p = six.take()) sixes.insert(p->vehicle_id);
+    return every.size() == 4 && sixes.size() == 1;
+  }));
+  EXPECT_EQ(every, (std::multiset<int>{4, 5, 5, 6}));
+  EXPECT_EQ(sixes, (std::multiset<int>{6}));
+  EXPECT_EQ(others, 0);
+  EXPECT_EQ(r5.matched(), 1);  // vehicle 5's writer only: partitions, not the instance filter
+  EXPECT_EQ(w.stats().samples, 4u);
+}
+
 TEST_P(Contract, TableTopicsCheckTypeAndTeam) {
   EXPECT_THROW(a_.writer<AgentState>(topic::kMocapPose), Error);
   EXPECT_THROW(a_.writer<msg::TransitionMatrix>(topic::kTransition), Error);  // no partition
+  EXPECT_THROW(a_.writer<AgentState>(topic::kAgentState), Error);             // a team topic too
   EXPECT_THROW(a_.writer<AgentState>("test/unknown_without_qos"), Error);
   EndpointOptions red;
   red.partition = "red";

@@ -3,6 +3,8 @@
 // from Cyclone's side (its deserialiser validates our bytes against the IDL's ops).
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <dds/dds.h>
 
 #include "../support/dds_helpers.hpp"
@@ -55,15 +57,19 @@ TEST(Interop, TableTopicsWithTheirOwnQos) {
   auto fast = Participant::create(test::options(Backend::fastdds, domain, "fast"));
   auto cyclone = Participant::create(test::options(Backend::cyclonedds, domain, "cyclone"));
   // transient local: the late Cyclone reader still gets the Fast DDS writer's last state
-  auto w = fast.writer<msg::AgentState>(topic::kAgentState);
+  EndpointOptions red;
+  red.partition = "red";
+  auto w = fast.writer<msg::AgentState>(topic::kAgentState, red);
   auto in = test::filled<msg::AgentState>();
   w.write(in);
-  auto r = cyclone.reader<msg::AgentState>(topic::kAgentState);
+  auto r = cyclone.reader<msg::AgentState>(topic::kAgentState, red);
   auto out = r.take_wait(10s);
   ASSERT_TRUE(out);
   EXPECT_EQ(*out, in);
-  // keyed best-effort telemetry, Cyclone to Fast DDS
+  // keyed best-effort telemetry in per-vehicle partitions, Cyclone to a Fast DDS reader of
+  // every vehicle (a pattern partition) and back to a Cyclone reader of one vehicle
   auto pw = cyclone.writer<msg::VehiclePose>(topic::kMocapPose);
+  ASSERT_TRUE(pw.register_instance(test::filled<msg::VehiclePose>()));
   auto pr = fast.reader<msg::VehiclePose>(topic::kMocapPose);
   ASSERT_TRUE(pw.wait_matched(1, 10s));
   ASSERT_TRUE(pr.wait_matched(1, 10s));
@@ -73,6 +79,28 @@ TEST(Interop, TableTopicsWithTheirOwnQos) {
     return (pose = pr.take_wait(50ms)).has_value();
   }));
   EXPECT_EQ(*pose, test::filled<msg::VehiclePose>());
+  // Fast DDS writing vehicles 1 and 2; the Cyclone reader of vehicle 2 matches one writer
+  auto fw = fast.writer<msg::VehiclePose>(topic::kMocapPose);
+  msg::VehiclePose one, two;
+  one.vehicle_id = 1;
+  two.vehicle_id = 2;
+  ASSERT_TRUE(fw.register_instance(one) && fw.register_instance(two));
+  EndpointOptions own;
+  own.instance = instance_of(two);
+  auto cr = cyclone.reader<msg::VehiclePose>(topic::kMocapPose, own);
+  ASSERT_TRUE(cr.wait_matched(1, 10s));
+  std::optional<msg::VehiclePose> got;
+  ASSERT_TRUE(test::eventually([&] {
+    fw.write(one);
+    fw.write(two);
+    return (got = cr.take_wait(50ms)).has_value();
+  }));
+  EXPECT_EQ(got->vehicle_id, 2);
+  // Fast DDS's writer of vehicle 2 (and Cyclone's, if its one vehicle is 2); never vehicle 1's
+  const int want = 1 + (test::filled<msg::VehiclePose>().vehicle_id == 2 ? 1 : 0);
+  EXPECT_TRUE(test::eventually([&] { return cr.matched() == want; }));
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(cr.matched(), want);
 }
 
 // ---- through idlc's generated code ----

@@ -23,7 +23,9 @@ constexpr int kChildren = 24;  // half Fast DDS, half Cyclone DDS
 [[noreturn]] void child(int id, Backend b) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the test
   auto p = Participant::create(test::options(b, kDomain, "scale-child"));
-  auto w = p.writer<msg::AgentState>(topic::kAgentState);
+  EndpointOptions red;
+  red.partition = "red";
+  auto w = p.writer<msg::AgentState>(topic::kAgentState, red);
   msg::AgentState s;
   s.vehicle_id = static_cast<std::uint16_t>(id);
   s.decider = std::string(to_string(b));
@@ -46,7 +48,9 @@ TEST(Scale, TwentyFourProcessesOfBothVendorsAllDiscovered) {
     std::vector<std::pair<Backend, Reader<msg::AgentState>>> readers;
     for (Backend b : {Backend::fastdds, Backend::cyclonedds}) {
       readers_p.emplace_back(b, Participant::create(test::options(b, kDomain, "scale-parent")));
-      readers.emplace_back(b, readers_p.back().second.reader<msg::AgentState>(topic::kAgentState));
+      EndpointOptions red;
+      red.partition = "red";
+      readers.emplace_back(b, readers_p.back().second.reader<msg::AgentState>(topic::kAgentState, red));
     }
     test::eventually(
         [&] {

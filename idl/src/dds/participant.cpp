@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cctype>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -129,6 +130,10 @@ class EndpointCore : public backend::Listener {
       }
       case EventKind::sample_lost: lost_ += static_cast<std::uint64_t>(std::max(e.change, 0)); break;
       case EventKind::sample_rejected: rejected_ += static_cast<std::uint64_t>(std::max(e.change, 0)); break;
+      case EventKind::offered_deadline_missed:
+      case EventKind::requested_deadline_missed:
+        deadline_missed_ += static_cast<std::uint64_t>(std::max(e.change, 0));
+        break;
       default: break;
     }
     participant_->report(e);
@@ -157,7 +162,7 @@ class EndpointCore : public backend::Listener {
   }
 
   EndpointStats stats() const {
-    return {samples_.load(), malformed_.load(), lost_.load(), rejected_.load()};
+    return {samples_.load(), malformed_.load(), lost_.load(), rejected_.load(), deadline_missed_.load()};
   }
   const std::string& topic() const { return topic_; }
   const msg::TypeSupport& type() const { return *type_; }
@@ -171,7 +176,7 @@ class EndpointCore : public backend::Listener {
   std::shared_ptr<ParticipantCore> participant_;
   std::string topic_;
   const msg::TypeSupport* type_;
-  std::atomic<std::uint64_t> samples_{0}, malformed_{0}, lost_{0}, rejected_{0};
+  std::atomic<std::uint64_t> samples_{0}, malformed_{0}, lost_{0}, rejected_{0}, deadline_missed_{0};
 
  private:
   std::mutex match_m_;
@@ -179,16 +184,35 @@ class EndpointCore : public backend::Listener {
   std::uint64_t match_events_ = 0;
 };
 
+// One backend writer, or (a per-instance topic written without a partition) one backend
+// writer per instance, each in that instance's partition, created at the instance's first
+// register_instance() or write().
 class WriterCore final : public EndpointCore {
  public:
-  using EndpointCore::EndpointCore;
-  ~WriterCore() { impl.reset(); }  // stop vendor callbacks before members go
+  WriterCore(std::shared_ptr<ParticipantCore> p, backend::EndpointSpec spec, const TopicInfo* per_instance)
+      : EndpointCore(std::move(p), spec.topic, *spec.type), spec_(std::move(spec)), per_instance_(per_instance) {}
+  ~WriterCore() {  // stop vendor callbacks before members go
+    routes_.clear();
+    impl.reset();
+  }
+
+  void start() {
+    if (!per_instance_) impl = participant_->impl->create_writer(spec_, *this);
+  }
 
   void on_data_available() override {}
-  int matched() const override { return impl->matched(); }
+  // Per instance: the fewest readers any registered instance has (0 before the first).
+  int matched() const override {
+    if (impl) return impl->matched();
+    int fewest = -1;
+    for (auto* w : writers()) fewest = fewest < 0 ? w->matched() : std::min(fewest, w->matched());
+    return std::max(fewest, 0);
+  }
 
   bool write_cdr(std::span<const std::uint8_t> cdr) {
-    auto why = impl->write(cdr);
+    backend::Writer* w = impl ? impl.get() : route(cdr);
+    if (!w) return false;
+    auto why = w->write(cdr);
     if (!why.empty()) {
       spdlog::error("{}: write failed: {}", topic_, why);
       return false;
@@ -199,15 +223,76 @@ class WriterCore final : public EndpointCore {
 
   bool write_message(const void* msg) {
     thread_local std::vector<std::uint8_t> buffer;
-    auto why = type_->encode(msg, buffer);
-    if (!why.empty()) {
-      spdlog::error("{}: sample not written: {}", topic_, why);
-      return false;
-    }
+    if (!encode(msg, buffer)) return false;
     return write_cdr(buffer);
   }
 
+  // Creates the instance's writer now, so that readers match it before its first sample.
+  bool register_message(const void* msg) {
+    thread_local std::vector<std::uint8_t> buffer;
+    if (!encode(msg, buffer)) return false;
+    return register_cdr(buffer);
+  }
+  bool register_cdr(std::span<const std::uint8_t> cdr) { return impl || route(cdr); }
+
+  bool wait_acknowledged(std::chrono::milliseconds timeout) {
+    if (impl) return impl->wait_acknowledged(timeout);
+    auto deadline = std::chrono::steady_clock::now() + timeout;
+    bool all = true;
+    for (auto* w : writers()) {
+      auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      all = w->wait_acknowledged(std::max(left, std::chrono::milliseconds(0))) && all;
+    }
+    return all;
+  }
+
   std::unique_ptr<backend::Writer> impl;
+
+ private:
+  bool encode(const void* msg, std::vector<std::uint8_t>& buffer) const {
+    auto why = type_->encode(msg, buffer);
+    if (why.empty()) return true;
+    spdlog::error("{}: sample not written: {}", topic_, why);
+    return false;
+  }
+
+  // The instance's writer, created on first use. Writers are never removed before the
+  // core goes, so the pointer stays valid outside the lock. Creating one calls into the
+  // vendor under routes_m_; no vendor callback takes routes_m_, so that cannot deadlock.
+  backend::Writer* route(std::span<const std::uint8_t> cdr) {
+    msg::KeyHash k{};
+    if (auto why = type_->key_hash(cdr, k); !why.empty()) {
+      spdlog::error("{}: sample not written: its key does not decode: {}", topic_, why);
+      return nullptr;
+    }
+    std::lock_guard lock(routes_m_);
+    auto& w = routes_[k];
+    if (!w) {
+      auto spec = spec_;
+      spec.partition = instance_partition(*per_instance_, k);
+      try {
+        w = participant_->impl->create_writer(spec, *this);
+      } catch (const Error& e) {
+        routes_.erase(k);
+        spdlog::error("{}: no writer for partition {}: {}", topic_, spec.partition, e.what());
+        return nullptr;
+      }
+      spdlog::debug("{}: writer for partition {}", topic_, spec.partition);
+    }
+    return w.get();
+  }
+
+  std::vector<backend::Writer*> writers() const {
+    std::lock_guard lock(routes_m_);
+    std::vector<backend::Writer*> out;
+    for (const auto& [k, w] : routes_) out.push_back(w.get());
+    return out;
+  }
+
+  backend::EndpointSpec spec_;
+  const TopicInfo* per_instance_;
+  mutable std::mutex routes_m_;
+  std::map<msg::KeyHash, std::unique_ptr<backend::Writer>> routes_;
 };
 
 class ReaderCore final : public EndpointCore {
@@ -353,7 +438,9 @@ const msg::TypeSupport& Endpoint::type() const { return core_->type(); }
 RawWriter::RawWriter(std::shared_ptr<detail::WriterCore> c) : Endpoint(c), writer_(c.get()) {}
 bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return writer_->write_cdr(cdr); }
 bool RawWriter::write_message(const void* msg) { return writer_->write_message(msg); }
-bool RawWriter::wait_acknowledged(std::chrono::milliseconds timeout) { return writer_->impl->wait_acknowledged(timeout); }
+bool RawWriter::register_instance_cdr(std::span<const std::uint8_t> cdr) { return writer_->register_cdr(cdr); }
+bool RawWriter::register_message(const void* msg) { return writer_->register_message(msg); }
+bool RawWriter::wait_acknowledged(std::chrono::milliseconds timeout) { return writer_->wait_acknowledged(timeout); }
 
 RawReader::RawReader(std::shared_ptr<detail::ReaderCore> c) : Endpoint(c), reader_(c.get()) {}
 bool RawReader::take_cdr(std::vector<std::uint8_t>& cdr, SampleInfo* info) {
@@ -393,7 +480,7 @@ Participant Participant::create(const ParticipantOptions& o) {
 
 namespace {
 backend::EndpointSpec make_spec(std::string_view topic, const msg::TypeSupport& type,
-                                const EndpointOptions& o) {
+                                const EndpointOptions& o, bool reader) {
   // The characters both vendors accept (Cyclone is the stricter one).
   bool valid = !topic.empty() && topic.front() != '/' && topic.back() != '/';
   for (char c : topic) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/');
@@ -413,6 +500,9 @@ backend::EndpointSpec make_spec(std::string_view topic, const msg::TypeSupport& 
       throw Error(fmt::format("topic '{}' is a team topic: give the team's partition (red or blue)",
                               topic));
     spec.qos = o.qos.value_or(info->qos);
+    // A reader of a per-instance topic joins its instance's partition, or every instance's.
+    if (reader && !info->instance_partition.empty() && o.partition.empty())
+      spec.partition = o.instance ? instance_partition(*info, *o.instance) : instance_partition_pattern(*info);
   } else if (o.qos) {
     spec.qos = *o.qos;
   } else {
@@ -426,15 +516,17 @@ backend::EndpointSpec make_spec(std::string_view topic, const msg::TypeSupport& 
 
 RawWriter Participant::raw_writer(std::string_view topic, const msg::TypeSupport& type,
                                   const EndpointOptions& o) {
-  auto spec = make_spec(topic, type, o);
-  auto w = std::make_shared<detail::WriterCore>(core_, spec.topic, type);
-  w->impl = core_->impl->create_writer(spec, *w);
+  auto spec = make_spec(topic, type, o, false);
+  const TopicInfo* info = find_topic(topic);
+  const bool per_instance = info && !info->instance_partition.empty() && o.partition.empty();
+  auto w = std::make_shared<detail::WriterCore>(core_, std::move(spec), per_instance ? info : nullptr);
+  w->start();
   return RawWriter(std::move(w));
 }
 
 RawReader Participant::raw_reader(std::string_view topic, const msg::TypeSupport& type,
                                   const EndpointOptions& o, RawReader::BytesCallback on_data) {
-  auto spec = make_spec(topic, type, o);
+  auto spec = make_spec(topic, type, o, true);
   if (o.instance && !type.keyed)
     throw Error(fmt::format("topic '{}': an instance filter needs a keyed type ({} has no key)", topic, type.name));
   auto r = std::make_shared<detail::ReaderCore>(core_, spec.topic, type, std::move(on_data), o.instance);

@@ -11,6 +11,10 @@ namespace {
 // brakes the vehicle. P arrives every decision (5 Hz); after 1 s agents use P^t.
 constexpr double kVelocityDeadlineS = 0.5;
 constexpr double kTransitionDeadlineS = 1.0;
+// Every agent reads its own vehicle's pose and detections only: one partition per vehicle
+// keeps the others off its socket (without it each agent received N poses and N detection
+// lists a tick, N^2 in all).
+constexpr std::string_view kPerVehicle = "vehicle/";
 
 template <class T>
 const msg::TypeSupport* ts() { return &msg::type_support<T>(); }
@@ -20,25 +24,25 @@ std::span<const TopicInfo> topics() {
   using namespace swarm::msg;
   static const std::array<TopicInfo, 13> table{{
       {topic::kMocapPose, ts<VehiclePose>(), qos::telemetry(), false,
-       "motion-capture pose of each vehicle"},
+       "motion-capture pose of each vehicle", kPerVehicle},
       {topic::kPerceptionPose, ts<VehiclePose>(), qos::telemetry(), false,
-       "camera (AprilTag) pose of each vehicle"},
+       "camera (AprilTag) pose of each vehicle", kPerVehicle},
       {topic::kDetections, ts<Detections>(), qos::telemetry(), false,
-       "vehicles each observer sees"},
+       "vehicles each observer sees", kPerVehicle},
       {topic::kVelocityCmd, ts<VelocityCommand>(), qos::with_deadline(qos::telemetry(), kVelocityDeadlineS),
-       false, "velocity set-point per vehicle"},
-      {topic::kFireCmd, ts<FireCommand>(), qos::command(), false, "missile launches"},
-      {topic::kAgentState, ts<AgentState>(), qos::state(), false, "each agent's PFSM state"},
+       false, "velocity set-point per vehicle", {}},
+      {topic::kFireCmd, ts<FireCommand>(), qos::command(), false, "missile launches", {}},
+      {topic::kAgentState, ts<AgentState>(), qos::state(), true, "each agent's PFSM state", {}},
       {topic::kObservation, ts<Observation>(), qos::telemetry(), true,
-       "the network's input window per agent"},
-      {topic::kTeamSignal, ts<TeamSignal>(), qos::command(), true, "help requests and answers"},
+       "the network's input window per agent", {}},
+      {topic::kTeamSignal, ts<TeamSignal>(), qos::command(), true, "help requests and answers", {}},
       {topic::kTransition, ts<TransitionMatrix>(), qos::with_deadline(qos::state(), kTransitionDeadlineS),
-       true, "PFSM transition matrix P per agent"},
-      {topic::kMatchStatus, ts<MatchStatus>(), qos::state(), false, "match phase and outcome"},
-      {topic::kCombatEvent, ts<CombatEvent>(), qos::event(), false, "shots, hits, kills"},
+       true, "PFSM transition matrix P per agent", {}},
+      {topic::kMatchStatus, ts<MatchStatus>(), qos::state(), false, "match phase and outcome", {}},
+      {topic::kCombatEvent, ts<CombatEvent>(), qos::event(), false, "shots, hits, kills", {}},
       {topic::kSimClock, ts<SimClock>(), [] { auto q = qos::command(); q.depth = 1; return q; }(),
-       false, "simulation tick"},
-      {topic::kCameraImage, ts<CameraFrame>(), qos::telemetry(), false, "camera frames"},
+       false, "simulation tick", {}},
+      {topic::kCameraImage, ts<CameraFrame>(), qos::telemetry(), false, "camera frames", {}},
   }};
   return table;
 }
@@ -48,5 +52,15 @@ const TopicInfo* find_topic(std::string_view name) {
     if (t.name == name) return &t;
   return nullptr;
 }
+
+std::string instance_partition(const TopicInfo& t, const msg::KeyHash& key) {
+  // The key stream is big-endian XCDR1 (swarm/msg/type_support.hpp); per-instance topics
+  // have one integer key of at most 8 bytes (checked by topics_test).
+  std::uint64_t id = 0;
+  for (std::uint32_t i = 0; i < t.type->key_bytes && i < 8; ++i) id = id << 8 | key[i];
+  return std::string(t.instance_partition) + std::to_string(id);
+}
+
+std::string instance_partition_pattern(const TopicInfo& t) { return std::string(t.instance_partition) + "*"; }
 
 }  // namespace swarm::dds

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fnmatch.h>
 
 #include "../dds/backend.hpp"
 
@@ -109,8 +110,20 @@ struct Bus {
   }
 };
 
+// Partitions as both vendors match them: equal names, or a pattern (POSIX fnmatch) on one
+// side that matches a plain name on the other. Two patterns never match; the default
+// partition ("") matches only itself (Fast DDS's reading; Cyclone also lets "*" match it).
+bool is_pattern(const std::string& p) { return p.find_first_of("*?[") != std::string::npos; }
+bool same_partition(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  if (a.empty() || b.empty() || is_pattern(a) == is_pattern(b)) return false;
+  const auto& pattern = is_pattern(a) ? a : b;
+  const auto& name = is_pattern(a) ? b : a;
+  return fnmatch(pattern.c_str(), name.c_str(), 0) == 0;
+}
+
 bool same_topic(const EndpointSpec& w, const EndpointSpec& r) {
-  return w.topic == r.topic && w.type->name == r.type->name && w.partition == r.partition;
+  return w.topic == r.topic && w.type->name == r.type->name && same_partition(w.partition, r.partition);
 }
 
 void check_deadlines(Domain& d) {

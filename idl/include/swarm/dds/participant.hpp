@@ -43,9 +43,14 @@ struct ParticipantOptions {
 
 struct EndpointOptions {
   std::optional<Qos> qos;  // default: the topic table's QoS for this topic
-  std::string partition;   // "" is the default partition; teams use "red" / "blue"
+  // "" is the default partition; teams use "red" / "blue". Readers may give a pattern
+  // ("*": every team). Per-instance topics (TopicInfo::instance_partition) given "": a writer
+  // writes each instance in that instance's partition, a reader reads every instance (or,
+  // with `instance`, only that one's partition: the others never reach it).
+  std::string partition;
   // Readers of keyed topics: deliver only this instance (key hash, see instance_of()).
-  // Other samples are dropped before they are decoded: cheap filtering, not on the wire.
+  // Other samples are dropped before they are decoded; on a per-instance topic DDS does not
+  // even send them.
   std::optional<msg::KeyHash> instance;
 };
 
@@ -67,6 +72,9 @@ struct EndpointStats {
   std::uint64_t malformed = 0;   // dropped because they did not decode
   std::uint64_t lost = 0;        // the vendor says these never arrived
   std::uint64_t rejected = 0;    // the vendor dropped these (resource limits)
+  // Deadlines missed (offered by a writer, requested by a reader), every one counted, per
+  // instance as the vendor reports them; the log shows only the 1st, 10th, 100th, ...
+  std::uint64_t deadline_missed = 0;
 };
 
 namespace detail {
@@ -100,6 +108,10 @@ class RawWriter : public Endpoint {
   RawWriter() = default;
   // False (with a logged reason) when the sample cannot be sent.
   bool write_cdr(std::span<const std::uint8_t> cdr);
+  // Per-instance topics: creates the sample's instance writer now (DDS register_instance),
+  // so that its readers have matched when the first sample goes out; else does nothing.
+  // matched() of such a writer is the fewest readers any registered instance has.
+  bool register_instance_cdr(std::span<const std::uint8_t> cdr);
   // Reliable topics: waits until every matched reader acknowledged every sample (call it
   // before destroying a writer whose last samples must arrive); false on timeout.
   bool wait_acknowledged(std::chrono::milliseconds timeout);
@@ -108,6 +120,7 @@ class RawWriter : public Endpoint {
   friend class Participant;
   explicit RawWriter(std::shared_ptr<detail::WriterCore> c);
   bool write_message(const void* msg);
+  bool register_message(const void* msg);
   detail::WriterCore* writer_ = nullptr;
 };
 
@@ -116,6 +129,8 @@ class Writer : public RawWriter {
  public:
   Writer() = default;
   bool write(const T& msg) { return write_message(&msg); }
+  // See register_instance_cdr(): only the key fields of `key` matter.
+  bool register_instance(const T& key) { return register_message(&key); }
 
  private:
   friend class Participant;

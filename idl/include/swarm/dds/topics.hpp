@@ -2,6 +2,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "swarm/dds/qos.hpp"
@@ -15,6 +16,10 @@ struct TopicInfo {
   Qos qos;
   bool per_team;                 // published in the team's partition ("red" / "blue")
   std::string_view description;
+  // Per-instance topics (keyed, one reader per instance: a vehicle's own pose): each
+  // instance travels in a partition of its own, `instance_partition` + the key as a number
+  // ("vehicle/3"), so DDS sends a reader only the instance it asked for. "" for the others.
+  std::string_view instance_partition;
 };
 
 namespace topic {
@@ -35,5 +40,12 @@ inline constexpr std::string_view kCameraImage = "swarm/camera/image";
 
 std::span<const TopicInfo> topics();
 const TopicInfo* find_topic(std::string_view name);
+
+// The partition of one instance of a per-instance topic ("vehicle/3": the key read as a
+// big-endian unsigned number), and the pattern that matches every instance ("vehicle/*").
+// Both vendors match partitions as POSIX fnmatch patterns; a pattern never matches the
+// default partition here (Fast DDS and Cyclone disagree about "*" and "").
+std::string instance_partition(const TopicInfo& t, const msg::KeyHash& key);
+std::string instance_partition_pattern(const TopicInfo& t);
 
 }  // namespace swarm::dds
