@@ -1,27 +1,54 @@
 #!/usr/bin/env bash
 # Benchmark (prints figures): one process per agent in real time at a 10 Hz decision rate
-# (the bridge at 10 Hz, agents deciding every 0.1 s), for 3v3, 10v10 and 25v25. For each
-# size: memory per agent process (PSS from /proc/PID/smaps_rollup), total PSS, CPU per agent
-# (share of one core over a 10 s window) and the bridge's missed velocity-command deadlines.
-# Usage: bench/agents_realtime.sh [BIN_DIR]   (from the repository root)
+# (the bridge at 10 Hz, agents deciding every 0.1 s), for 3v3, 10v10 and 25v25 (or the
+# sizes given). Nobody is destroyed (tests/agent/no-hits.yaml: missiles always miss), so
+# every agent works through every tick: the worst case. For each size:
+#   - memory per agent process (PSS from /proc/PID/smaps_rollup) and in total;
+#   - CPU per agent, of all agents, of the bridge (share of one core over a 10 s window
+#     that starts 2 s after the match's first tick);
+#   - the bridge's exact counts over the whole match (ticks 1..end): commands due (one per
+#     vehicle per tick), commands late (not there when their tick ran: the agent missed its
+#     100 ms), and velocity-command deadlines missed (DDS, 0.5 s);
+#   - the load average when the size started.
+# The match starts when every agent has answered the first tick (bridge --start-together)
+# and ends by itself at --max-steps, before the processes are stopped: nothing of the start
+# or of the stop is counted.
+# Usage: bench/agents_realtime.sh [BIN_DIR] [SIZES...]   (from the repository root; DDS on
+# loopback: run it in a network namespace of your own when others use the machine)
 set -u
 bin=${1:-build/bin}
-for n in 3 10 25; do
+shift || true
+sizes=${*:-3 10 25}
+hz=$(getconf CLK_TCK)
+steps=200  # 20 s of match at 10 Hz
+ticks() { for p in "$@"; do awk '{print $14 + $15}' "/proc/$p/stat" 2>/dev/null; done | awk '{s += $1} END {print s + 0}'; }
+for n in $sizes; do
   run=$(mktemp -d)
   domain=$((190 + n))
-  "$bin/swarm-launch" deploy/manifests/3v3.yaml --realtime --team-size $n --decision-period 0.1 --matches 1 --domain $domain \
-    --run-dir "$run" --log-level warn --timeout 60 > "$run/launch.out" 2>&1 &
+  load=$(cut -d' ' -f1-3 /proc/loadavg)
+  "$bin/swarm-launch" deploy/manifests/3v3.yaml --realtime --team-size "$n" --decision-period 0.1 --matches 1 \
+    --scenario tests/agent/no-hits.yaml --max-steps $steps --domain $domain --run-dir "$run" --log-level info \
+    --timeout 120 > "$run/launch.out" 2>&1 &
   launch=$!
-  sleep 6  # start-up and discovery
-  pids=$(awk '$1 ~ /^agent/ {print $2}' "$run/pids.txt")
-  ticks() { for p in $pids; do awk '{print $14 + $15}' /proc/$p/stat 2>/dev/null; done | awk '{s += $1} END {print s}'; }
-  t0=$(ticks); sleep 10; t1=$(ticks)
-  pss=$(for p in $pids; do awk '/^Pss:/ {print $2}' /proc/$p/smaps_rollup 2>/dev/null; done |
+  for _ in $(seq 600); do  # the first tick (up to 60 s: agents start and discover each other)
+    grep -q "real time from now\|starting anyway" "$run/bridge.log" 2>/dev/null && break
+    sleep 0.1
+  done
+  started=$(grep -o "real time from now\|starting anyway" "$run/bridge.log" 2>/dev/null | head -1)
+  sleep 2
+  agents=$(awk '$1 ~ /^agent/ {print $2}' "$run/pids.txt")
+  bridge=$(awk '$1 == "bridge" {print $2}' "$run/pids.txt")
+  a0=$(ticks $agents); b0=$(ticks $bridge); sleep 10; a1=$(ticks $agents); b1=$(ticks $bridge)
+  pss=$(for p in $agents; do awk '/^Pss:/ {print $2}' "/proc/$p/smaps_rollup" 2>/dev/null; done |
         awk '{s += $1; n++; if ($1 > m) m = $1} END {printf "%.1f MB per agent (max %.1f), %.0f MB total", s / n / 1024, m / 1024, s / 1024}')
-  hz=$(getconf CLK_TCK)
-  cpu=$(awk -v a="$t0" -v b="$t1" -v n=$((2 * n)) -v hz="$hz" 'BEGIN {printf "%.1f%% of a core per agent (%.0f%% total)", 100 * (b - a) / hz / 10 / n, 100 * (b - a) / hz / 10}')
-  kill -INT $launch; wait $launch 2>/dev/null
-  missed=$(grep -o "requested-deadline-missed (total [0-9]*)" "$run/bridge.log" | grep -o "[0-9]*" | sort -n | tail -1)
-  echo "${n}v${n}: $pss; $cpu; bridge: ${missed:-0} missed velocity-command deadlines (0.5 s); load $(cut -d' ' -f1 /proc/loadavg)"
+  cpu=$(awk -v a="$a0" -v b="$a1" -v c="$b0" -v d="$b1" -v n=$((2 * n)) -v hz="$hz" 'BEGIN {
+        printf "CPU %.1f%% of a core per agent (%.0f%% all agents), bridge %.1f%%", 100 * (b - a) / hz / 10 / n,
+               100 * (b - a) / hz / 10, 100 * (d - c) / hz / 10}')
+  wait $launch
+  rc=$?
+  match=$(grep "^match " "$run/bridge.log" | head -1)
+  field() { echo "$match" | awk -v k="$1" '{for (i = 1; i < NF; i++) if ($i == k) print $(i + 1)}'; }
+  echo "${n}v${n}: $pss; $cpu; match: $(field ticks) ticks, $(field late_commands) of $(field commands_due) commands late," \
+       "$(field deadline_missed) velocity deadlines missed; first tick: ${started:-never}; launch exit $rc; load $load"
   rm -rf "$run"
 done

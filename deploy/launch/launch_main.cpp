@@ -116,7 +116,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Run the matches of a manifest: the sim bridge and one process per agent on DDS; print the results.",
                "swarm launch"};
   std::string manifest_path, run_dir, log_level = "info";
-  int matches = 0, domain = 0, team_size = 0;
+  int matches = 0, domain = 0, team_size = 0, max_steps = 0;
+  std::string scenario;
   double period_s = 0;
   std::int64_t seed = -1;
   bool record = false, keep_going = false, realtime = false;
@@ -125,6 +126,8 @@ int main(int argc, char** argv) {
   app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml)")->required();
   app.add_option("--matches", matches, "matches to play (overrides the manifest)");
   app.add_option("--team-size", team_size, "vehicles per team (overrides the manifest)");
+  app.add_option("--scenario", scenario, "scenario file (overrides the manifest)");
+  app.add_option("--max-steps", max_steps, "time limit of a match in steps (overrides the scenario)");
   app.add_option("--decision-period", period_s, "seconds between decisions (overrides the manifest)");
   app.add_option("--seed", seed, "seed of the first match (overrides the manifest)");
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
@@ -140,6 +143,7 @@ int main(int argc, char** argv) {
     auto m = swarm::launch::load_manifest(manifest_path);
     if (matches > 0) m.matches = matches;
     if (team_size > 0) m.team_size = team_size;
+    if (!scenario.empty()) m.scenario = scenario;
     if (period_s > 0) m.decision_period_s = period_s;
     if (seed >= 0) m.seed = static_cast<std::uint64_t>(seed);
     if (record) m.record = true;
@@ -157,6 +161,7 @@ int main(int argc, char** argv) {
     if (ec) throw swarm::Error(fmt::format("--run-dir {}: {}", run_dir, ec.message()));
     std::vector<std::string> common{"--backend", m.backend, "--domain", std::to_string(domain), "--scenario", m.scenario,
                                     "--team-size", std::to_string(m.team_size), "--log-level", log_level};
+    if (max_steps > 0) common.insert(common.end(), {"--max-steps", std::to_string(max_steps)});
     std::vector<Child> children;
     auto launch = [&](const std::string& name, std::vector<std::string> args, bool essential) {
       fs::path log = fs::path(run_dir) / (name + ".log");
@@ -181,7 +186,7 @@ int main(int argc, char** argv) {
                         "--domain", std::to_string(domain)}, false);
     std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
     if (m.lockstep) bridge.push_back("--lockstep");
-    else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
+    else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed), "--start-together"});
     bridge.insert(bridge.end(), common.begin(), common.end());
     launch("bridge", bridge, true);
     spdlog::info("launch {}: {} agents ({} vs {}), bridge, {} match(es) from seed {} on {} domain {}; logs in {}", m.name,

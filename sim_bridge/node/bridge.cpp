@@ -49,6 +49,16 @@ struct Bridge::Impl {
   Impl(dds::Participant& p, Scenario s, BridgeOptions o) : participant(p), scenario(std::move(s)), options(o) {
     pose_writer = p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
     detection_writer = p.writer<msg::Detections>(dds::topic::kDetections);
+    // Each vehicle's pose and detections go out in its own partition (the topic table says
+    // so): create those writers now, so that the agents have matched them by the first tick.
+    for (int id = 1; id <= scenario.vehicle_count(); ++id) {
+      msg::VehiclePose pose;
+      pose.vehicle_id = static_cast<std::uint16_t>(id);
+      pose_writer.register_instance(pose);
+      msg::Detections det;
+      det.observer_id = pose.vehicle_id;
+      detection_writer.register_instance(det);
+    }
     status_writer = p.writer<msg::MatchStatus>(dds::topic::kMatchStatus);
     event_writer = p.writer<msg::CombatEvent>(dds::topic::kCombatEvent);
     clock_writer = p.writer<msg::SimClock>(dds::topic::kSimClock);
@@ -121,10 +131,12 @@ struct Bridge::Impl {
     publish_detections(w);
   }
 
-  // Gathers this tick's commands: lockstep waits for them (bounded), real time takes the
-  // latest. Missing or stale commands brake the vehicle (zero set-point).
+  // Gathers this tick's commands: with `wait` (lockstep, and real time's first tick when
+  // start_together) until every live vehicle's has come (bounded), else it takes the latest.
+  // Missing or stale commands brake the vehicle (zero set-point). Adds to `late` the live
+  // vehicles without a command for this tick.
   bool gather(const WorldState& w, const msg::SimClock& clock, std::vector<Command>& cmds,
-              std::vector<FireRequest>& fires, Clock::time_point deadline) {
+              std::vector<FireRequest>& fires, Clock::time_point deadline, bool wait, int* late = nullptr) {
     cmds.assign(w.vehicles.size(), Command{});
     std::unique_lock lock(m);
     const auto stale_after = std::chrono::duration<double>(scenario.command_timeout_s);
@@ -141,7 +153,7 @@ struct Bridge::Impl {
       return true;
     };
     bool complete = true;
-    if (options.lockstep) {
+    if (wait) {
       // A clock written before an agent matched is lost to it (volatile): say it again
       // every 100 ms until everyone has answered or the deadline passes.
       while (!(complete = cv.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)), ready)) &&
@@ -154,6 +166,11 @@ struct Bridge::Impl {
     }
     auto now = Clock::now();
     auto timeout = std::chrono::duration<double>(scenario.command_timeout_s);
+    if (late)
+      for (const auto& v : w.vehicles) {
+        auto it = latest.find(v.id);
+        if (v.alive && (it == latest.end() || it->second.cmd.tick != w.tick)) ++*late;
+      }
     for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
       auto it = latest.find(w.vehicles[i].id);
       if (it == latest.end() || !it->second.any) continue;
@@ -183,6 +200,7 @@ struct Bridge::Impl {
     }
     MatchSummary sum{match_id, seed};
     auto started = Clock::now();
+    const auto missed_before = velocity_reader.stats().deadline_missed;
     publish_status(w, match_id, seed, msg::MatchPhase::running);
     const double dt = scenario.dt_s;
     auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
@@ -202,16 +220,26 @@ struct Bridge::Impl {
         // The first tick also waits for the agents to start and discover the bridge.
         double wait_s = w.tick == 0 ? options.start_timeout_s : scenario.lockstep_timeout_s;
         auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s));
-        if (!gather(w, c, cmds, fires, deadline)) {
+        if (!gather(w, c, cmds, fires, deadline, true)) {
           ++sum.late_ticks;
           if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
             spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,
                          w.tick, wait_s, sum.late_ticks);
         }
+      } else if (w.tick == 0 && options.start_together) {
+        auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.start_timeout_s));
+        if (gather(w, c, cmds, fires, deadline, true))
+          spdlog::info("match {}: every vehicle answered the first tick; real time from now", match_id);
+        else
+          spdlog::warn("match {}: not every vehicle answered the first tick after {} s; starting anyway", match_id,
+                       options.start_timeout_s);
+        next_wall = Clock::now();
       } else {
         next_wall += period;
         std::this_thread::sleep_until(next_wall);
-        gather(w, c, cmds, fires, Clock::now());
+        if (w.tick > 0) sum.commands_due += w.alive(msg::Team::red) + w.alive(msg::Team::blue);
+        gather(w, c, cmds, fires, Clock::now(), false, w.tick > 0 ? &sum.late_commands : nullptr);
       }
       events.clear();
       step(scenario, w, cmds, fires, rng, events);
@@ -234,6 +262,7 @@ struct Bridge::Impl {
     sum.red_alive = w.alive(msg::Team::red);
     sum.blue_alive = w.alive(msg::Team::blue);
     sum.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+    sum.deadline_missed = velocity_reader.stats().deadline_missed - missed_before;
     return sum;
   }
 };
@@ -245,13 +274,25 @@ std::vector<MatchSummary> Bridge::run(const std::atomic<bool>& stop) {
   std::vector<MatchSummary> out;
   for (int k = 0; k < impl_->options.matches && !stop; ++k) {
     auto sum = impl_->play(static_cast<std::uint32_t>(k + 1), impl_->options.seed + static_cast<std::uint64_t>(k), stop);
-    spdlog::info("match {} (seed {}): {} after {} ticks in {:.2f} s, world hash {:016x}{}", sum.match_id, sum.seed,
+    spdlog::info("match {} (seed {}): {} after {} ticks in {:.2f} s, world hash {:016x}{}{}", sum.match_id, sum.seed,
                  msg::label(sum.outcome), sum.ticks, sum.wall_s, sum.world_hash,
-                 sum.late_ticks ? fmt::format(", {} ticks on the lockstep timeout", sum.late_ticks) : "");
+                 sum.late_ticks ? fmt::format(", {} ticks on the lockstep timeout", sum.late_ticks) : "",
+                 impl_->options.lockstep ? ""
+                                         : fmt::format(", {} of {} commands late, {} command deadlines missed",
+                                                       sum.late_commands, sum.commands_due, sum.deadline_missed));
     out.push_back(sum);
     if (!impl_->options.lockstep && k + 1 < impl_->options.matches)
       std::this_thread::sleep_for(std::chrono::duration<double>(impl_->options.pause_between_s));
   }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> Bridge::published() const {
+  std::vector<std::pair<std::string, std::uint64_t>> out;
+  const auto& d = *impl_;
+  for (const dds::Endpoint* w : std::initializer_list<const dds::Endpoint*>{
+           &d.pose_writer, &d.detection_writer, &d.status_writer, &d.event_writer, &d.clock_writer})
+    out.emplace_back(w->topic(), w->stats().samples);
   return out;
 }
 

@@ -23,7 +23,10 @@ struct BridgeOptions {
   std::uint64_t seed = 1;       // match k uses seed + k
   double speed = 1.0;           // real time: sim seconds per wall second
   double pause_between_s = 0.5; // real time: pause between matches
-  double start_timeout_s = 10;  // lockstep: how long the first tick waits for every vehicle
+  double start_timeout_s = 10;  // lockstep (and start_together): how long the first tick waits for every vehicle
+  // Real time: the first tick of a match waits (up to start_timeout_s) for every vehicle's
+  // command, as in lockstep, so that the clock starts when the agents are up.
+  bool start_together = false;
 };
 
 struct MatchSummary {
@@ -33,6 +36,10 @@ struct MatchSummary {
   std::uint32_t ticks = 0;
   std::uint64_t world_hash = 0;
   int late_ticks = 0;  // lockstep ticks that ran on the timeout, missing someone's command
+  // Real time, every tick after the first: commands due (one per live vehicle) and those
+  // not there when the tick ran (the agent had not answered the tick's clock in time).
+  int commands_due = 0, late_commands = 0;
+  std::uint64_t deadline_missed = 0;  // velocity-command deadlines missed (DDS), exactly
   double wall_s = 0;   // wall-clock duration of the match
   double sim_s = 0;    // its sim-time duration
   int red_alive = 0, blue_alive = 0;
@@ -45,6 +52,8 @@ class Bridge {
   ~Bridge();
   // Runs the matches; returns early (after finishing the current tick) when `stop` is set.
   std::vector<MatchSummary> run(const std::atomic<bool>& stop);
+  // Samples written so far per topic (what a recorder should have received).
+  std::vector<std::pair<std::string, std::uint64_t>> published() const;
 
  private:
   struct Impl;

@@ -18,9 +18,11 @@ int main(int argc, char** argv) {
   app.add_flag("--lockstep", o.lockstep, "step as soon as every live vehicle's command for the tick has arrived");
   app.add_option("--matches", o.matches, "matches to play in a row")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the first match (match k uses seed + k)")->capture_default_str();
-  app.add_option("--start-timeout", o.start_timeout_s, "lockstep: seconds the first tick waits for every vehicle")
+  app.add_option("--start-timeout", o.start_timeout_s, "lockstep and --start-together: seconds the first tick waits for every vehicle")
       ->capture_default_str();
   app.add_option("--speed", o.speed, "real time: sim seconds per wall second")->capture_default_str();
+  app.add_flag("--start-together", o.start_together,
+               "real time: the first tick waits (up to --start-timeout) for every vehicle's command");
   scenario.add(app);
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);
@@ -36,10 +38,15 @@ int main(int argc, char** argv) {
     // One line per match, fields in a fixed order (swarm launch reads them).
     for (const auto& r : results)
       std::printf("match %u seed %llu outcome %s ticks %u hash %016llx sim_s %.1f red_alive %d blue_alive %d "
-                  "red_shots %d blue_shots %d late_ticks %d\n",
+                  "red_shots %d blue_shots %d late_ticks %d commands_due %d late_commands %d deadline_missed %llu\n",
                   r.match_id, static_cast<unsigned long long>(r.seed), std::string(swarm::msg::label(r.outcome)).c_str(),
                   r.ticks, static_cast<unsigned long long>(r.world_hash), r.sim_s, r.red_alive, r.blue_alive, r.red_shots,
-                  r.blue_shots, r.late_ticks);
+                  r.blue_shots, r.late_ticks, r.commands_due, r.late_commands,
+                  static_cast<unsigned long long>(r.deadline_missed));
+    // What it wrote, per topic (compare with a recorder's counts).
+    std::printf("published bridge");
+    for (const auto& [topic, n] : bridge.published()) std::printf(" %s %llu", topic.c_str(), static_cast<unsigned long long>(n));
+    std::printf("\n");
     return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
   });
 }
