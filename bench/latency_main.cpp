@@ -37,6 +37,7 @@
 #include "swarm/cli/cli.hpp"
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/command.hpp"
+#include "replay_compare.hpp"
 #include "sim_bench.hpp"
 
 extern char** environ;
@@ -385,6 +386,11 @@ int main(int argc, char** argv) {
   sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
   sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
   sim->add_option("--ticks", lockstep_ticks, "lockstep ticks per match")->capture_default_str();
+  auto* compare = app.add_subcommand("replay-compare",
+                                     "a recording vs a recording of its replay: same sample stream? timing errors");
+  std::string recorded, replayed;
+  compare->add_option("recorded", recorded, "the original recording")->required();
+  compare->add_option("replayed", replayed, "a recording of `swarm replay` of it")->required();
   auto* pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
   pong->group("");
   std::string kind;
@@ -397,6 +403,7 @@ int main(int argc, char** argv) {
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
     if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
+    if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
     if (*pong) {
       if (kind == "udp") udp_pong(arg);
       else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);

@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
                  "seconds to wait after the matches before the first message (matching is one-sided: "
                  "a reader may accept samples a little after the writer sees it)")
       ->capture_default_str();
+  app.add_option("--spin", po.spin_s,
+                 "seconds before each message's time to stop sleeping and spin (sleeps wake late; 0: sleep only)")
+      ->capture_default_str();
   app.add_flag("--require-match", require_match, "exit 1 if a topic has no subscriber after --wait-match");
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);

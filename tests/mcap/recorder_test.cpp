@@ -54,6 +54,7 @@ TEST(mcap_recorder, RecordsEveryTopicAndPartition) {
   blue.partition = "blue";
   auto red_signal = pub_p.writer<msg::TeamSignal>(dds::topic::kTeamSignal, red);
   auto blue_signal = pub_p.writer<msg::TeamSignal>(dds::topic::kTeamSignal, blue);
+  for (unsigned i = 0; i < 200; ++i) poses.register_instance(swarm::test::filled<msg::VehiclePose>(i + 1));  // a vehicle each
   ASSERT_TRUE(poses.wait_matched(1, 5s));
   ASSERT_TRUE(red_signal.wait_matched(1, 5s));
   ASSERT_TRUE(blue_signal.wait_matched(1, 5s));
@@ -133,6 +134,7 @@ TEST(mcap_recorder, SplitsBySizeIntoValidFiles) {
   ro.writer.chunk_size_bytes = 1024;
   Recorder recorder(rec_p, ro);
   auto poses = pub_p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
+  for (unsigned i = 0; i < 1000; ++i) poses.register_instance(swarm::test::filled<msg::VehiclePose>(i + 1));
   ASSERT_TRUE(poses.wait_matched(1, 5s));
   for (unsigned i = 0; i < 1000; ++i) ASSERT_TRUE(poses.write(swarm::test::filled<msg::VehiclePose>(i + 1)));
   ASSERT_TRUE(swarm::test::eventually([&] { return received_total(recorder) == 1000; }, 5s));
@@ -267,7 +269,8 @@ TEST(mcap_player, ReplayReproducesTopicsOrderContentsAndTiming) {
   auto play_p = participant(domain, "player");
   Sink sink(sink_p);
   Player player(play_p, path, {});
-  EXPECT_TRUE(player.wait_for_subscribers().empty());
+  auto missing = player.wait_for_subscribers();
+  EXPECT_TRUE(missing.empty()) << (missing.empty() ? "" : missing.front());
   std::atomic<bool> stop{false};
   auto status = player.play(stop);
   ASSERT_TRUE(status.ok) << status.message;

@@ -29,6 +29,23 @@ std::string label(const PlayerChannel& c) {
   return c.partition.empty() ? c.topic : fmt::format("{} [{}]", c.topic, c.partition);
 }
 
+// Sleeps until `target` in steps of at most 100 ms (a stop request is seen quickly), waking
+// `spin` early, then yields until the time: a sleep alone wakes late by the timer slack and
+// the scheduler's delay (up to milliseconds on loaded cores); the short spin takes that out.
+void wait_until(std::chrono::steady_clock::time_point target, std::chrono::steady_clock::duration spin,
+                const std::atomic<bool>& stop) {
+  while (!stop) {
+    auto now = std::chrono::steady_clock::now();
+    if (now >= target) return;
+    if (target - now > spin) {
+      std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(target - now - spin,
+                                                                                std::chrono::milliseconds(100)));
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
+
 }  // namespace
 
 Player::Player(dds::Participant participant, std::string path, PlayerOptions options)
@@ -85,6 +102,19 @@ Player::Player(dds::Participant participant, std::string path, PlayerOptions opt
     d.channels.push_back(std::move(pc));
   }
   if (d.writers.empty()) throw Error(fmt::format("{}: no channel can be replayed", d.path));
+  // Per-instance topics (each vehicle's pose in its own partition): one pass over the file
+  // registers every instance, so that each instance's writer exists, and its readers can
+  // match it, before the first message (wait_for_subscribers() waits for them all).
+  std::map<std::uint16_t, dds::RawWriter*> per_instance;
+  for (auto& [id, w] : d.writers)
+    if (const auto* t = dds::find_topic(w.first.topic()); t && !t->instance_partition.empty() &&
+                                                         d.channels[w.second].partition.empty())
+      per_instance[id] = &w.first;
+  if (!per_instance.empty())
+    d.reader->read_messages(ReadOrder::file, [&](const MessageView& v) {
+      if (auto w = per_instance.find(v.channel.id); w != per_instance.end()) w->second->register_instance_cdr(v.message.data);
+      return true;
+    });
 }
 
 Player::~Player() = default;
@@ -113,6 +143,8 @@ ReadStatus Player::play(const std::atomic<bool>& stop) {
     bool started = false, timed = false;
     std::uint64_t first_ns = 0, base_ns = 0;
     std::chrono::steady_clock::time_point t0;
+    const auto spin = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(std::max(0.0, d.options.spin_s)));
     status = d.reader->read_messages(ReadOrder::log_time, [&](const MessageView& v) {
       if (stop) return false;
       const auto log_ns = v.message.log_time_ns;
@@ -130,13 +162,7 @@ ReadStatus Player::play(const std::atomic<bool>& stop) {
       }
       auto target = t0 + std::chrono::nanoseconds(
                              static_cast<std::int64_t>(static_cast<double>(log_ns - base_ns) / d.options.rate));
-      // Sleep in short steps so that a stop request is seen quickly.
-      while (!stop) {
-        auto now = std::chrono::steady_clock::now();
-        if (now >= target) break;
-        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(target - now,
-                                                                                  std::chrono::milliseconds(100)));
-      }
+      wait_until(target, spin, stop);
       if (stop) return false;
       auto& pc = d.channels[w->second.second];
       if (w->second.first.write_cdr(v.message.data)) ++pc.published;

@@ -1,7 +1,8 @@
 // Replays an MCAP file onto DDS with its recorded timing: one raw writer per channel, with
 // the topic table's QoS (or, for a topic this build does not know, the channel's "qos"
 // metadata) in the channel's "partition". Messages go out in log-time order; message i is
-// written (log_time_i - log_time_first) / rate after the first.
+// written (log_time_i - log_time_first) / rate after the first. Per-instance topics (one
+// partition per vehicle) get a writer per instance found in the file, made before playing.
 // Not thread-safe; `stop` may be set from any thread (e.g. a signal handler).
 #pragma once
 
@@ -25,6 +26,9 @@ struct PlayerOptions {
   // After the matches, wait this long before the first message: DDS matching is one-sided,
   // and a volatile reader drops what a writer sends before the reader has matched it too.
   double settle_s = 0.25;
+  // Each message's wait ends with a spin (yield) this long instead of a sleep: sleeps wake
+  // late. 0: sleep only.
+  double spin_s = 0.0015;
 };
 
 struct PlayerChannel {

@@ -21,7 +21,9 @@ namespace swarm::mcap {
 
 struct RecorderOptions {
   std::vector<const dds::TopicInfo*> topics;
-  // Per-team topics are recorded in each of these partitions; other topics in the default.
+  // Per-team topics are recorded in each of these partitions; per-instance topics (one
+  // partition per vehicle) with one reader of every instance (partition ""); the others in
+  // the default partition.
   std::vector<std::string> partitions = {"red", "blue"};
   // A file name ending in ".mcap", or a folder (created) that gets swarm_<UTC time>.mcap.
   // With splitting, parts are <stem>_000.mcap, <stem>_001.mcap, ...
