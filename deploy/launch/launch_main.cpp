@@ -56,14 +56,16 @@ pid_t start(const std::vector<std::string>& args, const fs::path& log) {
   return pid;
 }
 
-void stop_all(std::vector<Child>& children) {
+// SIGTERM to every child whose name passes `which`; SIGKILL to those still there after 3 s.
+template <class Which>
+void stop(std::vector<Child>& children, Which which) {
   for (auto& c : children)
-    if (c.running) kill(c.pid, SIGTERM);
+    if (c.running && which(c)) kill(c.pid, SIGTERM);
   auto deadline = std::chrono::steady_clock::now() + 3s;
   for (;;) {
     bool any = false;
     for (auto& c : children) {
-      if (!c.running) continue;
+      if (!c.running || !which(c)) continue;
       if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
         c.running = false;
       } else {
@@ -73,7 +75,7 @@ void stop_all(std::vector<Child>& children) {
     if (!any) return;
     if (std::chrono::steady_clock::now() > deadline) {
       for (auto& c : children)
-        if (c.running) {
+        if (c.running && which(c)) {
           spdlog::warn("launch: {} (pid {}) did not stop on SIGTERM; killing it", c.name, c.pid);
           kill(c.pid, SIGKILL);
           waitpid(c.pid, &c.status, 0);
@@ -83,6 +85,12 @@ void stop_all(std::vector<Child>& children) {
     }
     std::this_thread::sleep_for(20ms);
   }
+}
+
+// The recorder last, so that it gets what the others write as they stop.
+void stop_all(std::vector<Child>& children) {
+  stop(children, [](const Child& c) { return c.name != "record"; });
+  stop(children, [](const Child&) { return true; });
 }
 
 std::string describe_exit(int status) {

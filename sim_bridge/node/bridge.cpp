@@ -78,6 +78,18 @@ struct Bridge::Impl {
 
   static std::int64_t sim_ns(double t) { return static_cast<std::int64_t>(t * 1e9); }
 
+  // start_together: before the first sample, wait (bounded) until every vehicle's process
+  // reads the clock, then a moment more: matching is one-sided, and a reader (an agent's,
+  // a recorder's) drops what a writer sent before the reader itself had matched it.
+  void wait_for_vehicles() {
+    const auto timeout = std::chrono::milliseconds(static_cast<long>(options.start_timeout_s * 1000));
+    if (clock_writer.matched() >= scenario.vehicle_count()) return;  // already there (a later match)
+    if (!clock_writer.wait_matched(scenario.vehicle_count(), timeout))
+      spdlog::warn("bridge: {} of {} vehicles' clock readers after {} s", clock_writer.matched(),
+                   scenario.vehicle_count(), options.start_timeout_s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+
   void publish_status(const WorldState& w, std::uint32_t match_id, std::uint64_t seed, msg::MatchPhase phase) {
     msg::MatchStatus st;
     st.match_id = match_id;
@@ -198,6 +210,7 @@ struct Bridge::Impl {
       std::lock_guard lock(m);
       fire_queue.clear();  // nothing carries over from the last match
     }
+    if (options.start_together && !options.lockstep) wait_for_vehicles();
     MatchSummary sum{match_id, seed};
     auto started = Clock::now();
     const auto missed_before = velocity_reader.stats().deadline_missed;
