@@ -80,7 +80,9 @@ TEST_P(mcap_reader_truncation, EveryByteOfASmallFile) {
   ASSERT_EQ(all.size(), 40u);
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t cut = 0; cut <= full.size(); ++cut) check_cut(full, chunks, all, cut, dir.file("cut.mcap"));
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  // Loose: a file per byte on two cores other engineers' builds share (27 s measured at a
+  // load of 28); the bound only catches a reader that degenerates (quadratic rescans).
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(90));
 }
 
 INSTANTIATE_TEST_SUITE_P(compressions, mcap_reader_truncation,
