@@ -8,6 +8,7 @@
 #    the two recordings compared (`swarm bench replay-compare`): the same sample stream?
 #    timing error distribution of the replay. Twice: with the player's default timing (sleep,
 #    then a short spin) and with sleep only (--spin 0).
+# 3. The 10v10 file read by a second, independent reader (bench/mcap_check.mjs), if installed.
 # Usage: bench/recorder_realtime.sh [BIN_DIR]   (from the repository root; DDS on loopback:
 # run it in a network namespace of your own when others use the machine)
 set -u
@@ -55,6 +56,13 @@ cat "$run/published.txt" "$run/recorded.txt" | awk '
     }
     printf "%-28s %10d %10d %8d\n", "all", P, R, P - R
   }'
+# A second, independent reader (Foxglove's TypeScript MCAP and omgidl/CDR libraries), when
+# installed for tooling (see bench/mcap_check.mjs).
+if [ -d build/npm/node_modules/@mcap/core ] && command -v node > /dev/null; then
+  node bench/mcap_check.mjs "$run/match.mcap" | grep -v "^  swarm/"
+else
+  echo "(no second reader: npm install --prefix build/npm ... as bench/mcap_check.mjs says)"
+fi
 rm -rf "$run"
 
 for spin in default 0; do
