@@ -78,7 +78,7 @@ for spin in default 0; do
   extra=()
   [ "$spin" = 0 ] && extra=(--spin 0)
   "$bin/swarm-replay" "$run/match.mcap" --domain 183 --log-level warn "${extra[@]}" > "$run/replay.log" 2>&1
-  echo "replay exit $?"
+  echo "replay exit $?; player's own $(grep '^timing:' "$run/replay.log")"
   sleep 1
   kill -INT $rec; wait $rec
   "$bin/swarm-bench" replay-compare "$run/match.mcap" "$run/replayed.mcap"

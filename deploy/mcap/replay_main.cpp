@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
     }
     std::printf("%llu messages published, %llu refused\n", static_cast<unsigned long long>(total),
                 static_cast<unsigned long long>(failed));
+    auto t = player.timing();
+    std::printf("timing: %llu messages written late by median %.3f ms, p99 %.3f ms, max %.3f ms; %llu over 2 ms\n",
+                static_cast<unsigned long long>(t.messages), t.median_late_ms, t.p99_late_ms, t.max_late_ms,
+                static_cast<unsigned long long>(t.over_2ms));
     if (!status.ok) std::printf("warning: %s\n", status.message.c_str());
     return failed == 0 ? swarm::cli::kExitOk : swarm::cli::kExitFailed;
   });

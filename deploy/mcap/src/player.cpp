@@ -21,6 +21,7 @@ struct Player::Impl {
   std::unique_ptr<Reader> reader;
   std::vector<PlayerChannel> channels;
   std::map<std::uint16_t, std::pair<dds::RawWriter, std::size_t>> writers;  // channel id -> writer, index
+  std::vector<float> late_ms;  // per message of the last pass: write time minus its scheduled time
 };
 
 namespace {
@@ -140,6 +141,7 @@ ReadStatus Player::play(const std::atomic<bool>& stop) {
   bool published = false;  // in this pass: a loop over a file with nothing to send must end
   do {
     published = false;
+    d.late_ms.clear();
     bool started = false, timed = false;
     std::uint64_t first_ns = 0, base_ns = 0;
     std::chrono::steady_clock::time_point t0;
@@ -164,6 +166,7 @@ ReadStatus Player::play(const std::atomic<bool>& stop) {
                              static_cast<std::int64_t>(static_cast<double>(log_ns - base_ns) / d.options.rate));
       wait_until(target, spin, stop);
       if (stop) return false;
+      d.late_ms.push_back(std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - target).count());
       auto& pc = d.channels[w->second.second];
       if (w->second.first.write_cdr(v.message.data)) ++pc.published;
       else ++pc.failed;
@@ -180,5 +183,19 @@ ReadStatus Player::play(const std::atomic<bool>& stop) {
 }
 
 const std::vector<PlayerChannel>& Player::channels() const { return impl_->channels; }
+
+PlayerTiming Player::timing() const {
+  auto v = impl_->late_ms;
+  PlayerTiming t;
+  if (v.empty()) return t;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return static_cast<double>(v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]); };
+  t.messages = v.size();
+  t.median_late_ms = at(0.5);
+  t.p99_late_ms = at(0.99);
+  t.max_late_ms = v.back();
+  t.over_2ms = static_cast<std::uint64_t>(std::count_if(v.begin(), v.end(), [](float x) { return x > 2.0f; }));
+  return t;
+}
 
 }  // namespace swarm::mcap

@@ -41,6 +41,14 @@ struct PlayerChannel {
   std::uint64_t failed = 0;     // write_cdr() refused
 };
 
+// How late the player wrote each message against its schedule (the last play() pass): its
+// own timing, before DDS latency.
+struct PlayerTiming {
+  std::uint64_t messages = 0;
+  double median_late_ms = 0, p99_late_ms = 0, max_late_ms = 0;
+  std::uint64_t over_2ms = 0;
+};
+
 class Player {
  public:
   // Opens the file and creates the writers; throws swarm::Error when the file cannot be
@@ -57,6 +65,7 @@ class Player {
   // the (last) read of the file ended: a truncated file replays up to its last complete chunk.
   ReadStatus play(const std::atomic<bool>& stop);
   const std::vector<PlayerChannel>& channels() const;
+  PlayerTiming timing() const;
 
  private:
   struct Impl;
