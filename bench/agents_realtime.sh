@@ -39,6 +39,8 @@ for n in $sizes; do
   agents=$(awk '$1 ~ /^agent/ {print $2}' "$run/pids.txt")
   bridge=$(awk '$1 == "bridge" {print $2}' "$run/pids.txt")
   a0=$(ticks $agents); b0=$(ticks $bridge); sleep 10; a1=$(ticks $agents); b1=$(ticks $bridge)
+  gone=0
+  for p in $agents $bridge; do [ -e "/proc/$p" ] || gone=$((gone + 1)); done
   pss=$(for p in $agents; do awk '/^Pss:/ {print $2}' "/proc/$p/smaps_rollup" 2>/dev/null; done |
         awk '{s += $1; n++; if ($1 > m) m = $1} END {printf "%.1f MB per agent (max %.1f), %.0f MB total", s / n / 1024, m / 1024, s / 1024}')
   cpu=$(awk -v a="$a0" -v b="$a1" -v c="$b0" -v d="$b1" -v n=$((2 * n)) -v hz="$hz" 'BEGIN {
@@ -50,5 +52,6 @@ for n in $sizes; do
   field() { echo "$match" | awk -v k="$1" '{for (i = 1; i < NF; i++) if ($i == k) print $(i + 1)}'; }
   echo "${n}v${n}: $pss; $cpu; match: $(field ticks) ticks, $(field late_commands) of $(field commands_due) commands late," \
        "$(field deadline_missed) velocity deadlines missed; first tick: ${started:-never}; launch exit $rc; load $load"
+  [ $gone -gt 0 ] && echo "  (CPU and PSS figures invalid: $gone processes had ended before the window closed)"
   rm -rf "$run"
 done
