@@ -26,6 +26,7 @@ if(SWARM_WITH_FASTDDS)
   target_compile_definitions(idl_drift_test PRIVATE SWARM_HAVE_FASTDDS_GEN)
 endif()
 
+swarm_test(topics_test SOURCES dds/topics_test.cpp LIBS swarm_dds)
 swarm_test(contract_test INTEGRATION SOURCES dds/contract_test.cpp LIBS swarm_dds)
 # The in-process instance is a unit test (no sockets); the vendor instances are integration.
 add_test(NAME contract_inproc COMMAND contract_test --gtest_filter=*/Contract.*/inproc)

@@ -19,7 +19,7 @@ struct TopicInfo {
   // Per-instance topics (keyed, one reader per instance: a vehicle's own pose): each
   // instance travels in a partition of its own, `instance_partition` + the key as a number
   // ("vehicle/3"), so DDS sends a reader only the instance it asked for. "" for the others.
-  std::string_view instance_partition;
+  std::string_view instance_partition = {};
 };
 
 namespace topic {
