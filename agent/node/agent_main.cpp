@@ -40,6 +40,9 @@ struct Inbox {
   std::uint32_t events = 0;  // this match's combat events received
   std::optional<msg::TransitionMatrix> matrix;
   bool destroyed = false;
+  // The main thread waits for teammates' reports (lockstep only): only then does a report
+  // wake it (else 2n wake-ups a tick in a team of n, for nothing).
+  bool waiting_for_reports = false;
   std::uint32_t match_id = 0;
 };
 
@@ -124,7 +127,7 @@ int main(int argc, char** argv) {
         return;
       }
       list.push_back({a.vehicle_id, a.motion, a.state, a.has_target ? a.target_id : std::uint16_t{0}, a.tick});
-      in.cv.notify_all();
+      if (in.waiting_for_reports) in.cv.notify_all();
       if (list.size() > 2) list.erase(list.begin());
     });
     auto matrix_r = p.reader<msg::TransitionMatrix>(swarm::dds::topic::kTransition, mine, [&](const msg::TransitionMatrix& m, const swarm::dds::SampleInfo&) {
@@ -244,7 +247,8 @@ int main(int argc, char** argv) {
       // before this tick: then both paths decide on the same reports.
       const auto period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(period_s / s.dt_s)));
       const std::uint32_t last_decision = c.tick == 0 ? 0 : (c.tick - 1) / period_ticks * period_ticks;
-      if (c.lockstep && c.tick > 0 && !in.cv.wait_for(lock, 300ms, [&] {
+      in.waiting_for_reports = c.lockstep && c.tick > 0;
+      if (in.waiting_for_reports && !in.cv.wait_for(lock, 300ms, [&] {
           for (int mate = first; mate < first + size; ++mate) {
             auto mid = static_cast<std::uint16_t>(mate);
             if (mid == uid || in.dead.count(mid)) continue;
@@ -254,6 +258,7 @@ int main(int argc, char** argv) {
           return true;
         }))  // in real time nobody waits: stale reports are what a real radio gives
         spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after 300 ms", id, c.tick, last_decision);
+      in.waiting_for_reports = false;
       std::vector<ag::TeammateReport> mates;
       for (const auto& [mid, list] : in.mates)
         for (auto it = list.rbegin(); it != list.rend() && !in.dead.count(mid); ++it)
