@@ -6,8 +6,9 @@
 #    against what the recorder wrote (and what it says DDS lost).
 # 2. A real-time 3v3 match recorded, then replayed (`swarm replay`) into a second recorder:
 #    the two recordings compared (`swarm bench replay-compare`): the same sample stream?
-#    timing error distribution of the replay. Twice: with the player's default timing (sleep,
-#    then a short spin) and with sleep only (--spin 0).
+#    timing error distribution of the replay, and the player's own lateness. Four times:
+#    the player's default timing (sleep, then a short spin), sleep only (--spin 0), the
+#    default at nice -10 and at real-time priority (chrt; these two need root).
 # 3. The 10v10 file read by a second, independent reader (bench/mcap_check.mjs), if installed.
 # Usage: bench/recorder_realtime.sh [BIN_DIR]   (from the repository root; DDS on loopback:
 # run it in a network namespace of your own when others use the machine)
@@ -65,9 +66,12 @@ else
 fi
 rm -rf "$run"
 
-for spin in default 0; do
+# Player variants: its default timing; sleep only; the default at a higher priority (nice
+# -10), and with real-time scheduling (chrt -f 10: then the player's own timing is exact,
+# but the recorder that measures it, at normal priority, waits for the cores).
+for variant in default spin0 nice chrt; do
   echo
-  echo "== 2. a real-time 3v3 match recorded, then replayed and recorded again (player spin: $spin; load $(cut -d' ' -f1-3 /proc/loadavg))"
+  echo "== 2. a real-time 3v3 match recorded, then replayed and recorded again (player: $variant; load $(cut -d' ' -f1-3 /proc/loadavg))"
   run=$(mktemp -d)
   "$bin/swarm-launch" deploy/manifests/3v3.yaml --realtime --matches 1 --max-steps 150 --record --domain 182 \
     --run-dir "$run" --log-level warn --timeout 120 > "$run/launch.out" 2>&1
@@ -75,9 +79,11 @@ for spin in default 0; do
   "$bin/swarm-record" -a -o "$run/replayed.mcap" --domain 183 --log-level warn > "$run/record2.log" 2>&1 &
   rec=$!
   sleep 2
-  extra=()
-  [ "$spin" = 0 ] && extra=(--spin 0)
-  "$bin/swarm-replay" "$run/match.mcap" --domain 183 --log-level warn "${extra[@]}" > "$run/replay.log" 2>&1
+  extra=() prio=()
+  [ "$variant" = spin0 ] && extra=(--spin 0)
+  [ "$variant" = nice ] && prio=(nice -n -10)
+  [ "$variant" = chrt ] && prio=(chrt -f 10)
+  "${prio[@]}" "$bin/swarm-replay" "$run/match.mcap" --domain 183 --log-level warn "${extra[@]}" > "$run/replay.log" 2>&1
   echo "replay exit $?; player's own $(grep '^timing:' "$run/replay.log")"
   sleep 1
   kill -INT $rec; wait $rec
