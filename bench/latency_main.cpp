@@ -38,6 +38,7 @@
 #include "swarm/dds/error.hpp"
 #include "swarm/msg/command.hpp"
 #include "perception_bench.hpp"
+#include "replay_compare.hpp"
 #include "sim_bench.hpp"
 
 extern char** environ;
@@ -392,6 +393,11 @@ int main(int argc, char** argv) {
   perception->add_option("--config", perception_config, "perception config")->capture_default_str();
   perception->add_option("--frames", perception_frames, "frames per measurement")->capture_default_str();
   perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")->capture_default_str();
+  auto* compare = app.add_subcommand("replay-compare",
+                                     "a recording vs a recording of its replay: same sample stream? timing errors");
+  std::string recorded, replayed;
+  compare->add_option("recorded", recorded, "the original recording")->required();
+  compare->add_option("replayed", replayed, "a recording of `swarm replay` of it")->required();
   auto* pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
   pong->group("");
   std::string kind;
@@ -405,6 +411,7 @@ int main(int argc, char** argv) {
     swarm::cli::setup_logging(log_level);
     if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
     if (*perception) return swarm::bench::run_perception_bench(perception_config, perception_frames, perception_domain);
+    if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
     if (*pong) {
       if (kind == "udp") udp_pong(arg);
       else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);

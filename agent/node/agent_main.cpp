@@ -43,6 +43,9 @@ struct Inbox {
   std::optional<msg::TransitionMatrix> matrix;
   std::vector<std::uint16_t> killed;  // kills not yet taken out of the observation window
   bool destroyed = false;
+  // The main thread waits for teammates' reports (lockstep only): only then does a report
+  // wake it (else 2n wake-ups a tick in a team of n, for nothing).
+  bool waiting_for_reports = false;
   std::uint32_t match_id = 0;
 };
 
@@ -107,7 +110,8 @@ int main(int argc, char** argv) {
         in.cv.notify_all();
       };
     };
-    // Only this vehicle's poses and detections are decoded (the others are dropped early).
+    // Only this vehicle's poses and detections reach it: each vehicle's travel in a partition of
+    // its own (TopicInfo::instance_partition), and a reader with `instance` joins only that one.
     swarm::dds::EndpointOptions own_pose, own_detections;
     msg::VehiclePose key_pose;
     key_pose.vehicle_id = uid;
@@ -124,8 +128,9 @@ int main(int argc, char** argv) {
       in.cv.notify_all();
     });
     // Keep a few states per teammate: the one of the last decision must not be replaced by
-    // a newer one before the callback has seen it (keep-last 1 would do that).
-    swarm::dds::EndpointOptions history;
+    // a newer one before the callback has seen it (keep-last 1 would do that). Agent states
+    // travel in the team's partition: the other team's never reach this agent.
+    swarm::dds::EndpointOptions history = mine;
     history.qos = swarm::dds::find_topic(swarm::dds::topic::kAgentState)->qos;
     history.qos->depth = 4;
     auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, history, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
@@ -137,7 +142,7 @@ int main(int argc, char** argv) {
         return;
       }
       list.push_back({a.vehicle_id, a.motion, a.state, a.has_target ? a.target_id : std::uint16_t{0}, a.tick});
-      in.cv.notify_all();
+      if (in.waiting_for_reports) in.cv.notify_all();
       if (list.size() > 2) list.erase(list.begin());
     });
     auto matrix_r = p.reader<msg::TransitionMatrix>(swarm::dds::topic::kTransition, mine, [&](const msg::TransitionMatrix& m, const swarm::dds::SampleInfo&) {
@@ -166,7 +171,7 @@ int main(int argc, char** argv) {
     });
     auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd);
     auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
-    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
+    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState, mine);
     auto obs_w = p.writer<msg::Observation>(swarm::dds::topic::kObservation, mine);
     // The network's input: this agent's recent steps, and each teammate's and each seen
     // enemy's (the same window the in-process runner keeps).
@@ -174,11 +179,11 @@ int main(int argc, char** argv) {
     std::uint32_t model_version = 0, served = 0, missed = 0, missed_run = 0;
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
-    // Every other agent reads and writes agent states: wait (bounded) until all have found
+    // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
-    const int others = s.vehicle_count() - 1;
+    const int others = size - 1;
     if (!state_r.wait_matched(others, 10s) || !state_w.wait_matched(others, 10s))
-      spdlog::warn("agent {}: not every other agent found after 10 s ({} writers, {} readers of agent states)", id,
+      spdlog::warn("agent {}: not every teammate found after 10 s ({} writers, {} readers of agent states)", id,
                    state_r.matched(), state_w.matched());
 
     if (center_wait_s > 0 && config.decider == ag::DeciderKind::pfsm_drl) {
@@ -263,7 +268,8 @@ int main(int argc, char** argv) {
       // before this tick: then both paths decide on the same reports.
       const auto period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(period_s / s.dt_s)));
       const std::uint32_t last_decision = c.tick == 0 ? 0 : (c.tick - 1) / period_ticks * period_ticks;
-      if (c.lockstep && c.tick > 0 && !in.cv.wait_for(lock, 300ms, [&] {
+      in.waiting_for_reports = c.lockstep && c.tick > 0;
+      if (in.waiting_for_reports && !in.cv.wait_for(lock, 300ms, [&] {
           for (int mate = first; mate < first + size; ++mate) {
             auto mid = static_cast<std::uint16_t>(mate);
             if (mid == uid || in.dead.count(mid)) continue;
@@ -273,6 +279,7 @@ int main(int argc, char** argv) {
           return true;
         }))  // in real time nobody waits: stale reports are what a real radio gives
         spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after 300 ms", id, c.tick, last_decision);
+      in.waiting_for_reports = false;
       std::vector<ag::TeammateReport> mates;
       for (const auto& [mid, list] : in.mates)
         for (auto it = list.rbegin(); it != list.rend() && !in.dead.count(mid); ++it)
@@ -350,6 +357,12 @@ int main(int argc, char** argv) {
       }
     }
     if (core) report(in.match_id, *core);
+    // What it wrote, per topic (compare with a recorder's counts).
+    std::printf("published agent-%d", id);
+    for (const swarm::dds::Endpoint* w : std::initializer_list<const swarm::dds::Endpoint*>{&vel_w, &fire_w, &state_w, &obs_w, &signal_w})
+      std::printf(" %s %llu", w->topic().c_str(), static_cast<unsigned long long>(w->stats().samples));
+    std::printf("\n");
+    std::fflush(stdout);
     auto f = core ? core->figures() : ag::BehaviourFigures{};
     spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches, "
                  "{} P served, {} decisions without one",
