@@ -8,6 +8,6 @@ seed: 1
 lockstep: true          # false: real time
 backend: cyclone        # every process's DDS vendor (fast or cyclone)
 decision_period_s: 0.2
-red: {decider: pfsm-drl}   # P^t until the command center serves P (#5)
+red: {decider: pfsm-drl, model: deploy/models/pfsm-drl.pt}   # P from the red command center (swarm center)
 blue: {decider: fsm}
 record: false           # true: swarm record -a into the run folder

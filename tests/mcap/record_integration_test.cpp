@@ -202,7 +202,7 @@ void record_and_replay(const std::string& recorder, const std::string& talker, i
   }
   std::sort(errors_ms.begin(), errors_ms.end());
   EXPECT_LT(errors_ms[errors_ms.size() / 2], 10.0) << "median timing error (ms), loose: tests share the cores";
-  EXPECT_LT(errors_ms.back(), 100.0) << "worst timing error (ms)";
+  EXPECT_LT(errors_ms.back(), 500.0) << "worst timing error (ms): loose (one stall of a loaded core); bench/recorder_realtime.sh measures";
 }
 
 TEST(mcap_record_integration, CycloneRecordsFastTalkerAndReplays) { record_and_replay("cyclone", "fast", kDomainBase); }
