@@ -15,7 +15,7 @@ source tests/support/checks.sh
 leftovers() { pgrep -f -- "--domain $1( |$)" > /dev/null && return 1 || return 0; }
 
 d1=143
-out=$(timeout 150 "$bin/swarm-launch" deploy/manifests/3v3-pfsm.yaml --matches 3 --seed 1 --run-dir "$run/a" \
+out=$(timeout 150 "$bin/swarm-launch" tests/agent/pfsm-template.yaml --matches 3 --seed 1 --run-dir "$run/a" \
       --domain $d1 --log-level warn 2>&1)
 check "launch exits 0" $?
 echo "$out" | tail -6
