@@ -161,6 +161,7 @@ int main(int argc, char** argv) {
        << "; seeds " << seed << ".." << seed + static_cast<std::uint64_t>(games) - 1 << ".\n\n"
        << "| decider | size | win rate | 95% CI | draws | losses | mean reward | shots | switches/min | oscillations/agent | deadlock |\n"
        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    std::uint64_t timeline_seed = seed;
     for (int size : sizes)
       for (const auto& d : deciders) {
         auto kind = ag::parse_decider(d);
@@ -168,6 +169,12 @@ int main(int argc, char** argv) {
                                  scenario.file.empty() ? "deploy/scenarios/paper-3v3.yaml" : scenario.file,
                                  fmt::format("{}/dds/{}-{}", out_dir, d, size), domain)
                        : cc::evaluate(s, kind, setup, size, games, seed);
+        if (size == sizes.front() && d == deciders.front())
+          for (const auto& g : row.games)
+            if (g.outcome != swarm::msg::MatchOutcome::draw) {  // a decided match shows more states
+              timeline_seed = g.seed;
+              break;
+            }
         auto [lo, hi] = cc::wilson(row.wins(), games);
         for (const auto& g : row.games)
           csv << fmt::format("{},{},{},{},{},{:.4f},{},{},{},{:.3f},{:.3f},{:.5f},{:.4f},{:.4f}\n", d, size, g.seed,
@@ -187,7 +194,7 @@ int main(int argc, char** argv) {
       auto t = s;
       t.red.count = t.blue.count = sizes.front();
       ag::MatchOptions o;
-      o.seed = seed;
+      o.seed = timeline_seed;
       o.red.decider = ag::parse_decider(deciders.front());
       o.red.decision_period_s = o.blue.decision_period_s = period_s;
       if (o.red.decider == ag::DeciderKind::pfsm_rl) o.red.decider_config.policy = setup.linear;
@@ -199,9 +206,10 @@ int main(int argc, char** argv) {
       o.states = &states;
       ag::play_match(t, o);
       std::ofstream tl(out_dir + "/timeline.csv");
-      tl << "time_s,vehicle,team,state\n";
+      tl << "time_s,vehicle,team,state,seed\n";
       for (const auto& x : states)
-        tl << fmt::format("{:.2f},{},{},{}\n", x.time_s, x.id, x.id <= t.red.count ? "red" : "blue", ag::index(x.state) + 1);
+        tl << fmt::format("{:.2f},{},{},{},{}\n", x.time_s, x.id, x.id <= t.red.count ? "red" : "blue", ag::index(x.state) + 1,
+                          timeline_seed);
     }
     md << "\nwin rate: red wins / games; mean reward: red's per agent and game (deploy/train/ppo.yaml's weights); "
           "oscillations: A->B->A within 1 s; deadlock: the share of alive time spent in a state the rules would leave.\n";

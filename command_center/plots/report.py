@@ -105,7 +105,7 @@ def main():
     ax.set_yticks(range(1, 6))
     ax.set_yticklabels([f"{i + 1} {s}" for i, s in enumerate(STATES)])
     ax.set_xlabel("time (s)")
-    ax.set_title(f"State timeline of one match (red: {deciders[0]}; blue: the enemy)")
+    ax.set_title(f"State timeline of one match (seed {tl[0]['seed'] if tl else '?'}; red: {deciders[0]}; blue: the enemy)")
     fig.tight_layout()
     fig.savefig(os.path.join(a.dir, "timeline.png"), dpi=110)
     plt.close(fig)
