@@ -300,8 +300,14 @@ class ReaderCore final : public EndpointCore {
   ReaderCore(std::shared_ptr<ParticipantCore> p, std::string topic, const msg::TypeSupport& t,
              RawReader::BytesCallback cb, std::optional<msg::KeyHash> instance)
       : EndpointCore(std::move(p), std::move(topic), t), callback_(std::move(cb)), instance_(instance) {}
+  // The vendor's reader destructor waits for listener callbacks in progress, and such a
+  // callback may be draining (calling impl->take()). unique_ptr::reset() nulls impl before
+  // it deletes the reader, so a drain must not run while impl goes: hold drain_m_ across
+  // it. A drain in progress finishes first; a callback that gets here later finds drain_m_
+  // held and returns (drain() only try-locks it), so the vendor's wait cannot deadlock.
   ~ReaderCore() {
     ready_ = false;
+    std::lock_guard lock(drain_m_);
     impl.reset();
   }
 
