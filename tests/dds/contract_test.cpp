@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -77,6 +78,32 @@ TEST_P(Contract, CallbackGetsEverySample) {
   for (unsigned i = 1; i <= 20; ++i) w.write(filled<AgentState>(i));
   EXPECT_TRUE(test::eventually([&] { return n == 20; }));
   EXPECT_TRUE(equal);
+}
+
+// A reader destroyed while its data callback runs (swarm record stopping under load): the
+// vendor waits for that callback, and the drain it belongs to must not take from the reader
+// being destroyed. Before the fix this crashed in ReaderCore::drain on a null backend reader.
+TEST_P(Contract, DestroyingAReaderWhileItsCallbackRunsIsSafe) {
+  std::atomic<bool> inside{false}, destroying{false};
+  std::atomic<int> n{0};
+  std::optional<Reader<AgentState>> r = b_.reader<AgentState>(
+      "test/destroy_cb", with(reliable_keep_all()), [&](const AgentState&, const SampleInfo&) {
+        if (n++ > 0) return;
+        inside = true;
+        test::eventually([&] { return destroying.load(); });
+        // Widens the window: the destructor gets to the vendor's wait for this callback.
+        std::this_thread::sleep_for(100ms);
+      });
+  auto w = a_.writer<AgentState>("test/destroy_cb", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  std::thread writer([&] {
+    for (unsigned i = 1; i <= 3; ++i) w.write(filled<AgentState>(i));
+  });
+  EXPECT_TRUE(test::eventually([&] { return inside.load(); }));
+  destroying = true;
+  r.reset();
+  writer.join();
+  EXPECT_GE(n.load(), 1);
 }
 
 TEST_P(Contract, WaitTimesOutWithoutData) {
