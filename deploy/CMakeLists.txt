@@ -24,4 +24,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
 endif()
 
 # swarm launch: a manifest's processes on one machine.
-swarm_command(launch SOURCES launch/launch_main.cpp launch/manifest.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt yaml-cpp)
+swarm_command(launch SOURCES launch/launch_main.cpp launch/manifest.cpp launch/fleet.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt yaml-cpp)

@@ -66,3 +66,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lan/CMakeLists.txt)
+  add_subdirectory(lan)
+endif()

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   CLI::App app{"One agent: the PFSM decision making of one vehicle, on DDS.", "swarm agent"};
   swarm::cli::DdsFlags dds;
   swarm::sim::ScenarioFlags scenario;
-  std::string log_level = "info", team_name, decider_name = "fsm", policy_file;
+  std::string log_level = "info", team_name, decider_name = "fsm", policy_file, partition;
   int id = 0;
   double period_s = 0.2, pose_timeout_s = 0.3, run_s = 0;
   app.add_option("--id", id, "vehicle id (1..N: red first, then blue)")->required();
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   app.add_option("--decision-period", period_s, "seconds of sim time between decisions")->capture_default_str();
   app.add_option("--pose-timeout", pose_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
       ->capture_default_str();
+  app.add_option("--partition", partition, "DDS partition of the team's topics (default: the team's name)");
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
   scenario.add(app);
   swarm::cli::add_dds_flags(app, dds);
@@ -81,7 +82,7 @@ int main(int argc, char** argv) {
 
     auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", id)));
     swarm::dds::EndpointOptions mine;
-    mine.partition = team_name;
+    mine.partition = partition.empty() ? team_name : partition;
     Inbox in;
     auto uid = static_cast<std::uint16_t>(id);
     auto on_pose = [&](bool camera) {

@@ -2,6 +2,8 @@
 // when asked), runs the manifest's matches, prints a result table, keeps each process's
 // log in a run folder, and stops every process it started: at the end, on Ctrl-C, and when
 // a child dies unexpectedly (reported). Children die with it (PR_SET_PDEATHSIG).
+// `swarm launch --host NAME FLEET` runs the share of one host of a LAN fleet (fleet.hpp):
+// its processes get the host's generated network profile (run folder, network.yaml).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -15,9 +17,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
+#include "fleet.hpp"
 #include "manifest.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/dds/error.hpp"
@@ -113,22 +117,27 @@ std::vector<std::map<std::string, std::string>> read_lines(const fs::path& log, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Run the matches of a manifest: the sim bridge and one process per agent on DDS; print the results.",
+  CLI::App app{"Run the matches of a manifest: the sim bridge and one process per agent on DDS; print the results. "
+               "With --host, run what one host of a fleet file runs (a LAN deployment).",
                "swarm launch"};
-  std::string manifest_path, run_dir, log_level = "info";
+  std::string manifest_path, run_dir, log_level = "info", host_name;
   int matches = 0, domain = 0, team_size = 0;
   double period_s = 0;
   std::int64_t seed = -1;
-  bool record = false, keep_going = false, realtime = false;
+  bool record = false, keep_going = false, realtime = false, dry_run = false;
   double speed = 0;
   double timeout_s = 1800;
-  app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml)")->required();
+  app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml), or with --host a fleet file "
+                                            "(deploy/fleets/*.yaml)")->required();
+  app.add_option("--host", host_name, "run only what this host of the fleet file runs, on its interface, "
+                                      "with the fleet's discovery, domain and security");
+  app.add_flag("--dry-run", dry_run, "print the network profile and the commands, start nothing");
   app.add_option("--matches", matches, "matches to play (overrides the manifest)");
   app.add_option("--team-size", team_size, "vehicles per team (overrides the manifest)");
   app.add_option("--decision-period", period_s, "seconds between decisions (overrides the manifest)");
   app.add_option("--seed", seed, "seed of the first match (overrides the manifest)");
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
-  app.add_option("--domain", domain, "DDS domain id")->capture_default_str();
+  app.add_option("--domain", domain, "DDS domain id (overrides the fleet's)")->capture_default_str();
   app.add_flag("--realtime", realtime, "real time instead of lockstep (overrides the manifest)");
   app.add_option("--speed", speed, "real time: sim seconds per wall second (overrides the manifest)");
   app.add_flag("--record", record, "record every topic into the run folder (swarm record -a)");
@@ -137,6 +146,18 @@ int main(int argc, char** argv) {
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
+    std::optional<swarm::launch::Fleet> fleet;
+    const swarm::launch::FleetHost* host = nullptr;
+    if (!host_name.empty()) {
+      fleet = swarm::launch::load_fleet(manifest_path);
+      host = fleet->host(host_name);
+      if (!host) {
+        std::string names;
+        for (const auto& h : fleet->hosts) names += (names.empty() ? "" : ", ") + h.name;
+        throw swarm::Error(fmt::format("--host {}: no such host in {} (hosts: {})", host_name, manifest_path, names));
+      }
+      manifest_path = fleet->manifest;
+    }
     auto m = swarm::launch::load_manifest(manifest_path);
     if (matches > 0) m.matches = matches;
     if (team_size > 0) m.team_size = team_size;
@@ -145,6 +166,15 @@ int main(int argc, char** argv) {
     if (record) m.record = true;
     if (realtime) m.lockstep = false;
     if (speed > 0) m.speed = speed;
+    if (fleet) {
+      m.backend = fleet->backend;
+      if (!app.count("--domain")) domain = fleet->domain_id;
+      for (const auto& p : host->processes)
+        if (p.kind == swarm::launch::FleetProcess::Kind::agent && p.id > 2 * m.team_size)
+          throw swarm::Error(fmt::format("{}: host {} runs agent {}, but manifest {} has {} vehicles", fleet->source,
+                                         host->name, p.id, manifest_path, 2 * m.team_size));
+      m.name = fleet->name + "-" + host->name;
+    }
     std::error_code ec;
     fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
     if (run_dir.empty()) {
@@ -153,39 +183,74 @@ int main(int argc, char** argv) {
       std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
       run_dir = "runs/" + m.name + "-" + stamp;
     }
-    fs::create_directories(run_dir, ec);
-    if (ec) throw swarm::Error(fmt::format("--run-dir {}: {}", run_dir, ec.message()));
     std::vector<std::string> common{"--backend", m.backend, "--domain", std::to_string(domain), "--scenario", m.scenario,
                                     "--team-size", std::to_string(m.team_size), "--log-level", log_level};
+    std::vector<std::string> net;  // the DDS flags of every child (record takes no scenario)
+    std::string profile_text;
+    if (fleet) {
+      profile_text = swarm::launch::profile_yaml(swarm::launch::host_profile(*fleet, *host));
+      net = {"--network", (fs::path(run_dir) / "network.yaml").string()};
+      common.insert(common.end(), net.begin(), net.end());
+    }
+    if (!dry_run) {
+      fs::create_directories(run_dir, ec);
+      if (ec) throw swarm::Error(fmt::format("--run-dir {}: {}", run_dir, ec.message()));
+      if (fleet) std::ofstream(fs::path(run_dir) / "network.yaml") << profile_text;
+    } else if (fleet) {
+      std::printf("# %s\n%s", net[1].c_str(), profile_text.c_str());
+    }
+    // What runs here: everything (a manifest), or the host's share of the fleet.
+    auto runs_here = [&](swarm::launch::FleetProcess::Kind k, int id) {
+      if (!fleet) return true;
+      for (const auto& p : host->processes)
+        if (p.kind == k && (k != swarm::launch::FleetProcess::Kind::agent || p.id == id)) return true;
+      return false;
+    };
     std::vector<Child> children;
     auto launch = [&](const std::string& name, std::vector<std::string> args, bool essential) {
       fs::path log = fs::path(run_dir) / (name + ".log");
       args.insert(args.begin(), (bin / ("swarm-" + args[0])).string());
       args.erase(args.begin() + 1);
+      if (dry_run) {
+        std::string line;
+        for (const auto& a : args) line += (line.empty() ? "" : " ") + a;
+        std::printf("%s\n", line.c_str());
+        return;
+      }
       pid_t pid = start(args, log);
       children.push_back({name, pid, log, essential});
       std::ofstream(fs::path(run_dir) / "pids.txt", std::ios::app) << name << " " << pid << "\n";
       spdlog::debug("launch: {} is pid {}", name, pid);
     };
     for (int i = 1; i <= 2 * m.team_size; ++i) {
+      if (!runs_here(swarm::launch::FleetProcess::Kind::agent, i)) continue;
       bool red = i <= m.team_size;
       const auto& t = red ? m.red : m.blue;
       std::vector<std::string> args{"agent", "--id", std::to_string(i), "--team", red ? "red" : "blue", "--decider",
                                     t.decider, "--decision-period", fmt::format("{}", m.decision_period_s)};
       if (!t.policy.empty()) args.insert(args.end(), {"--policy", t.policy});
+      if (fleet) args.insert(args.end(), {"--partition", red ? fleet->red_partition : fleet->blue_partition});
       args.insert(args.end(), common.begin(), common.end());
       launch(fmt::format("agent-{:02d}", i), args, false);
     }
-    if (m.record)
-      launch("record", {"record", "-a", "-o", (fs::path(run_dir) / "match.mcap").string(), "--backend", m.backend,
-                        "--domain", std::to_string(domain)}, false);
-    std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
-    if (m.lockstep) bridge.push_back("--lockstep");
-    else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
-    bridge.insert(bridge.end(), common.begin(), common.end());
-    launch("bridge", bridge, true);
-    spdlog::info("launch {}: {} agents ({} vs {}), bridge, {} match(es) from seed {} on {} domain {}; logs in {}", m.name,
-                 2 * m.team_size, m.red.decider, m.blue.decider, m.matches, m.seed, m.backend, domain, run_dir);
+    if (fleet ? runs_here(swarm::launch::FleetProcess::Kind::record, 0) : m.record) {  // a fleet names its recorder's host
+      std::vector<std::string> args{"record", "-a", "-o", (fs::path(run_dir) / "match.mcap").string(), "--backend",
+                                    m.backend, "--domain", std::to_string(domain)};
+      args.insert(args.end(), net.begin(), net.end());
+      launch("record", args, false);
+    }
+    bool bridge_here = runs_here(swarm::launch::FleetProcess::Kind::bridge, 0);
+    if (bridge_here) {
+      std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
+      if (m.lockstep) bridge.push_back("--lockstep");
+      else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
+      bridge.insert(bridge.end(), common.begin(), common.end());
+      launch("bridge", bridge, true);
+    }
+    if (dry_run) return swarm::cli::kExitOk;
+    if (children.empty()) throw swarm::Error(fmt::format("host {} runs nothing in {}", host_name, fleet->source));
+    spdlog::info("launch {}: {} process(es) ({} vs {}), {} match(es) from seed {} on {} domain {}; logs in {}", m.name,
+                 children.size(), m.red.decider, m.blue.decider, m.matches, m.seed, m.backend, domain, run_dir);
 
     auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
     int rc = swarm::cli::kExitOk;
@@ -222,17 +287,24 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(50ms);
     }
     stop_all(children);
+    if (!bridge_here) {  // a host without the bridge: its processes ran until stopped
+      for (const auto& c : children)
+        std::printf("%s: %s\n", c.name.c_str(), describe_exit(c.status).c_str());
+      std::printf("\nlogs: %s\n", run_dir.c_str());
+      return rc;
+    }
 
     // The result table: the bridge's match lines, the agents' figures lines.
     auto results = read_lines(fs::path(run_dir) / "bridge.log", "match");
     std::map<std::pair<std::string, std::string>, std::vector<std::map<std::string, std::string>>> figures;
     for (const auto& c : children)
       for (auto& f : read_lines(c.log, "figures")) figures[{f["figures"], f["team"]}].push_back(f);
-    auto mean = [&](const std::string& match, const std::string& team, const std::string& key) {
+    // "-" where no agent of that team ran here (a fleet host without agents).
+    auto mean = [&](const std::string& match, const std::string& team, const std::string& key, double scale = 1) {
       const auto& v = figures[{match, team}];
       double sum = 0;
       for (const auto& f : v) sum += std::stod(f.at(key));
-      return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+      return v.empty() ? std::string("-") : fmt::format("{:.1f}", scale * sum / static_cast<double>(v.size()));
     };
     std::printf("\n%s: red %s vs blue %s, %d v %d, %s\n\n", m.name.c_str(), m.red.decider.c_str(), m.blue.decider.c_str(),
                 m.team_size, m.team_size, m.lockstep ? "lockstep" : "real time");
@@ -241,11 +313,12 @@ int main(int argc, char** argv) {
                 "blue dead%");
     for (auto& r : results) {
       const auto& id = r["match"];
-      std::printf("%-5s %-16s %7s %9s %9s %8s %8s %11.1f %11.1f %9.1f %9.1f %9.1f %9.1f\n", id.c_str(), r["outcome"].c_str(),
+      std::printf("%-5s %-16s %7s %9s %9s %8s %8s %11s %11s %9s %9s %9s %9s\n", id.c_str(), r["outcome"].c_str(),
                   r["sim_s"].c_str(), r["red_alive"].c_str(), r["blue_alive"].c_str(), r["red_shots"].c_str(),
-                  r["blue_shots"].c_str(), mean(id, "red", "switches_per_min"), mean(id, "blue", "switches_per_min"),
-                  mean(id, "red", "oscillations"), mean(id, "blue", "oscillations"), 100 * mean(id, "red", "deadlock"),
-                  100 * mean(id, "blue", "deadlock"));
+                  r["blue_shots"].c_str(), mean(id, "red", "switches_per_min").c_str(),
+                  mean(id, "blue", "switches_per_min").c_str(), mean(id, "red", "oscillations").c_str(),
+                  mean(id, "blue", "oscillations").c_str(), mean(id, "red", "deadlock", 100).c_str(),
+                  mean(id, "blue", "deadlock", 100).c_str());
     }
     if (results.empty()) {
       std::printf("(no match finished)\n");

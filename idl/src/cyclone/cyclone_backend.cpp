@@ -535,8 +535,10 @@ class CycloneParticipant final : public Participant {
     return std::make_unique<CycloneReader>(participant_, topic_of(spec).first, spec, l);
   }
   std::string describe() const override {
-    return fmt::format("Cyclone DDS, domain {}, profile {}, config {}", options_.domain_id,
-                       options_.network.name, config_);
+    const auto& n = options_.network;
+    std::string iface = n.kind == NetworkProfile::Kind::loopback ? "lo" : n.interface_name;
+    return fmt::format("Cyclone DDS, domain {}, profile {}, interface {} ({}), config {}", options_.domain_id, n.name,
+                       iface, interface_ipv4(iface), config_);
   }
 
  private:

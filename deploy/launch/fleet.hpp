@@ -1,0 +1,56 @@
+// A fleet file (deploy/fleets/): the hosts of a LAN deployment (vehicles, base station, sim
+// host), each with its address, interface and the processes it runs, plus what the whole
+// fleet shares: the match manifest, DDS vendor, domain id, team partitions, discovery and
+// security. `swarm launch --host NAME FLEET` starts what host NAME runs. Plain data; the
+// reader throws swarm::Error naming the file, line, column and field.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/dds/network_profile.hpp"
+
+namespace swarm::launch {
+
+struct FleetProcess {
+  enum class Kind { bridge, agent, record };
+  Kind kind = Kind::agent;
+  int id = 0;  // agent: the vehicle id (1..2 * team_size, red first)
+};
+
+struct FleetHost {
+  std::string name;
+  std::string address;         // IPv4 of `interface_name` on that host
+  std::string interface_name;  // default: the fleet's
+  std::vector<FleetProcess> processes;
+};
+
+struct Fleet {
+  std::string name;
+  std::string source;                               // the file, for messages
+  std::string manifest = "deploy/manifests/3v3.yaml";  // the match: scenario, deciders, matches
+  std::string backend = "cyclone";
+  int domain_id = 0;
+  std::string interface_name = "eth0";
+  enum class Discovery { multicast, peers };
+  Discovery discovery = Discovery::multicast;
+  int max_participants_per_host = 16;
+  std::string red_partition = "red", blue_partition = "blue";
+  std::string security;  // a folder made by `swarm security init`; "" is off
+  std::vector<FleetHost> hosts;
+
+  const FleetHost* host(const std::string& name) const;
+};
+
+// Throws swarm::Error ("fleet.yaml:12:5: field 'hosts[3].run': ...").
+Fleet load_fleet(const std::string& path);
+Fleet parse_fleet(const std::string& yaml_text, const std::string& source);
+
+// The network profile host `h` uses: its interface, multicast discovery or the list of
+// every host's address as unicast peers.
+dds::NetworkProfile host_profile(const Fleet& f, const FleetHost& h);
+// The same as profile YAML (swarm launch writes it into the run folder; --print-profile).
+std::string profile_yaml(const dds::NetworkProfile& p);
+
+}  // namespace swarm::launch

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# A 3v3 match across a LAN of network namespaces (tests/lan/netns.sh): the bridge in the sim
+# host, each agent in its vehicle's namespace, the recorder in the base station, every host
+# started with `swarm launch --host NAME deploy/fleets/lan-3v3.yaml`. Twice: multicast
+# discovery on eth0, then the unicast peer list. Each time: lockstep gives the in-process outcome and length of the same seed (so every command
+# crossed the LAN), no tick ran on the timeout, the recorder on the base station saw the
+# match, each process's participant used eth0's address, and no DDS socket of ours was
+# opened in the machine's own namespace.
+# Usage: lan_test.sh BIN_DIR SOURCE_DIR        (exit 77: skipped, no root or no netns)
+set -u
+LAN_BIN=$1
+cd "$2" || exit 1
+source tests/lan/netns.sh
+run=$(mktemp -d)
+trap 'lan_down; rm -rf "$run"' EXIT
+passes=0
+failures=0
+check() {  # check NAME CONDITION-EXIT-CODE
+  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $1"; fi
+}
+
+fleet=deploy/fleets/lan-3v3.yaml
+lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
+echo "LAN: ${#LAN_HOSTS[@]} hosts in namespaces ${LAN_PREFIX}*, bridge br0 in ${LAN_PREFIX}sw"
+local_outcome=$("$LAN_BIN/swarm-play" --red fsm --blue ifelse --matches 1 --seed 1 | awk '/^match/ {print $2, $6, $8}')
+
+for mode in multicast peers; do
+  f="$run/$mode.yaml"
+  sed "s/discovery: multicast/discovery: $mode/" $fleet > "$f"
+  for h in "${LAN_HOSTS[@]}"; do
+    [[ $h == sim ]] && continue
+    lan_start "$h" "$f" --run-dir "$run/$mode/$h" --log-level info --timeout 150
+  done
+  lan_start sim "$f" --run-dir "$run/$mode/sim" --matches 1 --seed 1 --log-level info --timeout 120 \
+    > "$run/$mode.out" 2>&1
+  sim=${LAN_PID[sim]}
+  sleep 3
+  # Our processes' sockets live in the namespaces: none in the machine's own.
+  ours=$(ss -uanp 2> /dev/null | grep -cE '"swarm-(agent|bridge|record)"')
+  wait "$sim"
+  check "$mode: the sim host's launch exits 0" $?
+  LAN_PID[sim]=
+  others=()
+  for h in "${LAN_HOSTS[@]}"; do [[ $h != sim ]] && others+=("$h"); done
+  lan_stop "${others[@]}"
+  sed -n '/^lan-3v3/,$p' "$run/$mode.out"
+  dds=$(awk '/^match/ {print $2, $6, $8}' "$run/$mode/sim/bridge.log")
+  echo "$mode: over the LAN: ${dds:-no match}; in process: $local_outcome"
+  [[ -n $dds && $dds == "$local_outcome" ]]
+  check "$mode: the LAN match has the in-process outcome and length" $?
+  awk '/^match/ {exit !($NF == 0)}' "$run/$mode/sim/bridge.log"
+  check "$mode: no lockstep tick ran on the timeout (late_ticks 0)" $?
+  [[ $ours -eq 0 ]]
+  check "$mode: no swarm socket in the machine's own namespace ($ours found)" $?
+  for h in red1 red2 red3 blue1 blue2 blue3; do
+    grep -q "^figures 1 " "$run/$mode/$h"/agent-*.log
+    check "$mode: the agent on $h played the match" $?
+    grep -qE "[^0-9]${LAN_ADDR[$h]//./\\.}[^0-9]" "$run/$mode/$h"/agent-*.log
+    check "$mode: the agent on $h used eth0's address ${LAN_ADDR[$h]}" $?
+  done
+  grep -q "^discovery: $mode" "$run/$mode/red1/network.yaml"
+  check "$mode: the generated profile says discovery $mode" $?
+  timeout 20 "$LAN_BIN/swarm-info" "$run/$mode/base/match.mcap" > "$run/$mode.info" 2>&1
+  grep -q "swarm/world/status" "$run/$mode.info"
+  check "$mode: the base station recorded the match status" $?
+done
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
