@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -35,12 +37,15 @@ struct Bridge::Impl {
     msg::VelocityCommand cmd;
     Clock::time_point at;
     bool any = false;
+    Clock::time_point first_at;  // when this tick's command first arrived (re-sends keep it)
   };
   std::mutex m;
   std::condition_variable cv;
   std::map<std::uint16_t, Latest> latest;            // by vehicle id
   std::map<std::uint16_t, std::uint32_t> fires_got;  // fire commands received per shooter
   std::vector<msg::FireCommand> fire_queue;
+  std::atomic<int> deadline_missed{0};  // velocity commands later than their deadline (all vehicles)
+  int clock_resends = 0;                // lockstep: clocks said again because a command was missing
 
   // Mocap imperfections: their own generator, so they never change the world.
   Rng mocap_rng{0};
@@ -55,9 +60,18 @@ struct Bridge::Impl {
     velocity_reader = p.reader<msg::VelocityCommand>(
         dds::topic::kVelocityCmd, {}, [this](const msg::VelocityCommand& c, const dds::SampleInfo&) {
           std::lock_guard lock(m);
-          latest[c.vehicle_id] = {c, Clock::now(), true};
+          auto& l = latest[c.vehicle_id];
+          auto now = Clock::now();
+          if (!l.any || l.cmd.tick != c.tick) l.first_at = now;
+          l.cmd = c;
+          l.at = now;
+          l.any = true;
           cv.notify_all();
         });
+    p.on_event([this](const dds::Event& e) {
+      if (e.kind == dds::EventKind::requested_deadline_missed && e.topic == dds::topic::kVelocityCmd)
+        deadline_missed += std::max(1, e.change);
+    });
     fire_reader = p.reader<msg::FireCommand>(dds::topic::kFireCmd, {}, [this](const msg::FireCommand& c, const dds::SampleInfo&) {
       std::lock_guard lock(m);
       ++fires_got[c.shooter_id];
@@ -65,6 +79,8 @@ struct Bridge::Impl {
       cv.notify_all();
     });
   }
+
+  ~Impl() { participant.on_event({}); }  // the handler points here
 
   static std::int64_t sim_ns(double t) { return static_cast<std::int64_t>(t * 1e9); }
 
@@ -149,6 +165,7 @@ struct Bridge::Impl {
         lock.unlock();
         republish(w);
         clock_writer.write(clock);
+        ++clock_resends;
         lock.lock();
       }
     }
@@ -191,11 +208,15 @@ struct Bridge::Impl {
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
     std::vector<msg::CombatEvent> events;
     std::uint32_t events_total = 0;
+    std::vector<double> rtt_ms;  // clock sent -> that tick's command received, per vehicle and tick
+    const int missed_before = deadline_missed;
+    clock_resends = 0;
     while (!w.finished() && !stop) {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
       publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
       msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep, events_total};
       clock_writer.write(c);
+      const auto sent = Clock::now();
       std::vector<Command> cmds;
       std::vector<FireRequest> fires;
       if (options.lockstep) {
@@ -212,6 +233,14 @@ struct Bridge::Impl {
         next_wall += period;
         std::this_thread::sleep_until(next_wall);
         gather(w, c, cmds, fires, Clock::now());
+      }
+      {
+        std::lock_guard lock(m);
+        for (const auto& v : w.vehicles) {
+          auto it = latest.find(v.id);
+          if (v.alive && it != latest.end() && it->second.any && it->second.cmd.tick == w.tick && it->second.first_at >= sent)
+            rtt_ms.push_back(std::chrono::duration<double, std::milli>(it->second.first_at - sent).count());
+        }
       }
       events.clear();
       step(scenario, w, cmds, fires, rng, events);
@@ -234,6 +263,19 @@ struct Bridge::Impl {
     sum.red_alive = w.alive(msg::Team::red);
     sum.blue_alive = w.alive(msg::Team::blue);
     sum.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+    sum.commands = static_cast<int>(rtt_ms.size());
+    if (!rtt_ms.empty()) {
+      std::sort(rtt_ms.begin(), rtt_ms.end());
+      auto at = [&](double q) { return rtt_ms[std::min(rtt_ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(rtt_ms.size())))]; };
+      sum.rtt_p50_ms = at(0.5);
+      sum.rtt_p99_ms = at(0.99);
+      sum.rtt_max_ms = rtt_ms.back();
+    }
+    // Late: longer than a tick of wall time at this speed (lockstep: at speed 1).
+    const double tick_ms = 1000 * dt / (options.lockstep ? 1.0 : options.speed);
+    sum.late_commands = static_cast<int>(std::count_if(rtt_ms.begin(), rtt_ms.end(), [&](double x) { return x > tick_ms; }));
+    sum.deadline_missed = deadline_missed - missed_before;
+    sum.clock_resends = clock_resends;
     return sum;
   }
 };

@@ -37,6 +37,13 @@ struct MatchSummary {
   double sim_s = 0;    // its sim-time duration
   int red_alive = 0, blue_alive = 0;
   int red_shots = 0, blue_shots = 0;
+  // Decision round trip: from the clock of a tick to that tick's velocity command, per live
+  // vehicle and tick (wall clock, at the bridge; includes the agent's decision).
+  int commands = 0;  // round trips measured
+  double rtt_p50_ms = 0, rtt_p99_ms = 0, rtt_max_ms = 0;
+  int late_commands = 0;    // round trips longer than one tick of wall time (dt / speed)
+  int deadline_missed = 0;  // velocity-command deadlines the vendor reports missed (dead vehicles too)
+  int clock_resends = 0;    // lockstep: clocks said again for a missing command (losses)
 };
 
 class Bridge {

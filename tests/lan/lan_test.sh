@@ -48,7 +48,7 @@ for mode in multicast peers; do
   echo "$mode: over the LAN: ${dds:-no match}; in process: $local_outcome"
   [[ -n $dds && $dds == "$local_outcome" ]]
   check "$mode: the LAN match has the in-process outcome and length" $?
-  awk '/^match/ {exit !($NF == 0)}' "$run/$mode/sim/bridge.log"
+  awk '/^match/ {for (i = 1; i < NF; i++) if ($i == "late_ticks") exit !($(i + 1) == 0)}' "$run/$mode/sim/bridge.log"
   check "$mode: no lockstep tick ran on the timeout (late_ticks 0)" $?
   [[ $ours -eq 0 ]]
   check "$mode: no swarm socket in the machine's own namespace ($ours found)" $?
