@@ -25,3 +25,7 @@ endif()
 
 # swarm launch: a manifest's processes on one machine.
 swarm_command(launch SOURCES launch/launch_main.cpp launch/manifest.cpp launch/fleet.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt yaml-cpp)
+
+# swarm security: a fleet's DDS Security material (OpenSSL command line).
+swarm_command(security SOURCES security/security_main.cpp security/access.cpp launch/fleet.cpp launch/manifest.cpp
+              LIBS swarm_cli fmt::fmt yaml-cpp)

@@ -53,6 +53,7 @@ add_library(swarm_dds STATIC
   src/dds/qos.cpp
   src/dds/topics.cpp
   src/dds/network_profile.cpp
+  src/dds/security.cpp
   src/dds/participant.cpp
   src/inproc/inproc_backend.cpp)
 target_include_directories(swarm_dds PUBLIC include)
@@ -66,5 +67,13 @@ if(SWARM_WITH_CYCLONEDDS)
   target_sources(swarm_dds PRIVATE src/cyclone/cyclone_backend.cpp)
   target_compile_definitions(swarm_dds PUBLIC SWARM_HAVE_CYCLONEDDS)
   target_link_libraries(swarm_dds PRIVATE CycloneDDS::ddsc)
+  # DDS Security: Debian ships Cyclone's built-in plugins outside the loader's path.
+  find_path(SWARM_CYCLONE_SECURITY_DIR libdds_security_auth.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+            NO_DEFAULT_PATH)
+  if(SWARM_CYCLONE_SECURITY_DIR)
+    set_property(SOURCE src/cyclone/cyclone_backend.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+                 SWARM_CYCLONE_SECURITY_DIR="${SWARM_CYCLONE_SECURITY_DIR}")
+  endif()
 endif()
 swarm_warnings(swarm_dds)

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
     });
     // Keep a few states per teammate: the one of the last decision must not be replaced by
     // a newer one before the callback has seen it (keep-last 1 would do that).
-    swarm::dds::EndpointOptions history;
+    swarm::dds::EndpointOptions history = mine;  // teammates' states: the team's partition
     history.qos = swarm::dds::find_topic(swarm::dds::topic::kAgentState)->qos;
     history.qos->depth = 4;
     auto state_r = p.reader<msg::AgentState>(swarm::dds::topic::kAgentState, history, [&](const msg::AgentState& a, const swarm::dds::SampleInfo&) {
@@ -148,9 +148,11 @@ int main(int argc, char** argv) {
       in.ticks.push_back(c);
       in.cv.notify_all();
     });
-    auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd);
-    auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
-    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState);
+    // Everything the agent writes is in its team's partition (DDS Security's permissions
+    // are per topic and partition: a team writes its own commands only).
+    auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd, mine);
+    auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd, mine);
+    auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState, mine);
     auto obs_w = p.writer<msg::Observation>(swarm::dds::topic::kObservation, mine);
     // The network's input (#5): this agent's recent steps, and each teammate's and each
     // seen enemy's recent positions, `kWindow` steps deep.
@@ -163,11 +165,11 @@ int main(int argc, char** argv) {
     };
     auto signal_w = p.writer<msg::TeamSignal>(swarm::dds::topic::kTeamSignal, mine);
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
-    // Every other agent reads and writes agent states: wait (bounded) until all have found
+    // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
-    const int others = s.vehicle_count() - 1;
+    const int others = size - 1;  // teammates (states are in the team's partition)
     if (!state_r.wait_matched(others, 10s) || !state_w.wait_matched(others, 10s))
-      spdlog::warn("agent {}: not every other agent found after 10 s ({} writers, {} readers of agent states)", id,
+      spdlog::warn("agent {}: not every teammate found after 10 s ({} writers, {} readers of agent states)", id,
                    state_r.matched(), state_w.matched());
 
     std::optional<ag::AgentCore> core;

@@ -22,6 +22,7 @@ dds::ParticipantOptions DdsFlags::options(const std::string& participant_name) c
   o.domain_id = domain;
   o.network = dds::load_profile(network, profile_dirs());
   o.name = participant_name;
+  if (!security.empty()) o.security = dds::load_security(security);
   return o;
 }
 
@@ -34,6 +35,8 @@ void add_dds_flags(CLI::App& app, DdsFlags& flags) {
                  "network profile: 'loopback' (127.0.0.1 only), a profile name from "
                  "deploy/profiles/, or a .yaml file")
       ->capture_default_str();
+  app.add_option("--security", flags.security,
+                 "DDS Security: this participant's folder made by `swarm security init` (default: off)");
 }
 
 void add_log_flag(CLI::App& app, std::string& level) {

@@ -18,6 +18,7 @@ struct Verb {
 // Known verbs, in the order `swarm --help` shows them. Later nodes add theirs here.
 constexpr Verb kVerbs[] = {
     {"launch", "run a manifest's matches: the bridge and one process per agent, with a result table"},
+    {"security", "DDS Security for a fleet: security init (CAs, certificates, signed permissions), security verify"},
     {"agent", "one vehicle's PFSM decision making as its own DDS participant"},
     {"play", "matches between deciders in process (no DDS): win rates, jitter, deadlock"},
     {"demo", "two participants on different DDS vendors talking (the quick check)"},

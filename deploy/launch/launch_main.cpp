@@ -199,6 +199,11 @@ int main(int argc, char** argv) {
     } else if (fleet) {
       std::printf("# %s\n%s", net[1].c_str(), profile_text.c_str());
     }
+    // A secure fleet: each process gets its own participant folder of `swarm security init`.
+    auto secure = [&](std::vector<std::string>& args, const std::string& participant) {
+      if (fleet && !fleet->security.empty())
+        args.insert(args.end(), {"--security", (fs::path(fleet->security) / participant).string()});
+    };
     // What runs here: everything (a manifest), or the host's share of the fleet.
     auto runs_here = [&](swarm::launch::FleetProcess::Kind k, int id) {
       if (!fleet) return true;
@@ -231,12 +236,14 @@ int main(int argc, char** argv) {
       if (!t.policy.empty()) args.insert(args.end(), {"--policy", t.policy});
       if (fleet) args.insert(args.end(), {"--partition", red ? fleet->red_partition : fleet->blue_partition});
       args.insert(args.end(), common.begin(), common.end());
+      secure(args, fmt::format("agent-{}", i));
       launch(fmt::format("agent-{:02d}", i), args, false);
     }
     if (fleet ? runs_here(swarm::launch::FleetProcess::Kind::record, 0) : m.record) {  // a fleet names its recorder's host
       std::vector<std::string> args{"record", "-a", "-o", (fs::path(run_dir) / "match.mcap").string(), "--backend",
                                     m.backend, "--domain", std::to_string(domain)};
       args.insert(args.end(), net.begin(), net.end());
+      secure(args, "record");
       launch("record", args, false);
     }
     bool bridge_here = runs_here(swarm::launch::FleetProcess::Kind::bridge, 0);
@@ -244,7 +251,9 @@ int main(int argc, char** argv) {
       std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
       if (m.lockstep) bridge.push_back("--lockstep");
       else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
+      if (fleet) bridge.insert(bridge.end(), {"--red-partition", fleet->red_partition, "--blue-partition", fleet->blue_partition});
       bridge.insert(bridge.end(), common.begin(), common.end());
+      secure(bridge, "bridge");
       launch("bridge", bridge, true);
     }
     if (dry_run) return swarm::cli::kExitOk;

@@ -29,8 +29,9 @@ struct Bridge::Impl {
   dds::Writer<msg::MatchStatus> status_writer;
   dds::Writer<msg::CombatEvent> event_writer;
   dds::Writer<msg::SimClock> clock_writer;
-  dds::Reader<msg::VelocityCommand> velocity_reader;
-  dds::Reader<msg::FireCommand> fire_reader;
+  std::vector<dds::Reader<msg::VelocityCommand>> velocity_readers;  // default, red, blue partitions
+  std::vector<dds::Reader<msg::FireCommand>> fire_readers;
+  std::atomic<int> refused{0};  // commands for a vehicle of the other team's partition
 
   // What the command callbacks (vendor threads) leave for the stepping thread.
   struct Latest {
@@ -57,26 +58,44 @@ struct Bridge::Impl {
     status_writer = p.writer<msg::MatchStatus>(dds::topic::kMatchStatus);
     event_writer = p.writer<msg::CombatEvent>(dds::topic::kCombatEvent);
     clock_writer = p.writer<msg::SimClock>(dds::topic::kSimClock);
-    velocity_reader = p.reader<msg::VelocityCommand>(
-        dds::topic::kVelocityCmd, {}, [this](const msg::VelocityCommand& c, const dds::SampleInfo&) {
-          std::lock_guard lock(m);
-          auto& l = latest[c.vehicle_id];
-          auto now = Clock::now();
-          if (!l.any || l.cmd.tick != c.tick) l.first_at = now;
-          l.cmd = c;
-          l.at = now;
-          l.any = true;
-          cv.notify_all();
-        });
+    // Commands come in the default partition (scripted vehicles, tests) and in each team's
+    // partition (agents). A team partition carries only that team's vehicles: a command for
+    // another team's vehicle is dropped (with DDS Security, permissions also keep a team's
+    // writers out of the other team's partition).
+    const std::pair<std::string, int> sources[] = {{"", 0}, {options.red_partition, 1}, {options.blue_partition, 2}};
+    for (const auto& [partition, team] : sources) {
+      dds::EndpointOptions eo;
+      eo.partition = partition;
+      auto allowed = [this, team = team](std::uint16_t id, const std::string& what) {
+        if (team == 0 || (team == 1) == (id <= scenario.red.count)) return true;
+        if (refused++ % 100 == 0)
+          spdlog::warn("bridge: {} for vehicle {} in the other team's partition dropped ({} so far)", what, id, refused.load());
+        return false;
+      };
+      velocity_readers.push_back(p.reader<msg::VelocityCommand>(
+          dds::topic::kVelocityCmd, eo, [this, allowed](const msg::VelocityCommand& c, const dds::SampleInfo&) {
+            if (!allowed(c.vehicle_id, "a velocity command")) return;
+            std::lock_guard lock(m);
+            auto& l = latest[c.vehicle_id];
+            auto now = Clock::now();
+            if (!l.any || l.cmd.tick != c.tick) l.first_at = now;
+            l.cmd = c;
+            l.at = now;
+            l.any = true;
+            cv.notify_all();
+          }));
+      fire_readers.push_back(p.reader<msg::FireCommand>(
+          dds::topic::kFireCmd, eo, [this, allowed](const msg::FireCommand& c, const dds::SampleInfo&) {
+            if (!allowed(c.shooter_id, "a fire command")) return;
+            std::lock_guard lock(m);
+            ++fires_got[c.shooter_id];
+            fire_queue.push_back(c);
+            cv.notify_all();
+          }));
+    }
     p.on_event([this](const dds::Event& e) {
       if (e.kind == dds::EventKind::requested_deadline_missed && e.topic == dds::topic::kVelocityCmd)
         deadline_missed += std::max(1, e.change);
-    });
-    fire_reader = p.reader<msg::FireCommand>(dds::topic::kFireCmd, {}, [this](const msg::FireCommand& c, const dds::SampleInfo&) {
-      std::lock_guard lock(m);
-      ++fires_got[c.shooter_id];
-      fire_queue.push_back(c);
-      cv.notify_all();
     });
   }
 

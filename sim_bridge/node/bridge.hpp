@@ -24,6 +24,7 @@ struct BridgeOptions {
   double speed = 1.0;           // real time: sim seconds per wall second
   double pause_between_s = 0.5; // real time: pause between matches
   double start_timeout_s = 10;  // lockstep: how long the first tick waits for every vehicle
+  std::string red_partition = "red", blue_partition = "blue";  // the teams' command partitions
 };
 
 struct MatchSummary {

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "seed of the first match (match k uses seed + k)")->capture_default_str();
   app.add_option("--start-timeout", o.start_timeout_s, "lockstep: seconds the first tick waits for every vehicle")
       ->capture_default_str();
+  app.add_option("--red-partition", o.red_partition, "partition of red's commands")->capture_default_str();
+  app.add_option("--blue-partition", o.blue_partition, "partition of blue's commands")->capture_default_str();
   app.add_option("--speed", o.speed, "real time: sim seconds per wall second")->capture_default_str();
   scenario.add(app);
   swarm::cli::add_dds_flags(app, dds);

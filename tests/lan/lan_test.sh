@@ -2,7 +2,8 @@
 # A 3v3 match across a LAN of network namespaces (tests/lan/netns.sh): the bridge in the sim
 # host, each agent in its vehicle's namespace, the recorder in the base station, every host
 # started with `swarm launch --host NAME deploy/fleets/lan-3v3.yaml`. Twice: multicast
-# discovery on eth0, then the unicast peer list. Each time: lockstep gives the in-process outcome and length of the same seed (so every command
+# discovery on eth0, then the unicast peer list, then multicast with DDS Security on. Each
+# time: lockstep gives the in-process outcome and length of the same seed (so every command
 # crossed the LAN), no tick ran on the timeout, the recorder on the base station saw the
 # match, each process's participant used eth0's address, and no DDS socket of ours was
 # opened in the machine's own namespace.
@@ -24,9 +25,17 @@ lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
 echo "LAN: ${#LAN_HOSTS[@]} hosts in namespaces ${LAN_PREFIX}*, bridge br0 in ${LAN_PREFIX}sw"
 local_outcome=$("$LAN_BIN/swarm-play" --red fsm --blue ifelse --matches 1 --seed 1 | awk '/^match/ {print $2, $6, $8}')
 
-for mode in multicast peers; do
+# The third run: multicast, with DDS Security (swarm security init; every participant its
+# own certificate and permissions, discovery and payloads encrypted).
+timeout 60 "$LAN_BIN/swarm-security" init $fleet --out "$run/sec" > "$run/sec.out" 2>&1
+check "swarm security init makes the fleet's material" $?
+for mode in multicast peers secure; do
   f="$run/$mode.yaml"
-  sed "s/discovery: multicast/discovery: $mode/" $fleet > "$f"
+  if [[ $mode == secure ]]; then
+    sed "s|^security: none|security: $run/sec|" $fleet > "$f"
+  else
+    sed "s/discovery: multicast/discovery: $mode/" $fleet > "$f"
+  fi
   for h in "${LAN_HOSTS[@]}"; do
     [[ $h == sim ]] && continue
     lan_start "$h" "$f" --run-dir "$run/$mode/$h" --log-level info --timeout 150
@@ -58,8 +67,15 @@ for mode in multicast peers; do
     grep -qE "[^0-9]${LAN_ADDR[$h]//./\\.}[^0-9]" "$run/$mode/$h"/agent-*.log
     check "$mode: the agent on $h used eth0's address ${LAN_ADDR[$h]}" $?
   done
-  grep -q "^discovery: $mode" "$run/$mode/red1/network.yaml"
-  check "$mode: the generated profile says discovery $mode" $?
+  grep -q "^discovery: ${mode/secure/multicast}" "$run/$mode/red1/network.yaml"
+  check "$mode: the generated profile says discovery ${mode/secure/multicast}" $?
+  if [[ $mode == secure ]]; then
+    grep -q "security $run/sec/agent-1" "$run/$mode/red1/agent-01.log"
+    check "secure: the agent on red1 ran with its own certificate and permissions" $?
+  else
+    grep -q "security off" "$run/$mode/red1/agent-01.log"
+    check "$mode: security is off unless the fleet names it" $?
+  fi
   timeout 20 "$LAN_BIN/swarm-info" "$run/$mode/base/match.mcap" > "$run/$mode.info" 2>&1
   grep -q "swarm/world/status" "$run/$mode.info"
   check "$mode: the base station recorded the match status" $?

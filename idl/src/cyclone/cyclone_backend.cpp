@@ -274,6 +274,34 @@ std::string domain_config(const ParticipantOptions& o) {
       peers.empty() ? "" : "<Peers>" + peers + "</Peers>");
 }
 
+void set_security(dds_qos_t* q, const SecurityFiles& f) {
+#ifndef SWARM_CYCLONE_SECURITY_DIR
+  (void)q;
+  throw Error(fmt::format("--security {}: Cyclone DDS's security plugins were not found at build time", f.folder));
+#else
+  const std::string dir = SWARM_CYCLONE_SECURITY_DIR;
+  auto uri = [](const std::string& path) { return "file:" + path; };
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.library.path", dir + "/libdds_security_auth.so"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.auth.identity_ca", uri(f.identity_ca)},
+      {"dds.sec.auth.identity_certificate", uri(f.certificate)},
+      {"dds.sec.auth.private_key", uri(f.private_key)},
+      {"dds.sec.access.library.path", dir + "/libdds_security_ac.so"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.access.permissions_ca", uri(f.permissions_ca)},
+      {"dds.sec.access.governance", uri(f.governance)},
+      {"dds.sec.access.permissions", uri(f.permissions)},
+      {"dds.sec.crypto.library.path", dir + "/libdds_security_crypto.so"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+  };
+  for (const auto& [k, v] : props) dds_qset_prop(q, k, v.c_str());
+#endif
+}
+
 void set_qos(dds_qos_t* q, const Qos& s) {
   dds_qset_reliability(q, s.reliability == Qos::Reliability::reliable ? DDS_RELIABILITY_RELIABLE
                                                                       : DDS_RELIABILITY_BEST_EFFORT,
@@ -514,12 +542,18 @@ class CycloneParticipant final : public Participant {
     DomainRegistry::get().acquire(o.domain_id, config_, o.network.name);
     QosHolder q;
     dds_qset_entity_name(q.q, o.name.c_str());
+    if (o.security.enabled()) cyclone_config::set_security(q.q, o.security);
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(o.domain_id), q.q, nullptr);
     if (participant_ < 0) {
       DomainRegistry::get().release(o.domain_id);
       throw Error(fmt::format("Cyclone DDS could not create a participant on domain {} with network "
-                              "profile '{}': {}",
-                              o.domain_id, o.network.name, dds_strretcode(participant_)));
+                              "profile '{}'{}: {}",
+                              o.domain_id, o.network.name,
+                              o.security.enabled() ? fmt::format(" and security {} (certificate, key, signatures "
+                                                                 "and permissions are checked here; see the log)",
+                                                                 o.security.folder)
+                                                   : "",
+                              dds_strretcode(participant_)));
     }
   }
   ~CycloneParticipant() override {
@@ -537,8 +571,9 @@ class CycloneParticipant final : public Participant {
   std::string describe() const override {
     const auto& n = options_.network;
     std::string iface = n.kind == NetworkProfile::Kind::loopback ? "lo" : n.interface_name;
-    return fmt::format("Cyclone DDS, domain {}, profile {}, interface {} ({}), config {}", options_.domain_id, n.name,
-                       iface, interface_ipv4(iface), config_);
+    return fmt::format("Cyclone DDS, domain {}, profile {}, interface {} ({}), security {}, config {}",
+                       options_.domain_id, n.name, iface, interface_ipv4(iface),
+                       options_.security.enabled() ? options_.security.folder : "off", config_);
   }
 
  private:

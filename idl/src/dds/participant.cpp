@@ -368,6 +368,8 @@ Participant Participant::create(const ParticipantOptions& o) {
   if (o.domain_id < 0 || o.domain_id > kMaxDomainId)
     throw Error(fmt::format("domain id {} is out of range 0..{}", o.domain_id, kMaxDomainId));
   validate(o.network);
+  if (o.security.enabled() && o.backend == Backend::inproc)
+    throw Error("--security: the in-process backend has no DDS Security; use fast or cyclone");
   auto core = std::make_shared<detail::ParticipantCore>();
   core->options = o;
   switch (o.backend) {

@@ -176,7 +176,10 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, std::str
   } else {
     for (const auto& peer : o.network.peers) b.initialPeersList.push_back(udp_locator(peer));
     if (o.network.multicast) {
+      // The SPDP multicast port (RTPS: PB + DG * domain + d0); Fast DDS does not fill in
+      // port 0 for a user's multicast metatraffic locator, which then listens nowhere.
       Locator_t m = udp_locator("239.255.0.1");
+      m.port = static_cast<std::uint32_t>(7400 + 250 * o.domain_id);
       b.metatrafficMulticastLocatorList.push_back(m);
       b.initialPeersList.push_back(m);
     }
@@ -186,6 +189,22 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, std::str
   pq.transport().listen_socket_buffer_size = 1 << 20;
   // Probe this many participant ids on each peer: at least 128 on one host.
   udp->maxInitialPeersRange = static_cast<std::uint32_t>(o.network.max_participants_per_host);
+  if (o.security.enabled()) {
+    const auto& f = o.security;
+    auto uri = [](const std::string& path) { return "file://" + path; };
+    const std::pair<const char*, std::string> props[] = {
+        {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+        {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.identity_ca)},
+        {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(f.certificate)},
+        {"dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key)},
+        {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+        {"dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(f.permissions_ca)},
+        {"dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance)},
+        {"dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions)},
+        {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+    };
+    for (const auto& [k, v] : props) pq.properties().properties().emplace_back(k, v);
+  }
   return pq;
 }
 
@@ -343,8 +362,12 @@ class FastParticipant final : public Participant {
     participant_ = factory->create_participant(o.domain_id, pq);
     if (!participant_)
       throw Error(fmt::format("Fast DDS could not create a participant on domain {} with network "
-                              "profile '{}' (address {})",
-                              o.domain_id, o.network.name, address));
+                              "profile '{}' (address {}){}",
+                              o.domain_id, o.network.name, address,
+                              o.security.enabled() ? fmt::format(", security {} (certificate, key, signatures and "
+                                                                 "permissions are checked here; see the log)",
+                                                                 o.security.folder)
+                                                   : ""));
     verify(address);
   }
 
@@ -362,8 +385,9 @@ class FastParticipant final : public Participant {
 
   std::string describe() const override {
     const auto& q = participant_->get_qos();
-    return fmt::format("Fast DDS, domain {}, profile {}, metatraffic {}, user {}, initial peers {} (x{} ids)",
+    return fmt::format("Fast DDS, domain {}, profile {}, security {}, metatraffic {}, user {}, initial peers {} (x{} ids)",
                        options_.domain_id, options_.network.name,
+                       options_.security.enabled() ? options_.security.folder : "off",
                        locators_text(q.wire_protocol().builtin.metatrafficUnicastLocatorList),
                        locators_text(q.wire_protocol().default_unicast_locator_list),
                        locators_text(q.wire_protocol().builtin.initialPeersList),

@@ -19,6 +19,7 @@
 #include "swarm/dds/event.hpp"
 #include "swarm/dds/network_profile.hpp"
 #include "swarm/dds/qos.hpp"
+#include "swarm/dds/security.hpp"
 #include "swarm/dds/topics.hpp"
 #include "swarm/msg/type_support.hpp"
 
@@ -39,6 +40,7 @@ struct ParticipantOptions {
   int domain_id = 0;
   NetworkProfile network = loopback_profile();
   std::string name = "swarm";
+  SecurityFiles security;  // off unless a participant folder is named (--security)
 };
 
 struct EndpointOptions {

@@ -21,11 +21,12 @@ struct DdsFlags {
   std::string backend = "cyclone";
   int domain = 0;
   std::string network = "loopback";
+  std::string security;  // a participant folder of `swarm security init`; "" is off
   // The participant options these flags describe; throws swarm::Error on bad values.
   dds::ParticipantOptions options(const std::string& participant_name) const;
 };
 
-// Adds --backend, --domain, --network to `app`.
+// Adds --backend, --domain, --network, --security to `app`.
 void add_dds_flags(CLI::App& app, DdsFlags& flags);
 
 // Adds --log-level; call before parsing. SWARM_LOG_LEVEL is the default.
