@@ -131,17 +131,25 @@ int main(int argc, char** argv) {
       std::lock_guard lock(in.m);
       in.matrix = m;
     });
+    // Combat events are transient local: an agent that (re)starts mid-match gets the
+    // referee's recent events before its first clock, and keeps them until that clock says
+    // which match runs; then its shots (missiles left), kills and the lockstep count of
+    // events are restored from them.
+    auto apply = [&](const msg::CombatEvent& e) {
+      ++in.events;
+      if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
+      if (e.kind == msg::CombatEventKind::kill) in.dead.insert(e.target_id);  // its reports stay, unused
+      if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
+      in.cv.notify_all();
+    };
+    std::vector<msg::CombatEvent> early;  // events of a match whose clock has not come yet
     auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
-      if (e.match_id != in.match_id) return;
-      ++in.events;
-      in.cv.notify_all();
-      if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
-      if (e.kind == msg::CombatEventKind::kill) {
-        in.dead.insert(e.target_id);  // its reports stay, unused: a late one cannot revive it
-        in.cv.notify_all();
+      if (e.match_id == in.match_id) {
+        apply(e);
+      } else if (e.match_id > in.match_id) {
+        early.push_back(e);
       }
-      if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
     });
     auto clock_r = p.reader<msg::SimClock>(swarm::dds::topic::kSimClock, {}, [&](const msg::SimClock& c, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
@@ -208,6 +216,13 @@ int main(int argc, char** argv) {
         own_window.clear();
         windows.clear();
         in.events = 0;
+        int restored = 0;
+        for (const auto& e : early)
+          if (e.match_id == c.match_id) apply(e), ++restored;
+        std::erase_if(early, [&](const auto& e) { return e.match_id <= c.match_id; });
+        if (c.tick > 0)
+          spdlog::warn("agent {}: joined match {} at tick {}: {} combat events restored ({} shots fired, {})", id,
+                       c.match_id, c.tick, restored, in.shots, in.destroyed ? "destroyed" : "alive");
         // Reports already here with a higher tick are the last match's (ticks restart at 0).
         for (auto& [mid, list] : in.mates) std::erase_if(list, [&](const auto& r) { return r.tick > c.tick; });
         core.emplace(uid, team, id - first, size, config);

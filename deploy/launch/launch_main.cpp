@@ -251,7 +251,10 @@ int main(int argc, char** argv) {
       std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
       if (m.lockstep) bridge.push_back("--lockstep");
       else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
-      if (fleet) bridge.insert(bridge.end(), {"--red-partition", fleet->red_partition, "--blue-partition", fleet->blue_partition});
+      // On a LAN the hosts boot when they boot: the first tick waits longer for them.
+      if (fleet)
+        bridge.insert(bridge.end(), {"--red-partition", fleet->red_partition, "--blue-partition", fleet->blue_partition,
+                                     "--start-timeout", "30"});
       bridge.insert(bridge.end(), common.begin(), common.end());
       secure(bridge, "bridge");
       launch("bridge", bridge, true);

@@ -14,7 +14,7 @@ cd "$2" || exit 1
 loss=${3:-10}
 source tests/lan/netns.sh
 run=$(mktemp -d)
-trap 'lan_down; rm -rf "$run"' EXIT
+trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
 passes=0
 failures=0
 check() {

@@ -2,8 +2,8 @@
 # A 3v3 match across a LAN of network namespaces (tests/lan/netns.sh): the bridge in the sim
 # host, each agent in its vehicle's namespace, the recorder in the base station, every host
 # started with `swarm launch --host NAME deploy/fleets/lan-3v3.yaml`. Twice: multicast
-# discovery on eth0, then the unicast peer list, then multicast with DDS Security on. Each
-# time: lockstep gives the in-process outcome and length of the same seed (so every command
+# discovery on eth0, then the unicast peer list, then multicast with DDS Security on; all
+# three on Cyclone DDS, then on Fast DDS (one vendor per fleet). Each time: lockstep gives the in-process outcome and length of the same seed (so every command
 # crossed the LAN), no tick ran on the timeout, the recorder on the base station saw the
 # match, each process's participant used eth0's address, and no DDS socket of ours was
 # opened in the machine's own namespace.
@@ -13,7 +13,7 @@ LAN_BIN=$1
 cd "$2" || exit 1
 source tests/lan/netns.sh
 run=$(mktemp -d)
-trap 'lan_down; rm -rf "$run"' EXIT
+trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
 passes=0
 failures=0
 check() {  # check NAME CONDITION-EXIT-CODE
@@ -29,12 +29,15 @@ local_outcome=$("$LAN_BIN/swarm-play" --red fsm --blue ifelse --matches 1 --seed
 # own certificate and permissions, discovery and payloads encrypted).
 timeout 60 "$LAN_BIN/swarm-security" init $fleet --out "$run/sec" > "$run/sec.out" 2>&1
 check "swarm security init makes the fleet's material" $?
-for mode in multicast peers secure; do
+modes=${SWL_MODES:-cyclone-multicast cyclone-peers cyclone-secure fast-multicast fast-peers fast-secure}
+for vm in $modes; do
+  vendor=${vm%%-*}
+  mode=$vm
   f="$run/$mode.yaml"
-  if [[ $mode == secure ]]; then
-    sed "s|^security: none|security: $run/sec|" $fleet > "$f"
+  if [[ $mode == *secure ]]; then
+    sed "s|^security: none|security: $run/sec|; s/^backend: cyclone/backend: $vendor/" $fleet > "$f"
   else
-    sed "s/discovery: multicast/discovery: $mode/" $fleet > "$f"
+    sed "s/discovery: multicast/discovery: ${mode#*-}/; s/^backend: cyclone/backend: $vendor/" $fleet > "$f"
   fi
   for h in "${LAN_HOSTS[@]}"; do
     [[ $h == sim ]] && continue
@@ -67,11 +70,13 @@ for mode in multicast peers secure; do
     grep -qE "[^0-9]${LAN_ADDR[$h]//./\\.}[^0-9]" "$run/$mode/$h"/agent-*.log
     check "$mode: the agent on $h used eth0's address ${LAN_ADDR[$h]}" $?
   done
-  grep -q "^discovery: ${mode/secure/multicast}" "$run/$mode/red1/network.yaml"
-  check "$mode: the generated profile says discovery ${mode/secure/multicast}" $?
-  if [[ $mode == secure ]]; then
+  disc=${mode#*-}
+  disc=${disc/secure/multicast}
+  grep -q "^discovery: $disc" "$run/$mode/red1/network.yaml"
+  check "$mode: the generated profile says discovery $disc" $?
+  if [[ $mode == *secure ]]; then
     grep -q "security $run/sec/agent-1" "$run/$mode/red1/agent-01.log"
-    check "secure: the agent on red1 ran with its own certificate and permissions" $?
+    check "$mode: the agent on red1 ran with its own certificate and permissions" $?
   else
     grep -q "security off" "$run/$mode/red1/agent-01.log"
     check "$mode: security is off unless the fleet names it" $?

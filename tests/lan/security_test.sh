@@ -17,7 +17,7 @@ cd "$2" || exit 1
 vendors=${3:-cyclone fast}
 source tests/lan/netns.sh
 run=$(mktemp -d)
-trap 'lan_down; rm -rf "$run"' EXIT
+trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
 passes=0
 failures=0
 check() {
