@@ -242,7 +242,10 @@ struct Bridge::Impl {
         // The first tick also waits for the agents to start and discover the bridge.
         double wait_s = w.tick == 0 ? options.start_timeout_s : scenario.lockstep_timeout_s;
         auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s));
-        if (!gather(w, c, cmds, fires, deadline)) {
+        bool complete = gather(w, c, cmds, fires, deadline);
+        if (w.tick == 0)
+          sum.first_tick_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        if (!complete) {
           ++sum.late_ticks;
           if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
             spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,

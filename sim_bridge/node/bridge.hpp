@@ -45,6 +45,8 @@ struct MatchSummary {
   int late_commands = 0;    // round trips longer than one tick of wall time (dt / speed)
   int deadline_missed = 0;  // velocity-command deadlines the vendor reports missed (dead vehicles too)
   int clock_resends = 0;    // lockstep: clocks said again for a missing command (losses)
+  double first_tick_unix_s = 0;  // lockstep: when every vehicle had answered tick 0 (wall clock,
+                                 // UNIX seconds: a fleet's discovery ends there)
 };
 
 class Bridge {

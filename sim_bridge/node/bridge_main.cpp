@@ -39,11 +39,11 @@ int main(int argc, char** argv) {
     for (const auto& r : results)
       std::printf("match %u seed %llu outcome %s ticks %u hash %016llx sim_s %.1f red_alive %d blue_alive %d "
                   "red_shots %d blue_shots %d late_ticks %d commands %d rtt_p50_ms %.3f rtt_p99_ms %.3f rtt_max_ms %.3f "
-                  "late_commands %d deadline_missed %d clock_resends %d\n",
+                  "late_commands %d deadline_missed %d clock_resends %d first_tick_unix_s %.3f\n",
                   r.match_id, static_cast<unsigned long long>(r.seed), std::string(swarm::msg::label(r.outcome)).c_str(),
                   r.ticks, static_cast<unsigned long long>(r.world_hash), r.sim_s, r.red_alive, r.blue_alive, r.red_shots,
                   r.blue_shots, r.late_ticks, r.commands, r.rtt_p50_ms, r.rtt_p99_ms, r.rtt_max_ms, r.late_commands, r.deadline_missed,
-                  r.clock_resends);
+                  r.clock_resends, r.first_tick_unix_s);
     return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
   });
 }
