@@ -30,7 +30,7 @@ cd "$src" || exit 1
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info render bridge sim scripted agent play launch; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
@@ -53,6 +53,20 @@ expect 2 "--id 9: team red has ids 1..3" -- "$bin/swarm" agent --id 9 --team red
 expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" launch nope.yaml
 printf 'name: x\nteam_size: 3\nred: {decider: chess}\n' > "$tmp/m.yaml"
 expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "$tmp/m.yaml"
+# Fleets (LAN) and DDS Security: bad input is refused before anything runs.
+expect 2 "--host nope: no such host in deploy/fleets/lan-3v3.yaml (hosts: sim, base" -- "$bin/swarm" launch --host nope deploy/fleets/lan-3v3.yaml
+expect 0 "--network runs/" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
+expect 0 "discovery: multicast" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
+printf 'name: x\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge, agent 0]}\n' > "$tmp/f.yaml"
+expect 2 "f.yaml:3:48: field 'hosts[0].run[1]': 'agent N' needs a vehicle id N >= 1" -- "$bin/swarm" launch --host a "$tmp/f.yaml"
+expect 2 "not a folder (make one with \`swarm security init\`)" -- "$bin/swarm" echo swarm/mocap/pose --security /nonexistent
+mkdir -p "$tmp/p" && touch "$tmp/p/"{identity_ca.pem,cert.pem,key.pem,permissions_ca.pem,governance.p7s,permissions.p7s}
+expect 2 "in-process backend has no DDS Security" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --security "$tmp/p"
+rm "$tmp/p/governance.p7s"
+expect 2 "governance.p7s is missing" -- "$bin/swarm" echo swarm/mocap/pose --security "$tmp/p"
+expect 2 "A subcommand is required" -- "$bin/swarm" security
+printf 'name: x\nmanifest: nope.yaml\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge]}\n' > "$tmp/f2.yaml"
+expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" security init "$tmp/f2.yaml" --out "$tmp/sec"
 # Two processes, two vendors: echo on one prints what the demo talker on the other writes.
 expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone
 expect 0 "received 3 samples from the cyclone talker" -- "$bin/swarm" demo --count 3 --talker cyclone --listener fast

@@ -10,3 +10,7 @@ target_link_libraries(security_probe PRIVATE swarm_cli)
 swarm_warnings(security_probe)
 add_test(NAME security_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(security_test PROPERTIES LABELS "integration;lan" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# The fleet reader and the security documents (unit: no sockets).
+swarm_test(fleet_test SOURCES fleet_test.cpp ${PROJECT_SOURCE_DIR}/deploy/launch/fleet.cpp
+           ${PROJECT_SOURCE_DIR}/deploy/security/access.cpp LIBS swarm_dds yaml-cpp fmt::fmt)
