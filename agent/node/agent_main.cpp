@@ -197,6 +197,24 @@ int main(int argc, char** argv) {
     bool on_camera = false;
     int source_switches = 0;
     auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(run_s * 1000));
+    // A destroyed vehicle says so once (alive false in its last state: teammates drop its
+    // reports, a base station's `swarm alive` shows it destroyed rather than silent).
+    bool said_destroyed = false;
+    auto destroyed_now = [&](std::unique_lock<std::mutex>& lock, std::uint32_t tick) {
+      if (!in.destroyed) return false;
+      if (!said_destroyed) {
+        said_destroyed = true;
+        lock.unlock();  // our own reader's callback takes the lock (local delivery)
+        msg::AgentState a;
+        a.vehicle_id = uid;
+        a.team = team;
+        a.alive = false;
+        a.decider = decider_name;
+        a.tick = tick;
+        state_w.write(a);
+      }
+      return true;
+    };
     while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end)) {
       std::unique_lock lock(in.m);
       if (!in.cv.wait_for(lock, 100ms, [&] { return !in.ticks.empty(); })) continue;
@@ -211,6 +229,7 @@ int main(int argc, char** argv) {
         if (core) report(in.match_id, *core);
         in.match_id = c.match_id;
         in.destroyed = false;
+        said_destroyed = false;
         in.dead.clear();
         in.shots = 0;
         own_window.clear();
@@ -231,7 +250,7 @@ int main(int argc, char** argv) {
       // Lockstep barrier: what the referee said before this tick (kills, shots) first.
       if (c.lockstep && !in.cv.wait_for(lock, 300ms, [&] { return in.events >= c.events_total; }))
         spdlog::warn("agent {}: tick {}: {} of {} combat events after 300 ms", id, c.tick, in.events, c.events_total);
-      if (in.destroyed) continue;
+      if (destroyed_now(lock, c.tick)) continue;
       // The sensors for this tick come just before the clock; give them a moment.
       const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
       // (Lockstep waits longer: there a late sample changes the match, in real time it is news.)
@@ -240,7 +259,7 @@ int main(int argc, char** argv) {
             return in.detections && in.detections->tick == c.tick && in.mocap && in.mocap->stamp_ns == tick_ns;
           }) && c.lockstep)
         spdlog::warn("agent {}: tick {}: no fresh detections or pose after 300 ms; deciding on older ones", id, c.tick);
-      if (in.destroyed) continue;
+      if (destroyed_now(lock, c.tick)) continue;
       const double now_s = c.sim_time_s;
       auto fresh = [&](const std::optional<msg::VehiclePose>& q) {
         return q && now_s - static_cast<double>(q->stamp_ns) * 1e-9 <= pose_timeout_s;

@@ -19,6 +19,7 @@ struct Verb {
 constexpr Verb kVerbs[] = {
     {"launch", "run a manifest's matches: the bridge and one process per agent, with a result table"},
     {"security", "DDS Security for a fleet: security init (CAs, certificates, signed permissions), security verify"},
+    {"alive", "which vehicles are up, down or destroyed, from their agents' states (a base station's view)"},
     {"agent", "one vehicle's PFSM decision making as its own DDS participant"},
     {"play", "matches between deciders in process (no DDS): win rates, jitter, deadlock"},
     {"demo", "two participants on different DDS vendors talking (the quick check)"},

@@ -14,7 +14,7 @@ partitions: {red: red, blue: blue}
 security: none                        # or the folder of `swarm security init`
 hosts:
   - {name: sim,   address: 10.42.0.2,  run: [bridge]}
-  - {name: base,  address: 10.42.0.3,  run: [record]}
+  - {name: base,  address: 10.42.0.3,  run: [record, monitor]}
   - {name: red1,  address: 10.42.0.11, run: [agent 1]}
   - {name: red2,  address: 10.42.0.12, run: [agent 2]}
   - {name: red3,  address: 10.42.0.13, run: [agent 3]}

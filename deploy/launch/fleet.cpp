@@ -52,19 +52,21 @@ bool is_ipv4(const std::string& a) {
 }
 
 FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) r.fail(n, fmt::format("field '{}': expected 'bridge', 'record' or 'agent N'", field));
+  if (!n.IsScalar()) r.fail(n, fmt::format("field '{}': expected 'bridge', 'record', 'monitor' or 'agent N'", field));
   std::istringstream ss(n.Scalar());
   std::string word;
   ss >> word;
   FleetProcess p;
   if (word == "bridge" || word == "record") {
     p.kind = word == "bridge" ? FleetProcess::Kind::bridge : FleetProcess::Kind::record;
+  } else if (word == "monitor") {
+    p.kind = FleetProcess::Kind::monitor;
   } else if (word == "agent") {
     p.kind = FleetProcess::Kind::agent;
     if (!(ss >> p.id) || p.id < 1)
       r.fail(n, fmt::format("field '{}': 'agent N' needs a vehicle id N >= 1, got '{}'", field, n.Scalar()));
   } else {
-    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, agent N)", field, n.Scalar()));
+    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, monitor, agent N)", field, n.Scalar()));
   }
   std::string rest;
   if (ss >> rest) r.fail(n, fmt::format("field '{}': unexpected '{}' after '{}'", field, rest, word));

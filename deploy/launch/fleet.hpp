@@ -14,7 +14,7 @@
 namespace swarm::launch {
 
 struct FleetProcess {
-  enum class Kind { bridge, agent, record };
+  enum class Kind { bridge, agent, record, monitor };  // monitor: `swarm alive`
   Kind kind = Kind::agent;
   int id = 0;  // agent: the vehicle id (1..2 * team_size, red first)
 };

@@ -246,6 +246,13 @@ int main(int argc, char** argv) {
       secure(args, "record");
       launch("record", args, false);
     }
+    if (fleet && runs_here(swarm::launch::FleetProcess::Kind::monitor, 0)) {
+      std::vector<std::string> args{"alive", "--period", "1", "--red-partition", fleet->red_partition, "--blue-partition",
+                                    fleet->blue_partition, "--backend", m.backend, "--domain", std::to_string(domain)};
+      args.insert(args.end(), net.begin(), net.end());
+      secure(args, "monitor");
+      launch("alive", args, false);
+    }
     bool bridge_here = runs_here(swarm::launch::FleetProcess::Kind::bridge, 0);
     if (bridge_here) {
       std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};

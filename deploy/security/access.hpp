@@ -16,7 +16,7 @@ struct Rule {
 };
 
 struct Participant {
-  std::string name;     // folder and certificate CN: bridge, record, agent-N, center-red
+  std::string name;     // folder and certificate CN: bridge, record, monitor, agent-N, center-red
   std::string team;     // "red"/"blue" for agents and command centers
   std::vector<Rule> publish, subscribe;
 };
@@ -28,7 +28,8 @@ struct Participant {
 //  - a team's agent writes commands, state, observation and signals only in its team's
 //    partition and reads its team's states and P there, plus the bridge's topics;
 //  - a team's command center writes that team's P and reads its observations and states;
-//  - the recorder reads every topic in every partition and writes nothing.
+//  - the recorder reads every topic in every partition and writes nothing;
+//  - the monitor (`swarm alive`) reads both teams' agent states and writes nothing.
 std::vector<Participant> participants(const launch::Fleet& f, int team_size);
 
 std::string subject_name(const std::string& participant);  // "CN=agent-1,O=swarm"

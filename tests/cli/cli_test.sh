@@ -30,7 +30,7 @@ cd "$src" || exit 1
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics

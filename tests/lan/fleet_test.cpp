@@ -56,7 +56,7 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
                    "'agent N' needs a vehicle id N >= 1");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
-                   "unknown process 'rocket' (bridge, record, agent N)");
+                   "unknown process 'rocket' (bridge, record, monitor, agent N)");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: s2, address: 10.0.0.3, run: [bridge]}\n", "f.yaml"),
                    "a fleet runs exactly one bridge; this one has 2");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");
@@ -85,7 +85,7 @@ TEST(Fleet, HostProfilesRoundTrip) {
 TEST(FleetSecurity, PermissionsFollowTheTeams) {
   auto f = load_fleet(kShipped);
   auto list = security::participants(f, 3);
-  ASSERT_EQ(list.size(), 10u);  // bridge, record, 6 agents, 2 command centers
+  ASSERT_EQ(list.size(), 11u);  // bridge, record, monitor, 6 agents, 2 command centers
   auto find = [&](const std::string& n) -> const security::Participant& {
     for (const auto& p : list)
       if (p.name == n) return p;

@@ -4,10 +4,11 @@
 # vehicle is there to be looked at). Mid-match the agent on red2 is killed (kill -9): its
 # host's `swarm launch --host red2` exits 1 (what makes systemd's Restart=on-failure start
 # it again, deploy/systemd/), the bridge runs on, and the base station sees vehicle 2's
-# states stop. The test then starts red2's launch again, as systemd would: the new agent
-# joins the running match (its shots and kills restored from the transient-local combat
-# events), decides again (new agent states and velocity commands of vehicle 2 after the
-# restart, seen from the base station), and plays to the end of the match.
+# states stop (`swarm alive` there reports it down, later up again). The test then starts
+# red2's launch again, as systemd would: the new agent joins the running match (its shots
+# and kills restored from the transient-local combat events), decides again (new agent
+# states and velocity commands of vehicle 2 after the restart, seen from the base station),
+# and plays to the end of the match.
 # Usage: rejoin_test.sh BIN_DIR SOURCE_DIR [BACKEND]   (exit 77: skipped)
 set -u
 LAN_BIN=$1
@@ -33,7 +34,7 @@ states() {
     awk '/^vehicle_id:/ {id = $2} /^tick:/ {if (id == 2 && $2 > m) m = $2} END {print m + 0}'
 }
 
-for h in red1 red2 red3 blue1 blue2 blue3; do
+for h in base red1 red2 red3 blue1 blue2 blue3; do  # base: the recorder and `swarm alive`
   lan_start "$h" "$fleet" --run-dir "$run/$h" --log-level info --timeout 100
 done
 lan_start sim "$fleet" --run-dir "$run/sim" --realtime --speed 2 --matches 1 --seed 1 --log-level info --timeout 90 \
@@ -58,6 +59,9 @@ echo "while dead: last state tick $t_dead, then $t_dead2"
 check "vehicle 2's states stop while its agent is dead" $?
 kill -0 "$sim" 2> /dev/null
 check "the match runs on without vehicle 2's agent" $?
+grep -q "^vehicle 2 team TEAM_RED status down" "$run/base/alive.log"
+check "the base station's swarm alive reports vehicle 2 down" $?
+down_lines=$(wc -l < "$run/base/alive.log")
 
 lan_start red2 "$fleet" --run-dir "$run/red2-again" --log-level info --timeout 100
 sleep 3
@@ -65,6 +69,8 @@ t_after=$(states)
 echo "after the restart: vehicle 2's states up to tick $t_after"
 [[ $t_after -gt $t_before ]]
 check "the restarted agent decides again (states after tick $t_before, the last before the kill)" $?
+tail -n +"$down_lines" "$run/base/alive.log" | grep -q "^vehicle 2 team TEAM_RED status up"
+check "the base station's swarm alive reports vehicle 2 up again" $?
 grep -q "joined match 1 at tick" "$run/red2-again/agent-02.log"
 check "the restarted agent joined the running match ($(grep -o 'joined match.*' "$run/red2-again/agent-02.log" | head -1))" $?
 ip netns exec "$(lan_ns base)" timeout 10 "$LAN_BIN/swarm-echo" swarm/cmd/velocity --partition red --count 30 --timeout 4 \
@@ -74,7 +80,7 @@ check "vehicle 2's velocity commands flow again" $?
 wait "$sim"
 check "the match ends and the sim host's launch exits 0" $?
 LAN_PID[sim]=
-lan_stop red1 red3 blue1 blue2 blue3 red2
+lan_stop base red1 red3 blue1 blue2 blue3 red2
 grep -qE "^match 1 .* outcome OUTCOME_" "$run/sim/bridge.log"
 check "the bridge finished the match ($(awk '/^match/ {print $6, "after", $8, "ticks"}' "$run/sim/bridge.log"))" $?
 grep -q "^figures 1 id 2 " "$run/red2-again/agent-02.log"
