@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
       if (!only.empty() && t.name != only) continue;
       found = true;
       std::printf("%-26s %-28s %s%s\n", std::string(t.name).c_str(), std::string(t.type->name).c_str(),
-                  swarm::dds::describe(t.qos).c_str(), t.per_team ? ", per team" : "");
+                  swarm::dds::describe(t.qos).c_str(), t.per_team                    ? ", per team"
+                  : t.also_in_team_partitions ? ", default and team partitions"
+                                              : "");
       if (show_idl) std::printf("%s\n", t.type->idl().c_str());
     }
     if (!found) throw swarm::Error("unknown topic '" + only + "' (swarm topics lists them)");

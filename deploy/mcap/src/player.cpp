@@ -53,7 +53,13 @@ Player::Player(dds::Participant participant, std::string path, PlayerOptions opt
     auto s = d.reader->schemas().find(ch.schema_id);
     if (s != d.reader->schemas().end()) pc.type = s->second.name;
     const msg::TypeSupport* type = msg::find_type(pc.type);
-    if (!d.options.topics.empty() &&
+    // A channel the summary says is empty needs no writer (and waits for no subscriber):
+    // the recorder opens some topics in several partitions that not all were used.
+    const auto& stats = d.reader->statistics();
+    bool empty = stats && (!stats->channel_message_counts.count(id) || stats->channel_message_counts.at(id) == 0);
+    if (empty) {
+      pc.skipped = "no messages";
+    } else if (!d.options.topics.empty() &&
         std::find(d.options.topics.begin(), d.options.topics.end(), ch.topic) == d.options.topics.end()) {
       pc.skipped = "not in --topics";
     } else if (ch.message_encoding != "cdr") {
@@ -81,7 +87,11 @@ Player::Player(dds::Participant participant, std::string path, PlayerOptions opt
         }
       }
     }
-    if (!pc.skipped.empty()) spdlog::warn("replay: skipping channel {} ({}): {}", id, label(pc), pc.skipped);
+    if (empty) {
+      spdlog::debug("replay: skipping channel {} ({}): no messages", id, label(pc));
+    } else if (!pc.skipped.empty()) {
+      spdlog::warn("replay: skipping channel {} ({}): {}", id, label(pc), pc.skipped);
+    }
     d.channels.push_back(std::move(pc));
   }
   if (d.writers.empty()) throw Error(fmt::format("{}: no channel can be replayed", d.path));

@@ -178,11 +178,9 @@ Recorder::Recorder(dds::Participant participant, RecorderOptions options) : impl
   d.participant = std::move(participant);
   d.options = std::move(options);
   for (const auto* t : d.options.topics) {
-    if (t->per_team) {
+    if (!t->per_team) d.defs.push_back({t, ""});
+    if (t->per_team || t->also_in_team_partitions)
       for (const auto& p : d.options.partitions) d.defs.push_back({t, p});
-    } else {
-      d.defs.push_back({t, ""});
-    }
   }
   if (d.defs.empty()) throw Error("record: nothing to record (no topics, or per-team topics with no partition)");
   if (d.defs.size() > 0xFFFF) throw Error("record: too many channels");

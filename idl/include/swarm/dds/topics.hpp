@@ -15,6 +15,10 @@ struct TopicInfo {
   Qos qos;
   bool per_team;                 // published in the team's partition ("red" / "blue")
   std::string_view description;
+  // Not a team topic, but agents publish it in their team's partition (so that DDS
+  // Security can keep a team to its own commands and states); others (scripted vehicles,
+  // tests) use the default partition. The recorder records it in both.
+  bool also_in_team_partitions = false;
 };
 
 namespace topic {
