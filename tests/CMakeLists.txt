@@ -26,6 +26,7 @@ if(SWARM_WITH_FASTDDS)
   target_compile_definitions(idl_drift_test PRIVATE SWARM_HAVE_FASTDDS_GEN)
 endif()
 
+swarm_test(topics_test SOURCES dds/topics_test.cpp LIBS swarm_dds)
 swarm_test(contract_test INTEGRATION SOURCES dds/contract_test.cpp LIBS swarm_dds)
 # The in-process instance is a unit test (no sockets); the vendor instances are integration.
 add_test(NAME contract_inproc COMMAND contract_test --gtest_filter=*/Contract.*/inproc)
@@ -57,11 +58,13 @@ target_include_directories(scenario_test PRIVATE ${PROJECT_SOURCE_DIR}/idl/inclu
 add_test(NAME lockstep_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/lockstep_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties(lockstep_test PROPERTIES LABELS integration TIMEOUT 120)
 
-swarm_test(bridge_test SOURCES sim/bridge_test.cpp LIBS swarm_bridge)
+swarm_test(bridge_test SOURCES sim/bridge_test.cpp LIBS swarm_bridge swarm_perception_io)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/agent/CMakeLists.txt)
   add_subdirectory(agent)
 endif()
+
+add_subdirectory(cc)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
@@ -69,4 +72,8 @@ endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lan/CMakeLists.txt)
   add_subdirectory(lan)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/perception/CMakeLists.txt)
+  add_subdirectory(perception)
 endif()

@@ -60,14 +60,16 @@ pid_t start(const std::vector<std::string>& args, const fs::path& log) {
   return pid;
 }
 
-void stop_all(std::vector<Child>& children) {
+// SIGTERM to every child whose name passes `which`; SIGKILL to those still there after 3 s.
+template <class Which>
+void stop(std::vector<Child>& children, Which which) {
   for (auto& c : children)
-    if (c.running) kill(c.pid, SIGTERM);
+    if (c.running && which(c)) kill(c.pid, SIGTERM);
   auto deadline = std::chrono::steady_clock::now() + 3s;
   for (;;) {
     bool any = false;
     for (auto& c : children) {
-      if (!c.running) continue;
+      if (!c.running || !which(c)) continue;
       if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
         c.running = false;
       } else {
@@ -77,7 +79,7 @@ void stop_all(std::vector<Child>& children) {
     if (!any) return;
     if (std::chrono::steady_clock::now() > deadline) {
       for (auto& c : children)
-        if (c.running) {
+        if (c.running && which(c)) {
           spdlog::warn("launch: {} (pid {}) did not stop on SIGTERM; killing it", c.name, c.pid);
           kill(c.pid, SIGKILL);
           waitpid(c.pid, &c.status, 0);
@@ -87,6 +89,12 @@ void stop_all(std::vector<Child>& children) {
     }
     std::this_thread::sleep_for(20ms);
   }
+}
+
+// The recorder last, so that it gets what the others write as they stop.
+void stop_all(std::vector<Child>& children) {
+  stop(children, [](const Child& c) { return c.name != "record"; });
+  stop(children, [](const Child&) { return true; });
 }
 
 std::string describe_exit(int status) {
@@ -121,7 +129,8 @@ int main(int argc, char** argv) {
                "With --host, run what one host of a fleet file runs (a LAN deployment).",
                "swarm launch"};
   std::string manifest_path, run_dir, log_level = "info", host_name;
-  int matches = 0, domain = 0, team_size = 0;
+  int matches = 0, domain = 0, team_size = 0, max_steps = 0;
+  std::string scenario;
   double period_s = 0;
   std::int64_t seed = -1;
   bool record = false, keep_going = false, realtime = false, dry_run = false;
@@ -134,6 +143,8 @@ int main(int argc, char** argv) {
   app.add_flag("--dry-run", dry_run, "print the network profile and the commands, start nothing");
   app.add_option("--matches", matches, "matches to play (overrides the manifest)");
   app.add_option("--team-size", team_size, "vehicles per team (overrides the manifest)");
+  app.add_option("--scenario", scenario, "scenario file (overrides the manifest)");
+  app.add_option("--max-steps", max_steps, "time limit of a match in steps (overrides the scenario)");
   app.add_option("--decision-period", period_s, "seconds between decisions (overrides the manifest)");
   app.add_option("--seed", seed, "seed of the first match (overrides the manifest)");
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
@@ -161,6 +172,7 @@ int main(int argc, char** argv) {
     auto m = swarm::launch::load_manifest(manifest_path);
     if (matches > 0) m.matches = matches;
     if (team_size > 0) m.team_size = team_size;
+    if (!scenario.empty()) m.scenario = scenario;
     if (period_s > 0) m.decision_period_s = period_s;
     if (seed >= 0) m.seed = static_cast<std::uint64_t>(seed);
     if (record) m.record = true;
@@ -185,6 +197,7 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> common{"--backend", m.backend, "--domain", std::to_string(domain), "--scenario", m.scenario,
                                     "--team-size", std::to_string(m.team_size), "--log-level", log_level};
+    if (max_steps > 0) common.insert(common.end(), {"--max-steps", std::to_string(max_steps)});
     std::vector<std::string> net;  // the DDS flags of every child (record takes no scenario)
     std::string profile_text;
     if (fleet) {
@@ -227,6 +240,17 @@ int main(int argc, char** argv) {
       std::ofstream(fs::path(run_dir) / "pids.txt", std::ios::app) << name << " " << pid << "\n";
       spdlog::debug("launch: {} is pid {}", name, pid);
     };
+    // Not yet in a fleet file: no host, partition or security identity for them.
+    if (fleet && (!m.red.model.empty() || !m.blue.model.empty() || m.perception))
+      throw swarm::Error(fmt::format("{}: manifest {} runs a command center or the perception process, which a fleet "
+                                     "file cannot place yet", fleet->source, manifest_path));
+    // Each pfsm-drl team with a model gets its command center, started first.
+    for (const auto* t : {&m.red, &m.blue})
+      if (!t->model.empty())
+        launch(fmt::format("center-{}", t == &m.red ? "red" : "blue"),
+               {"center", "--team", t == &m.red ? "red" : "blue", "--model", t->model, "--backend", m.backend, "--domain",
+                std::to_string(domain), "--log-level", log_level},
+               false);
     for (int i = 1; i <= 2 * m.team_size; ++i) {
       if (!runs_here(swarm::launch::FleetProcess::Kind::agent, i)) continue;
       bool red = i <= m.team_size;
@@ -235,6 +259,7 @@ int main(int argc, char** argv) {
                                     t.decider, "--decision-period", fmt::format("{}", m.decision_period_s)};
       if (!t.policy.empty()) args.insert(args.end(), {"--policy", t.policy});
       if (fleet) args.insert(args.end(), {"--partition", red ? fleet->red_partition : fleet->blue_partition});
+      if (!t.model.empty()) args.insert(args.end(), {"--wait-center", "20"});
       args.insert(args.end(), common.begin(), common.end());
       secure(args, fmt::format("agent-{}", i));
       launch(fmt::format("agent-{:02d}", i), args, false);
@@ -253,11 +278,16 @@ int main(int argc, char** argv) {
       secure(args, "monitor");
       launch("alive", args, false);
     }
+    if (m.perception) {
+      std::vector<std::string> args{"perception", "--camera", "topic"};
+      args.insert(args.end(), common.begin(), common.end());
+      launch("perception", args, false);
+    }
     bool bridge_here = runs_here(swarm::launch::FleetProcess::Kind::bridge, 0);
     if (bridge_here) {
       std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
       if (m.lockstep) bridge.push_back("--lockstep");
-      else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed)});
+      else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed), "--start-together"});
       // On a LAN the hosts boot when they boot: the first tick waits longer for them.
       if (fleet)
         bridge.insert(bridge.end(), {"--red-partition", fleet->red_partition, "--blue-partition", fleet->blue_partition,

@@ -33,11 +33,14 @@ TeamEntry team(const std::string& path, const YAML::Node& root, const std::strin
   if (!n.IsMap()) fail(path, n, fmt::format("field '{}' must be a mapping like {{decider: fsm}}", key));
   for (const auto& kv : n) {
     auto k = kv.first.as<std::string>();
-    if (k != "decider" && k != "policy") fail(path, kv.first, fmt::format("unknown field '{}.{}'", key, k));
+    if (k != "decider" && k != "policy" && k != "model") fail(path, kv.first, fmt::format("unknown field '{}.{}'", key, k));
   }
   TeamEntry t;
   t.decider = get<std::string>(path, n, "decider", fallback.decider);
   t.policy = get<std::string>(path, n, "policy", "");
+  t.model = get<std::string>(path, n, "model", "");
+  if (!t.model.empty() && t.decider != "pfsm-drl")
+    fail(path, n["model"], fmt::format("field '{}.model': only pfsm-drl takes P from a command center", key));
   static const std::set<std::string> deciders{"pfsm-drl", "pfsm-rl", "fsm", "ifelse"};
   if (!deciders.count(t.decider))
     fail(path, n["decider"], fmt::format("field '{}.decider': unknown decider '{}' (pfsm-drl, pfsm-rl, fsm, ifelse)", key, t.decider));
@@ -57,7 +60,7 @@ Manifest load_manifest(const std::string& path) {
   }
   if (!root.IsMap()) throw Error(fmt::format("manifest {}: must be a YAML mapping", path));
   static const std::set<std::string> known{"name", "scenario", "team_size", "matches", "seed", "lockstep",
-                                           "backend", "decision_period_s", "red", "blue", "record", "speed"};
+                                           "backend", "decision_period_s", "red", "blue", "record", "speed", "perception"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) fail(path, kv.first, fmt::format("unknown field '{}'", kv.first.as<std::string>()));
   Manifest m;
@@ -71,6 +74,7 @@ Manifest load_manifest(const std::string& path) {
   m.backend = get<std::string>(path, root, "backend", m.backend);
   m.decision_period_s = get<double>(path, root, "decision_period_s", m.decision_period_s);
   m.record = get<bool>(path, root, "record", m.record);
+  m.perception = get<bool>(path, root, "perception", m.perception);
   m.red = team(path, root, "red", m.red);
   m.blue = team(path, root, "blue", m.blue);
   if (m.team_size < 1 || m.team_size > 100) fail(path, root["team_size"], "field 'team_size' must be in 1..100");

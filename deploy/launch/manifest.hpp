@@ -9,6 +9,7 @@ namespace swarm::launch {
 struct TeamEntry {
   std::string decider = "fsm";
   std::string policy;  // pfsm-rl policy file
+  std::string model;   // pfsm-drl: the command center's model (swarm center runs for the team)
 };
 
 struct Manifest {
@@ -21,8 +22,9 @@ struct Manifest {
   double speed = 1.0;  // real time: sim seconds per wall second
   std::string backend = "cyclone";
   double decision_period_s = 0.2;
-  TeamEntry red, blue{"ifelse", {}};
+  TeamEntry red, blue{"ifelse", {}, {}};
   bool record = false;
+  bool perception = false;  // `swarm perception` on the scenario's synthetic camera (issue #7)
 };
 
 // Throws swarm::Error naming the file, line and field.

@@ -33,26 +33,32 @@ std::string rule_xml(const char* tag, const Rule& r) {
 }  // namespace
 
 std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
-  const std::vector<std::string> world{s(t::kMocapPose), s(t::kDetections), s(t::kCameraImage), s(t::kMatchStatus),
-                                       s(t::kCombatEvent), s(t::kSimClock)};
+  const std::vector<std::string> world{s(t::kCameraImage), s(t::kMatchStatus), s(t::kCombatEvent), s(t::kSimClock)};
+  // Per-instance topics (poses, detections): each vehicle's travel in a partition of its
+  // own, "vehicle/<id>" (TopicInfo::instance_partition); a reader of all joins "vehicle/*".
+  const std::string vehicles = std::string(dds::find_topic(t::kMocapPose)->instance_partition) + "*";
+  const std::vector<std::string> per_vehicle{s(t::kMocapPose), s(t::kDetections)};
   const std::vector<std::string> commands{s(t::kVelocityCmd), s(t::kFireCmd)};
   std::vector<Participant> out;
   for (const auto& h : f.hosts)
     for (const auto& p : h.processes) {
       if (p.kind == launch::FleetProcess::Kind::bridge) {
-        out.push_back({"bridge", "", {{world, {""}}}, {{commands, {"", f.red_partition, f.blue_partition}}}});
+        out.push_back({"bridge", "", {{world, {""}}, {per_vehicle, {vehicles}}},
+                       {{commands, {"", f.red_partition, f.blue_partition}}}});
       } else if (p.kind == launch::FleetProcess::Kind::record) {
-        out.push_back({"record", "", {}, {{{"*"}, {"", f.red_partition, f.blue_partition}}}});
+        out.push_back({"record", "", {}, {{{"*"}, {"", f.red_partition, f.blue_partition, vehicles}}}});
       } else if (p.kind == launch::FleetProcess::Kind::monitor) {
         out.push_back({"monitor", "", {}, {{{s(t::kAgentState)}, {f.red_partition, f.blue_partition}}}});
       } else {
         bool red = p.id <= team_size;
         const auto& part = red ? f.red_partition : f.blue_partition;
-        auto subscribe_world = world;
-        subscribe_world.push_back(s(t::kPerceptionPose));
+        auto own = per_vehicle;  // its own vehicle's pose (mocap, camera) and detections only
+        own.push_back(s(t::kPerceptionPose));
         out.push_back({fmt::format("agent-{}", p.id), red ? "red" : "blue",
                        {{{s(t::kVelocityCmd), s(t::kFireCmd), s(t::kAgentState), s(t::kObservation), s(t::kTeamSignal)}, {part}}},
-                       {{subscribe_world, {""}}, {{s(t::kAgentState), s(t::kTransition), s(t::kTeamSignal)}, {part}}}});
+                       {{world, {""}},
+                        {own, {std::string(dds::find_topic(t::kMocapPose)->instance_partition) + std::to_string(p.id)}},
+                        {{s(t::kAgentState), s(t::kTransition), s(t::kTeamSignal)}, {part}}}});
       }
     }
   for (const auto* team : {"red", "blue"}) {

@@ -9,11 +9,16 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
+#include "swarm/msg/camera.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
+#include "swarm/perception/frame_message.hpp"
+#include "swarm/perception/perception_config.hpp"
 #include "swarm/sim/world.hpp"
+#include "swarm/sim_camera/synthetic_camera.hpp"
 
 namespace swarm::sim {
 
@@ -29,6 +34,7 @@ struct Bridge::Impl {
   dds::Writer<msg::MatchStatus> status_writer;
   dds::Writer<msg::CombatEvent> event_writer;
   dds::Writer<msg::SimClock> clock_writer;
+  dds::Writer<msg::CameraFrame> frame_writer;
   std::vector<dds::Reader<msg::VelocityCommand>> velocity_readers;  // default, red, blue partitions
   std::vector<dds::Reader<msg::FireCommand>> fire_readers;
   std::atomic<int> refused{0};  // commands for a vehicle of the other team's partition
@@ -45,16 +51,45 @@ struct Bridge::Impl {
   std::map<std::uint16_t, Latest> latest;            // by vehicle id
   std::map<std::uint16_t, std::uint32_t> fires_got;  // fire commands received per shooter
   std::vector<msg::FireCommand> fire_queue;
-  std::atomic<int> deadline_missed{0};  // velocity commands later than their deadline (all vehicles)
   int clock_resends = 0;                // lockstep: clocks said again because a command was missing
 
   // Mocap imperfections: their own generator, so they never change the world.
   Rng mocap_rng{0};
   std::deque<std::pair<double, msg::VehiclePose>> delayed;  // (due sim time, pose)
 
+  // The synthetic overhead camera, when the scenario has one.
+  std::optional<sim_camera::SyntheticCamera> camera;
+  int tag_offset = 0;  // tag id = vehicle id - the config's id_offset
+  std::uint32_t frames = 0;
+
   Impl(dds::Participant& p, Scenario s, BridgeOptions o) : participant(p), scenario(std::move(s)), options(o) {
+    if (scenario.camera.enabled) {
+      auto c = perception::load_perception_config(scenario.camera.config);
+      std::vector<std::vector<cv::Point2d>> obstacles;
+      for (const auto& poly : scenario.obstacles) {
+        obstacles.emplace_back();
+        for (const auto& v : poly.vertices()) obstacles.back().emplace_back(v.x, v.y);
+      }
+      const auto& cs = scenario.camera;
+      camera.emplace(c.camera, c.tag, sim_camera::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, o.seed},
+                     obstacles, scenario.vehicle_radius_m);
+      tag_offset = c.id_offset;
+      frame_writer = p.writer<msg::CameraFrame>(dds::topic::kCameraImage);
+      spdlog::info("bridge: synthetic camera {} at {} Hz, {}x{} ({})", cs.camera_id, cs.rate_hz, c.camera.intrinsics.width_px,
+                   c.camera.intrinsics.height_px, cs.config);
+    }
     pose_writer = p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
     detection_writer = p.writer<msg::Detections>(dds::topic::kDetections);
+    // Each vehicle's pose and detections go out in its own partition (the topic table says
+    // so): create those writers now, so that the agents have matched them by the first tick.
+    for (int id = 1; id <= scenario.vehicle_count(); ++id) {
+      msg::VehiclePose pose;
+      pose.vehicle_id = static_cast<std::uint16_t>(id);
+      pose_writer.register_instance(pose);
+      msg::Detections det;
+      det.observer_id = pose.vehicle_id;
+      detection_writer.register_instance(det);
+    }
     status_writer = p.writer<msg::MatchStatus>(dds::topic::kMatchStatus);
     event_writer = p.writer<msg::CombatEvent>(dds::topic::kCombatEvent);
     clock_writer = p.writer<msg::SimClock>(dds::topic::kSimClock);
@@ -93,15 +128,28 @@ struct Bridge::Impl {
             cv.notify_all();
           }));
     }
-    p.on_event([this](const dds::Event& e) {
-      if (e.kind == dds::EventKind::requested_deadline_missed && e.topic == dds::topic::kVelocityCmd)
-        deadline_missed += std::max(1, e.change);
-    });
   }
 
-  ~Impl() { participant.on_event({}); }  // the handler points here
+  // Velocity-command deadlines missed so far, exactly (the readers' counts, all partitions).
+  std::uint64_t velocity_deadlines_missed() const {
+    std::uint64_t n = 0;
+    for (const auto& r : velocity_readers) n += r.stats().deadline_missed;
+    return n;
+  }
 
   static std::int64_t sim_ns(double t) { return static_cast<std::int64_t>(t * 1e9); }
+
+  // start_together: before the first sample, wait (bounded) until every vehicle's process
+  // reads the clock, then a moment more: matching is one-sided, and a reader (an agent's,
+  // a recorder's) drops what a writer sent before the reader itself had matched it.
+  void wait_for_vehicles() {
+    const auto timeout = std::chrono::milliseconds(static_cast<long>(options.start_timeout_s * 1000));
+    if (clock_writer.matched() >= scenario.vehicle_count()) return;  // already there (a later match)
+    if (!clock_writer.wait_matched(scenario.vehicle_count(), timeout))
+      spdlog::warn("bridge: {} of {} vehicles' clock readers after {} s", clock_writer.matched(),
+                   scenario.vehicle_count(), options.start_timeout_s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
 
   void publish_status(const WorldState& w, std::uint32_t match_id, std::uint64_t seed, msg::MatchPhase phase) {
     msg::MatchStatus st;
@@ -118,11 +166,19 @@ struct Bridge::Impl {
     status_writer.write(st);
   }
 
+  // What the overhead camera sees now: every live vehicle's tag at its true pose.
+  void publish_frame(const WorldState& w) {
+    std::vector<sim_camera::TagInView> tags;
+    for (const auto& v : w.vehicles)
+      if (v.alive) tags.push_back({v.id - tag_offset, v.p.x, v.p.y, v.yaw_rad});
+    frame_writer.write(perception::to_message(camera->render(tags), static_cast<std::uint16_t>(scenario.camera.camera_id),
+                                              frames++, sim_ns(w.time_s)));
+  }
+
   void publish_sensors(const WorldState& w, bool poses, bool detections) {
     const auto& s = scenario;
     if (poses) {
-      bool dropout = s.mocap_dropout_start_s >= 0 && w.time_s >= s.mocap_dropout_start_s &&
-                     w.time_s < s.mocap_dropout_start_s + s.mocap_dropout_duration_s;
+      bool dropout = s.mocap_dropout(w.time_s);
       for (const auto& v : w.vehicles) {
         if (!v.alive || dropout) continue;
         auto p = pose_of(v, w.time_s);
@@ -152,14 +208,16 @@ struct Bridge::Impl {
   // (without the mocap latency queue: these are repeats of what was already due).
   void republish(const WorldState& w) {
     for (const auto& v : w.vehicles)
-      if (v.alive) pose_writer.write(pose_of(v, w.time_s));
+      if (v.alive && !scenario.mocap_dropout(w.time_s)) pose_writer.write(pose_of(v, w.time_s));
     publish_detections(w);
   }
 
-  // Gathers this tick's commands: lockstep waits for them (bounded), real time takes the
-  // latest. Missing or stale commands brake the vehicle (zero set-point).
+  // Gathers this tick's commands: with `wait` (lockstep, and real time's first tick when
+  // start_together) until every live vehicle's has come (bounded), else it takes the latest.
+  // Missing or stale commands brake the vehicle (zero set-point). Adds to `late` the live
+  // vehicles without a command for this tick.
   bool gather(const WorldState& w, const msg::SimClock& clock, std::vector<Command>& cmds,
-              std::vector<FireRequest>& fires, Clock::time_point deadline) {
+              std::vector<FireRequest>& fires, Clock::time_point deadline, bool wait, int* late = nullptr) {
     cmds.assign(w.vehicles.size(), Command{});
     std::unique_lock lock(m);
     const auto stale_after = std::chrono::duration<double>(scenario.command_timeout_s);
@@ -176,7 +234,7 @@ struct Bridge::Impl {
       return true;
     };
     bool complete = true;
-    if (options.lockstep) {
+    if (wait) {
       // A clock written before an agent matched is lost to it (volatile): say it again
       // every 100 ms until everyone has answered or the deadline passes.
       while (!(complete = cv.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)), ready)) &&
@@ -190,6 +248,11 @@ struct Bridge::Impl {
     }
     auto now = Clock::now();
     auto timeout = std::chrono::duration<double>(scenario.command_timeout_s);
+    if (late)
+      for (const auto& v : w.vehicles) {
+        auto it = latest.find(v.id);
+        if (v.alive && (it == latest.end() || it->second.cmd.tick != w.tick)) ++*late;
+      }
     for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
       auto it = latest.find(w.vehicles[i].id);
       if (it == latest.end() || !it->second.any) continue;
@@ -217,22 +280,25 @@ struct Bridge::Impl {
       std::lock_guard lock(m);
       fire_queue.clear();  // nothing carries over from the last match
     }
+    if (options.start_together && !options.lockstep) wait_for_vehicles();
     MatchSummary sum{match_id, seed};
     auto started = Clock::now();
+    const auto missed_before = velocity_deadlines_missed();
     publish_status(w, match_id, seed, msg::MatchPhase::running);
     const double dt = scenario.dt_s;
     auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
     const int pose_every = every(scenario.pose_rate_hz), det_every = every(scenario.detection_rate_hz);
+    const int frame_every = every(scenario.camera.rate_hz);
     auto next_wall = Clock::now();
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
     std::vector<msg::CombatEvent> events;
     std::uint32_t events_total = 0;
     std::vector<double> rtt_ms;  // clock sent -> that tick's command received, per vehicle and tick
-    const int missed_before = deadline_missed;
     clock_resends = 0;
     while (!w.finished() && !stop) {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
       publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
+      if (camera && w.tick % frame_every == 0) publish_frame(w);
       msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep, events_total};
       clock_writer.write(c);
       const auto sent = Clock::now();
@@ -242,7 +308,7 @@ struct Bridge::Impl {
         // The first tick also waits for the agents to start and discover the bridge.
         double wait_s = w.tick == 0 ? options.start_timeout_s : scenario.lockstep_timeout_s;
         auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s));
-        bool complete = gather(w, c, cmds, fires, deadline);
+        bool complete = gather(w, c, cmds, fires, deadline, true);
         if (w.tick == 0)
           sum.first_tick_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
         if (!complete) {
@@ -251,10 +317,20 @@ struct Bridge::Impl {
             spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,
                          w.tick, wait_s, sum.late_ticks);
         }
+      } else if (w.tick == 0 && options.start_together) {
+        auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.start_timeout_s));
+        if (gather(w, c, cmds, fires, deadline, true))
+          spdlog::info("match {}: every vehicle answered the first tick; real time from now", match_id);
+        else
+          spdlog::warn("match {}: not every vehicle answered the first tick after {} s; starting anyway", match_id,
+                       options.start_timeout_s);
+        next_wall = Clock::now();
       } else {
         next_wall += period;
         std::this_thread::sleep_until(next_wall);
-        gather(w, c, cmds, fires, Clock::now());
+        if (w.tick > 0) sum.commands_due += w.alive(msg::Team::red) + w.alive(msg::Team::blue);
+        gather(w, c, cmds, fires, Clock::now(), false, w.tick > 0 ? &sum.late_commands : nullptr);
       }
       {
         std::lock_guard lock(m);
@@ -293,10 +369,10 @@ struct Bridge::Impl {
       sum.rtt_p99_ms = at(0.99);
       sum.rtt_max_ms = rtt_ms.back();
     }
-    // Late: longer than a tick of wall time at this speed (lockstep: at speed 1).
+    // Slow: longer than a tick of wall time at this speed (lockstep: at speed 1).
     const double tick_ms = 1000 * dt / (options.lockstep ? 1.0 : options.speed);
-    sum.late_commands = static_cast<int>(std::count_if(rtt_ms.begin(), rtt_ms.end(), [&](double x) { return x > tick_ms; }));
-    sum.deadline_missed = deadline_missed - missed_before;
+    sum.slow_commands = static_cast<int>(std::count_if(rtt_ms.begin(), rtt_ms.end(), [&](double x) { return x > tick_ms; }));
+    sum.deadline_missed = velocity_deadlines_missed() - missed_before;
     sum.clock_resends = clock_resends;
     return sum;
   }
@@ -309,13 +385,25 @@ std::vector<MatchSummary> Bridge::run(const std::atomic<bool>& stop) {
   std::vector<MatchSummary> out;
   for (int k = 0; k < impl_->options.matches && !stop; ++k) {
     auto sum = impl_->play(static_cast<std::uint32_t>(k + 1), impl_->options.seed + static_cast<std::uint64_t>(k), stop);
-    spdlog::info("match {} (seed {}): {} after {} ticks in {:.2f} s, world hash {:016x}{}", sum.match_id, sum.seed,
+    spdlog::info("match {} (seed {}): {} after {} ticks in {:.2f} s, world hash {:016x}{}{}", sum.match_id, sum.seed,
                  msg::label(sum.outcome), sum.ticks, sum.wall_s, sum.world_hash,
-                 sum.late_ticks ? fmt::format(", {} ticks on the lockstep timeout", sum.late_ticks) : "");
+                 sum.late_ticks ? fmt::format(", {} ticks on the lockstep timeout", sum.late_ticks) : "",
+                 impl_->options.lockstep ? ""
+                                         : fmt::format(", {} of {} commands late, {} command deadlines missed",
+                                                       sum.late_commands, sum.commands_due, sum.deadline_missed));
     out.push_back(sum);
     if (!impl_->options.lockstep && k + 1 < impl_->options.matches)
       std::this_thread::sleep_for(std::chrono::duration<double>(impl_->options.pause_between_s));
   }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> Bridge::published() const {
+  std::vector<std::pair<std::string, std::uint64_t>> out;
+  const auto& d = *impl_;
+  for (const dds::Endpoint* w : std::initializer_list<const dds::Endpoint*>{
+           &d.pose_writer, &d.detection_writer, &d.status_writer, &d.event_writer, &d.clock_writer})
+    out.emplace_back(w->topic(), w->stats().samples);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The sim bridge node: owns one world and plays the hardware's part over DDS. It publishes
 // mocap poses (with the scenario's noise, latency and dropout), each vehicle's detections,
-// match status, combat events and the sim clock, and takes velocity and fire commands.
+// the synthetic overhead camera's frames (when the scenario has a camera), match status,
+// combat events and the sim clock, and takes velocity and fire commands.
 // Real time: fixed rate on the wall clock. Lockstep: a tick runs as soon as every live
 // vehicle's command for it (and every fire command that command counts) has arrived, or
 // after the scenario's lockstep timeout. A vehicle without commands brakes to a stop.
@@ -23,7 +24,10 @@ struct BridgeOptions {
   std::uint64_t seed = 1;       // match k uses seed + k
   double speed = 1.0;           // real time: sim seconds per wall second
   double pause_between_s = 0.5; // real time: pause between matches
-  double start_timeout_s = 10;  // lockstep: how long the first tick waits for every vehicle
+  double start_timeout_s = 10;  // lockstep (and start_together): how long the first tick waits for every vehicle
+  // Real time: the first tick of a match waits (up to start_timeout_s) for every vehicle's
+  // command, as in lockstep, so that the clock starts when the agents are up.
+  bool start_together = false;
   std::string red_partition = "red", blue_partition = "blue";  // the teams' command partitions
 };
 
@@ -34,6 +38,10 @@ struct MatchSummary {
   std::uint32_t ticks = 0;
   std::uint64_t world_hash = 0;
   int late_ticks = 0;  // lockstep ticks that ran on the timeout, missing someone's command
+  // Real time, every tick after the first: commands due (one per live vehicle) and those
+  // not there when the tick ran (the agent had not answered the tick's clock in time).
+  int commands_due = 0, late_commands = 0;
+  std::uint64_t deadline_missed = 0;  // velocity-command deadlines missed (DDS), exactly
   double wall_s = 0;   // wall-clock duration of the match
   double sim_s = 0;    // its sim-time duration
   int red_alive = 0, blue_alive = 0;
@@ -42,8 +50,7 @@ struct MatchSummary {
   // vehicle and tick (wall clock, at the bridge; includes the agent's decision).
   int commands = 0;  // round trips measured
   double rtt_p50_ms = 0, rtt_p99_ms = 0, rtt_max_ms = 0;
-  int late_commands = 0;    // round trips longer than one tick of wall time (dt / speed)
-  int deadline_missed = 0;  // velocity-command deadlines the vendor reports missed (dead vehicles too)
+  int slow_commands = 0;    // round trips longer than one tick of wall time (dt / speed)
   int clock_resends = 0;    // lockstep: clocks said again for a missing command (losses)
   double first_tick_unix_s = 0;  // lockstep: when every vehicle had answered tick 0 (wall clock,
                                  // UNIX seconds: a fleet's discovery ends there)
@@ -55,6 +62,8 @@ class Bridge {
   ~Bridge();
   // Runs the matches; returns early (after finishing the current tick) when `stop` is set.
   std::vector<MatchSummary> run(const std::atomic<bool>& stop);
+  // Samples written so far per topic (what a recorder should have received).
+  std::vector<std::pair<std::string, std::uint64_t>> published() const;
 
  private:
   struct Impl;

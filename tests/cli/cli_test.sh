@@ -4,33 +4,15 @@
 set -u
 bin=$1
 src=$2
-failures=0
-passes=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# expect CODE TEXT -- COMMAND...: COMMAND exits with CODE and prints TEXT (stdout or stderr).
-expect() {
-  local code=$1 text=$2
-  shift 3
-  local out rc
-  out=$(timeout 60 "$@" 2>&1)
-  rc=$?
-  if [[ $rc -ne $code ]] || ! grep -qF -- "$text" <<<"$out"; then
-    echo "FAIL: $* -> exit $rc (want $code), output:"
-    sed 's/^/    /' <<<"$out" | head -20
-    echo "    (wanted: $text)"
-    failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
-
 cd "$src" || exit 1
+source tests/support/checks.sh
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive perception train center eval; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
@@ -44,12 +26,18 @@ printf 'kind: lan\ninterface: eth0\ndiscovery: [multicast\n' > "$tmp/bad.yaml"
 expect 2 "$tmp/bad.yaml:4:1: malformed YAML" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/bad.yaml"
 printf 'kind: lan\ninterface: nope0\ndiscovery: multicast\n' > "$tmp/nope.yaml"
 expect 2 "interface 'nope0' does not exist" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/nope.yaml"
-expect 2 "team topic: give the team's partition" -- "$bin/swarm" echo swarm/decision/transition
+expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/decision/transition --backend inproc --count 1 --timeout 0.2  # every team
 expect 2 "--log-level: unknown level 'loud'" -- "$bin/swarm" echo swarm/mocap/pose --log-level loud
 expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --count 1 --timeout 0.2
 expect 2 "unknown decider 'mcts'" -- "$bin/swarm" play --red mcts
 expect 2 "--team: expected red or blue" -- "$bin/swarm" agent --id 1 --team green
 expect 2 "--id 9: team red has ids 1..3" -- "$bin/swarm" agent --id 9 --team red
+expect 2 "nope.pt: no such model file" -- "$bin/swarm" center --team red --model nope.pt
+expect 2 "--team: expected red or blue" -- "$bin/swarm" center --team green --model nope.pt
+expect 2 "nope.pt: no such model file" -- "$bin/swarm" eval --model nope.pt
+expect 2 "unknown decider 'chess'" -- "$bin/swarm" eval --deciders chess --no-plots -o "$tmp/ev"
+printf 'ppo:\n  clip: 0.2\n  gama: 0.9\n' > "$tmp/t.yaml"
+expect 2 "$tmp/t.yaml:3:3: field 'ppo.gama': unknown field" -- "$bin/swarm" train --config "$tmp/t.yaml" -o "$tmp/t.pt"
 expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" launch nope.yaml
 printf 'name: x\nteam_size: 3\nred: {decider: chess}\n' > "$tmp/m.yaml"
 expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "$tmp/m.yaml"

@@ -108,6 +108,12 @@ TEST(FleetSecurity, PermissionsFollowTheTeams) {
         if (t == "swarm/mocap/pose" || t == "swarm/world/status") {
           EXPECT_EQ(p.name, "bridge");
         }
+  // An agent reads its own vehicle's poses and detections only (per-vehicle partitions).
+  bool own_pose = false;
+  for (const auto& r : blue.subscribe)
+    for (const auto& t : r.topics)
+      if (t == "swarm/mocap/pose") own_pose = r.partitions == std::vector<std::string>{"vehicle/4"};
+  EXPECT_TRUE(own_pose);
   // A team's command center writes that team's P, and only there.
   const auto& center = find("center-red");
   ASSERT_EQ(center.publish.size(), 1u);

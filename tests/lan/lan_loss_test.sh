@@ -49,7 +49,7 @@ report() {  # report NAME LABEL: one line of figures
   shift
   printf "%-22s %-9s round trip p50 %6s ms p99 %7s ms max %7s ms; commands %4s, over a tick %3s; late ticks %2s; clocks again %3s; deadline misses %3s\n" \
     "$1" "$(field outcome "$b" | sed 's/OUTCOME_//')" "$(field rtt_p50_ms "$b")" "$(field rtt_p99_ms "$b")" \
-    "$(field rtt_max_ms "$b")" "$(field commands "$b")" "$(field late_commands "$b")" "$(field late_ticks "$b")" \
+    "$(field rtt_max_ms "$b")" "$(field commands "$b")" "$(field slow_commands "$b")" "$(field late_ticks "$b")" \
     "$(field clock_resends "$b")" "$(field deadline_missed "$b")"
 }
 

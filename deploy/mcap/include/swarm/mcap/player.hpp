@@ -1,7 +1,8 @@
 // Replays an MCAP file onto DDS with its recorded timing: one raw writer per channel, with
 // the topic table's QoS (or, for a topic this build does not know, the channel's "qos"
 // metadata) in the channel's "partition". Messages go out in log-time order; message i is
-// written (log_time_i - log_time_first) / rate after the first.
+// written (log_time_i - log_time_first) / rate after the first. Per-instance topics (one
+// partition per vehicle) get a writer per instance found in the file, made before playing.
 // Not thread-safe; `stop` may be set from any thread (e.g. a signal handler).
 #pragma once
 
@@ -25,6 +26,9 @@ struct PlayerOptions {
   // After the matches, wait this long before the first message: DDS matching is one-sided,
   // and a volatile reader drops what a writer sends before the reader has matched it too.
   double settle_s = 0.25;
+  // Each message's wait ends with a spin (yield) this long instead of a sleep: sleeps wake
+  // late. 0: sleep only.
+  double spin_s = 0.0015;
 };
 
 struct PlayerChannel {
@@ -35,6 +39,14 @@ struct PlayerChannel {
   std::string skipped;          // "" or why this channel is not replayed
   std::uint64_t published = 0;
   std::uint64_t failed = 0;     // write_cdr() refused
+};
+
+// How late the player wrote each message against its schedule (the last play() pass): its
+// own timing, before DDS latency.
+struct PlayerTiming {
+  std::uint64_t messages = 0;
+  double median_late_ms = 0, p99_late_ms = 0, max_late_ms = 0;
+  std::uint64_t over_2ms = 0;
 };
 
 class Player {
@@ -53,6 +65,7 @@ class Player {
   // the (last) read of the file ended: a truncated file replays up to its last complete chunk.
   ReadStatus play(const std::atomic<bool>& stop);
   const std::vector<PlayerChannel>& channels() const;
+  PlayerTiming timing() const;
 
  private:
   struct Impl;
