@@ -12,6 +12,7 @@ swarm_warnings(swarm)
 swarm_command(topics SOURCES cli/topics_main.cpp LIBS swarm_cli)
 swarm_command(echo SOURCES cli/echo_main.cpp LIBS swarm_cli spdlog::spdlog)
 swarm_command(demo SOURCES cli/demo_main.cpp LIBS swarm_cli spdlog::spdlog)
+swarm_command(alive SOURCES cli/alive_main.cpp LIBS swarm_cli spdlog::spdlog)
 
 # MCAP recording library and the record/replay/info commands (issue #6).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mcap/CMakeLists.txt)
@@ -24,4 +25,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
 endif()
 
 # swarm launch: a manifest's processes on one machine.
-swarm_command(launch SOURCES launch/launch_main.cpp launch/manifest.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt yaml-cpp)
+swarm_command(launch SOURCES launch/launch_main.cpp launch/manifest.cpp launch/fleet.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt yaml-cpp)
+
+# swarm security: a fleet's DDS Security material (OpenSSL command line).
+swarm_command(security SOURCES security/security_main.cpp security/access.cpp launch/fleet.cpp launch/manifest.cpp
+              LIBS swarm_cli fmt::fmt yaml-cpp)

@@ -70,6 +70,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lan/CMakeLists.txt)
+  add_subdirectory(lan)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/perception/CMakeLists.txt)
   add_subdirectory(perception)
 endif()

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   CLI::App app{"One agent: the PFSM decision making of one vehicle, on DDS.", "swarm agent"};
   swarm::cli::DdsFlags dds;
   swarm::sim::ScenarioFlags scenario;
-  std::string log_level = "info", team_name, decider_name = "fsm", policy_file;
+  std::string log_level = "info", team_name, decider_name = "fsm", policy_file, partition;
   int id = 0;
   double period_s = 0.2, run_s = 0, matrix_wait_ms = 50, center_wait_s = 0;
   ag::PoseFusionConfig fusion_config;
@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--wait-center", center_wait_s, "pfsm-drl: seconds to wait at start for the team's command center")
       ->capture_default_str();
+  app.add_option("--partition", partition, "DDS partition of the team's topics (default: the team's name)");
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
   scenario.add(app);
   swarm::cli::add_dds_flags(app, dds);
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
 
     auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", id)));
     swarm::dds::EndpointOptions mine;
-    mine.partition = team_name;
+    mine.partition = partition.empty() ? team_name : partition;
     Inbox in;
     auto uid = static_cast<std::uint16_t>(id);
     auto on_pose = [&](bool camera) {
@@ -151,26 +152,38 @@ int main(int argc, char** argv) {
       in.matrix = m;
       in.cv.notify_all();
     });
-    auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
-      std::lock_guard lock(in.m);
-      if (e.match_id != in.match_id) return;
+    // Combat events are transient local: an agent that (re)starts mid-match gets the
+    // referee's recent events before its first clock, and keeps them until that clock says
+    // which match runs; then its shots (missiles left), kills and the lockstep count of
+    // events are restored from them.
+    auto apply = [&](const msg::CombatEvent& e) {
       ++in.events;
-      in.cv.notify_all();
       if (e.kind == msg::CombatEventKind::kill && e.target_id == uid) in.destroyed = true;
       if (e.kind == msg::CombatEventKind::kill) {
         in.dead.insert(e.target_id);  // its reports stay, unused: a late one cannot revive it
         in.killed.push_back(e.target_id);
-        in.cv.notify_all();
       }
       if (e.kind == msg::CombatEventKind::shot && e.shooter_id == uid) ++in.shots;
+      in.cv.notify_all();
+    };
+    std::vector<msg::CombatEvent> early;  // events of a match whose clock has not come yet
+    auto event_r = p.reader<msg::CombatEvent>(swarm::dds::topic::kCombatEvent, {}, [&](const msg::CombatEvent& e, const swarm::dds::SampleInfo&) {
+      std::lock_guard lock(in.m);
+      if (e.match_id == in.match_id) {
+        apply(e);
+      } else if (e.match_id > in.match_id) {
+        early.push_back(e);
+      }
     });
     auto clock_r = p.reader<msg::SimClock>(swarm::dds::topic::kSimClock, {}, [&](const msg::SimClock& c, const swarm::dds::SampleInfo&) {
       std::lock_guard lock(in.m);
       in.ticks.push_back(c);
       in.cv.notify_all();
     });
-    auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd);
-    auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd);
+    // Everything the agent writes is in its team's partition (DDS Security's permissions
+    // are per topic and partition: a team writes its own commands only).
+    auto vel_w = p.writer<msg::VelocityCommand>(swarm::dds::topic::kVelocityCmd, mine);
+    auto fire_w = p.writer<msg::FireCommand>(swarm::dds::topic::kFireCmd, mine);
     auto state_w = p.writer<msg::AgentState>(swarm::dds::topic::kAgentState, mine);
     auto obs_w = p.writer<msg::Observation>(swarm::dds::topic::kObservation, mine);
     // The network's input: this agent's recent steps, and each teammate's and each seen
@@ -181,7 +194,7 @@ int main(int argc, char** argv) {
     spdlog::info("agent {} ({}, {}): {}", id, team_name, decider_name, p.describe());
     // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
-    const int others = size - 1;
+    const int others = size - 1;  // teammates (states are in the team's partition)
     if (!state_r.wait_matched(others, 10s) || !state_w.wait_matched(others, 10s))
       spdlog::warn("agent {}: not every teammate found after 10 s ({} writers, {} readers of agent states)", id,
                    state_r.matched(), state_w.matched());
@@ -211,6 +224,24 @@ int main(int argc, char** argv) {
     ag::PoseFusion fusion(fusion_config);
     bool mocap_missed = false;  // the last tick's mocap pose did not come
     auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(run_s * 1000));
+    // A destroyed vehicle says so once (alive false in its last state: teammates drop its
+    // reports, a base station's `swarm alive` shows it destroyed rather than silent).
+    bool said_destroyed = false;
+    auto destroyed_now = [&](std::unique_lock<std::mutex>& lock, std::uint32_t tick) {
+      if (!in.destroyed) return false;
+      if (!said_destroyed) {
+        said_destroyed = true;
+        lock.unlock();  // our own reader's callback takes the lock (local delivery)
+        msg::AgentState a;
+        a.vehicle_id = uid;
+        a.team = team;
+        a.alive = false;
+        a.decider = decider_name;
+        a.tick = tick;
+        state_w.write(a);
+      }
+      return true;
+    };
     while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end)) {
       std::unique_lock lock(in.m);
       if (!in.cv.wait_for(lock, 100ms, [&] { return !in.ticks.empty(); })) continue;
@@ -225,11 +256,19 @@ int main(int argc, char** argv) {
         if (core) report(in.match_id, *core);
         in.match_id = c.match_id;
         in.destroyed = false;
+        said_destroyed = false;
         in.dead.clear();
         in.killed.clear();
         in.shots = 0;
         window.clear();
         in.events = 0;
+        int restored = 0;
+        for (const auto& e : early)
+          if (e.match_id == c.match_id) apply(e), ++restored;
+        std::erase_if(early, [&](const auto& e) { return e.match_id <= c.match_id; });
+        if (c.tick > 0)
+          spdlog::warn("agent {}: joined match {} at tick {}: {} combat events restored ({} shots fired, {})", id,
+                       c.match_id, c.tick, restored, in.shots, in.destroyed ? "destroyed" : "alive");
         // Reports already here with a higher tick are the last match's (ticks restart at 0).
         for (auto& [mid, list] : in.mates) std::erase_if(list, [&](const auto& r) { return r.tick > c.tick; });
         core.emplace(uid, team, id - first, size, config);
@@ -239,7 +278,7 @@ int main(int argc, char** argv) {
       // Lockstep barrier: what the referee said before this tick (kills, shots) first.
       if (c.lockstep && !in.cv.wait_for(lock, 300ms, [&] { return in.events >= c.events_total; }))
         spdlog::warn("agent {}: tick {}: {} of {} combat events after 300 ms", id, c.tick, in.events, c.events_total);
-      if (in.destroyed) continue;
+      if (destroyed_now(lock, c.tick)) continue;
       // The sensors for this tick come just before the clock; give them a moment.
       const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
       // (Lockstep waits longer: there a late sample changes the match, in real time it is news.)
@@ -253,7 +292,7 @@ int main(int argc, char** argv) {
           }) && c.lockstep && !mocap_out)
         spdlog::warn("agent {}: tick {}: no fresh detections or pose after 300 ms; deciding on older ones", id, c.tick);
       mocap_missed = !pose_now(in.mocap);
-      if (in.destroyed) continue;
+      if (destroyed_now(lock, c.tick)) continue;
       const double now_s = c.sim_time_s;
       auto fused = fusion.update(in.mocap, in.camera, now_s);
       if (!fused) continue;  // nothing to act on yet: the bridge says the tick again, or brakes us

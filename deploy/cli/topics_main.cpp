@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     for (const auto& t : swarm::dds::topics()) {
       if (!only.empty() && t.name != only) continue;
       found = true;
-      std::string scope = t.per_team ? ", per team" : "";
+      std::string scope = t.per_team ? ", per team" : t.also_in_team_partitions ? ", default and team partitions" : "";
       if (!t.instance_partition.empty()) scope += ", per instance (partition " + std::string(t.instance_partition) + "<key>)";
       std::printf("%-26s %-28s %s%s\n", std::string(t.name).c_str(), std::string(t.type->name).c_str(),
                   swarm::dds::describe(t.qos).c_str(), scope.c_str());

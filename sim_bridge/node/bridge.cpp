@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -33,20 +35,23 @@ struct Bridge::Impl {
   dds::Writer<msg::CombatEvent> event_writer;
   dds::Writer<msg::SimClock> clock_writer;
   dds::Writer<msg::CameraFrame> frame_writer;
-  dds::Reader<msg::VelocityCommand> velocity_reader;
-  dds::Reader<msg::FireCommand> fire_reader;
+  std::vector<dds::Reader<msg::VelocityCommand>> velocity_readers;  // default, red, blue partitions
+  std::vector<dds::Reader<msg::FireCommand>> fire_readers;
+  std::atomic<int> refused{0};  // commands for a vehicle of the other team's partition
 
   // What the command callbacks (vendor threads) leave for the stepping thread.
   struct Latest {
     msg::VelocityCommand cmd;
     Clock::time_point at;
     bool any = false;
+    Clock::time_point first_at;  // when this tick's command first arrived (re-sends keep it)
   };
   std::mutex m;
   std::condition_variable cv;
   std::map<std::uint16_t, Latest> latest;            // by vehicle id
   std::map<std::uint16_t, std::uint32_t> fires_got;  // fire commands received per shooter
   std::vector<msg::FireCommand> fire_queue;
+  int clock_resends = 0;                // lockstep: clocks said again because a command was missing
 
   // Mocap imperfections: their own generator, so they never change the world.
   Rng mocap_rng{0};
@@ -88,18 +93,48 @@ struct Bridge::Impl {
     status_writer = p.writer<msg::MatchStatus>(dds::topic::kMatchStatus);
     event_writer = p.writer<msg::CombatEvent>(dds::topic::kCombatEvent);
     clock_writer = p.writer<msg::SimClock>(dds::topic::kSimClock);
-    velocity_reader = p.reader<msg::VelocityCommand>(
-        dds::topic::kVelocityCmd, {}, [this](const msg::VelocityCommand& c, const dds::SampleInfo&) {
-          std::lock_guard lock(m);
-          latest[c.vehicle_id] = {c, Clock::now(), true};
-          cv.notify_all();
-        });
-    fire_reader = p.reader<msg::FireCommand>(dds::topic::kFireCmd, {}, [this](const msg::FireCommand& c, const dds::SampleInfo&) {
-      std::lock_guard lock(m);
-      ++fires_got[c.shooter_id];
-      fire_queue.push_back(c);
-      cv.notify_all();
-    });
+    // Commands come in the default partition (scripted vehicles, tests) and in each team's
+    // partition (agents). A team partition carries only that team's vehicles: a command for
+    // another team's vehicle is dropped (with DDS Security, permissions also keep a team's
+    // writers out of the other team's partition).
+    const std::pair<std::string, int> sources[] = {{"", 0}, {options.red_partition, 1}, {options.blue_partition, 2}};
+    for (const auto& [partition, team] : sources) {
+      dds::EndpointOptions eo;
+      eo.partition = partition;
+      auto allowed = [this, team = team](std::uint16_t id, const std::string& what) {
+        if (team == 0 || (team == 1) == (id <= scenario.red.count)) return true;
+        if (refused++ % 100 == 0)
+          spdlog::warn("bridge: {} for vehicle {} in the other team's partition dropped ({} so far)", what, id, refused.load());
+        return false;
+      };
+      velocity_readers.push_back(p.reader<msg::VelocityCommand>(
+          dds::topic::kVelocityCmd, eo, [this, allowed](const msg::VelocityCommand& c, const dds::SampleInfo&) {
+            if (!allowed(c.vehicle_id, "a velocity command")) return;
+            std::lock_guard lock(m);
+            auto& l = latest[c.vehicle_id];
+            auto now = Clock::now();
+            if (!l.any || l.cmd.tick != c.tick) l.first_at = now;
+            l.cmd = c;
+            l.at = now;
+            l.any = true;
+            cv.notify_all();
+          }));
+      fire_readers.push_back(p.reader<msg::FireCommand>(
+          dds::topic::kFireCmd, eo, [this, allowed](const msg::FireCommand& c, const dds::SampleInfo&) {
+            if (!allowed(c.shooter_id, "a fire command")) return;
+            std::lock_guard lock(m);
+            ++fires_got[c.shooter_id];
+            fire_queue.push_back(c);
+            cv.notify_all();
+          }));
+    }
+  }
+
+  // Velocity-command deadlines missed so far, exactly (the readers' counts, all partitions).
+  std::uint64_t velocity_deadlines_missed() const {
+    std::uint64_t n = 0;
+    for (const auto& r : velocity_readers) n += r.stats().deadline_missed;
+    return n;
   }
 
   static std::int64_t sim_ns(double t) { return static_cast<std::int64_t>(t * 1e9); }
@@ -207,6 +242,7 @@ struct Bridge::Impl {
         lock.unlock();
         republish(w);
         clock_writer.write(clock);
+        ++clock_resends;
         lock.lock();
       }
     }
@@ -247,7 +283,7 @@ struct Bridge::Impl {
     if (options.start_together && !options.lockstep) wait_for_vehicles();
     MatchSummary sum{match_id, seed};
     auto started = Clock::now();
-    const auto missed_before = velocity_reader.stats().deadline_missed;
+    const auto missed_before = velocity_deadlines_missed();
     publish_status(w, match_id, seed, msg::MatchPhase::running);
     const double dt = scenario.dt_s;
     auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
@@ -257,19 +293,25 @@ struct Bridge::Impl {
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
     std::vector<msg::CombatEvent> events;
     std::uint32_t events_total = 0;
+    std::vector<double> rtt_ms;  // clock sent -> that tick's command received, per vehicle and tick
+    clock_resends = 0;
     while (!w.finished() && !stop) {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
       publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
       if (camera && w.tick % frame_every == 0) publish_frame(w);
       msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep, events_total};
       clock_writer.write(c);
+      const auto sent = Clock::now();
       std::vector<Command> cmds;
       std::vector<FireRequest> fires;
       if (options.lockstep) {
         // The first tick also waits for the agents to start and discover the bridge.
         double wait_s = w.tick == 0 ? options.start_timeout_s : scenario.lockstep_timeout_s;
         auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s));
-        if (!gather(w, c, cmds, fires, deadline, true)) {
+        bool complete = gather(w, c, cmds, fires, deadline, true);
+        if (w.tick == 0)
+          sum.first_tick_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        if (!complete) {
           ++sum.late_ticks;
           if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
             spdlog::warn("match {}: tick {} ran without every vehicle's command after {} s ({} such ticks)", match_id,
@@ -289,6 +331,14 @@ struct Bridge::Impl {
         std::this_thread::sleep_until(next_wall);
         if (w.tick > 0) sum.commands_due += w.alive(msg::Team::red) + w.alive(msg::Team::blue);
         gather(w, c, cmds, fires, Clock::now(), false, w.tick > 0 ? &sum.late_commands : nullptr);
+      }
+      {
+        std::lock_guard lock(m);
+        for (const auto& v : w.vehicles) {
+          auto it = latest.find(v.id);
+          if (v.alive && it != latest.end() && it->second.any && it->second.cmd.tick == w.tick && it->second.first_at >= sent)
+            rtt_ms.push_back(std::chrono::duration<double, std::milli>(it->second.first_at - sent).count());
+        }
       }
       events.clear();
       step(scenario, w, cmds, fires, rng, events);
@@ -311,7 +361,19 @@ struct Bridge::Impl {
     sum.red_alive = w.alive(msg::Team::red);
     sum.blue_alive = w.alive(msg::Team::blue);
     sum.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-    sum.deadline_missed = velocity_reader.stats().deadline_missed - missed_before;
+    sum.commands = static_cast<int>(rtt_ms.size());
+    if (!rtt_ms.empty()) {
+      std::sort(rtt_ms.begin(), rtt_ms.end());
+      auto at = [&](double q) { return rtt_ms[std::min(rtt_ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(rtt_ms.size())))]; };
+      sum.rtt_p50_ms = at(0.5);
+      sum.rtt_p99_ms = at(0.99);
+      sum.rtt_max_ms = rtt_ms.back();
+    }
+    // Slow: longer than a tick of wall time at this speed (lockstep: at speed 1).
+    const double tick_ms = 1000 * dt / (options.lockstep ? 1.0 : options.speed);
+    sum.slow_commands = static_cast<int>(std::count_if(rtt_ms.begin(), rtt_ms.end(), [&](double x) { return x > tick_ms; }));
+    sum.deadline_missed = velocity_deadlines_missed() - missed_before;
+    sum.clock_resends = clock_resends;
     return sum;
   }
 };

@@ -28,6 +28,7 @@ struct BridgeOptions {
   // Real time: the first tick of a match waits (up to start_timeout_s) for every vehicle's
   // command, as in lockstep, so that the clock starts when the agents are up.
   bool start_together = false;
+  std::string red_partition = "red", blue_partition = "blue";  // the teams' command partitions
 };
 
 struct MatchSummary {
@@ -45,6 +46,14 @@ struct MatchSummary {
   double sim_s = 0;    // its sim-time duration
   int red_alive = 0, blue_alive = 0;
   int red_shots = 0, blue_shots = 0;
+  // Decision round trip: from the clock of a tick to that tick's velocity command, per live
+  // vehicle and tick (wall clock, at the bridge; includes the agent's decision).
+  int commands = 0;  // round trips measured
+  double rtt_p50_ms = 0, rtt_p99_ms = 0, rtt_max_ms = 0;
+  int slow_commands = 0;    // round trips longer than one tick of wall time (dt / speed)
+  int clock_resends = 0;    // lockstep: clocks said again for a missing command (losses)
+  double first_tick_unix_s = 0;  // lockstep: when every vehicle had answered tick 0 (wall clock,
+                                 // UNIX seconds: a fleet's discovery ends there)
 };
 
 class Bridge {

@@ -20,6 +20,10 @@ struct TopicInfo {
   // instance travels in a partition of its own, `instance_partition` + the key as a number
   // ("vehicle/3"), so DDS sends a reader only the instance it asked for. "" for the others.
   std::string_view instance_partition = {};
+  // Not a team topic, but agents publish it in their team's partition (so that DDS
+  // Security can keep a team to its own commands and states); others (scripted vehicles,
+  // tests) use the default partition. The recorder records it in both.
+  bool also_in_team_partitions = false;
 };
 
 namespace topic {
