@@ -53,11 +53,7 @@ int main(int argc, char** argv) {
                     r.blue.shots);
     }
     double n = std::max(matches, 1);
-    auto ci = [&](int w) {  // 95% Wilson interval of a win rate
-      double p = w / n, z = 1.96, d = 1 + z * z / n, c = (p + z * z / (2 * n)) / d;
-      double h = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d;
-      return std::pair{c - h, c + h};
-    };
+    auto ci = [&](int w) { return swarm::agent::wilson(w, std::max(matches, 1)); };
     auto [rl, rh] = ci(wins[0]);
     std::printf("%s (red) vs %s (blue), %d matches: red wins %d (%.0f%%, 95%% CI %.0f-%.0f%%), blue wins %d, draws %d\n",
                 red.c_str(), blue.c_str(), matches, wins[0], 100 * wins[0] / n, 100 * rl, 100 * rh, wins[1], wins[2]);

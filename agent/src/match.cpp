@@ -153,4 +153,12 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
   return r;
 }
 
+std::pair<double, double> wilson(int k, int n) {
+  if (n == 0) return {0, 1};
+  const double z = 1.96, p = static_cast<double>(k) / n, nn = n;
+  const double centre = (p + z * z / (2 * nn)) / (1 + z * z / nn);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 }  // namespace swarm::agent

@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
               timeline_seed = g.seed;
               break;
             }
-        auto [lo, hi] = cc::wilson(row.wins(), games);
+        auto [lo, hi] = ag::wilson(row.wins(), games);
         for (const auto& g : row.games)
           csv << fmt::format("{},{},{},{},{},{:.4f},{},{},{},{:.3f},{:.3f},{:.5f},{:.4f},{:.4f}\n", d, size, g.seed,
                              outcome_name(g.outcome), g.ticks, g.reward, g.shots, g.red_alive, g.blue_alive,

@@ -26,14 +26,6 @@ double EvalRow::mean(double GameFigures::*field) const {
   return s / static_cast<double>(games.size());
 }
 
-std::pair<double, double> wilson(int k, int n) {
-  if (n == 0) return {0, 1};
-  const double z = 1.96, p = static_cast<double>(k) / n, nn = n;
-  const double centre = (p + z * z / (2 * nn)) / (1 + z * z / nn);
-  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
 EvalRow evaluate(const sim::Scenario& base, agent::DeciderKind red, const EvalSetup& setup, int team_size, int games,
                  std::uint64_t first_seed) {
   auto s = base;

@@ -12,7 +12,6 @@ cd "$2" || exit 1
 run=$(mktemp -d)
 trap 'rm -rf "$run"' EXIT
 source tests/support/checks.sh
-leftovers() { pgrep -f -- "--domain $1( |$)" > /dev/null && return 1 || return 0; }
 
 d1=143
 out=$(timeout 150 "$bin/swarm-launch" tests/agent/pfsm-template.yaml --matches 3 --seed 1 --run-dir "$run/a" \

@@ -13,12 +13,7 @@ cd "$2" || exit 1
 run=$(mktemp -d)
 restarted=""
 trap '[[ -n "$restarted" ]] && kill "$restarted" 2>/dev/null; rm -rf "$run"' EXIT
-passes=0
-failures=0
-check() {  # check NAME CONDITION-EXIT-CODE
-  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $1"; fi
-}
-leftovers() { pgrep -f -- "--domain $1( |$)" > /dev/null && return 1 || return 0; }
+source tests/support/checks.sh
 
 # A small model, one short episode of training (what it learned does not matter here).
 "$bin/swarm-train" --episodes 1 --matches 1 --sizes 3 -o "$run/model.pt" --log-level warn 2> "$run/train.err"

@@ -18,6 +18,19 @@ std::vector<const msg::Observation*> pointers(const std::vector<msg::Observation
   return p;
 }
 
+// A small network with random weights everywhere (the head too, so that P is not just the
+// template).
+cc::PolicyNet random_small_net(std::uint64_t seed) {
+  torch::manual_seed(seed);
+  cc::NetworkConfig small;
+  small.stream_hidden = 16;
+  small.hidden = 32;
+  cc::PolicyNet net(small);
+  torch::NoGradGuard g;
+  for (auto& p : net->parameters()) p.normal_(0, 0.5);
+  return net;
+}
+
 void expect_valid(const torch::Tensor& P) {
   auto p = P.contiguous();
   for (std::int64_t b = 0; b < p.size(0); ++b) {
@@ -34,14 +47,8 @@ void expect_valid(const torch::Tensor& P) {
 }
 
 TEST(Network, RowsSumToOneAndRespectTheMaskFor1To20TeammatesAndEnemies) {
-  torch::manual_seed(3);
-  cc::NetworkConfig small;
-  small.stream_hidden = 16;
-  small.hidden = 32;
-  cc::PolicyNet net(small);
-  // A non-zero head, so that P is not just the template.
+  auto net = random_small_net(3);
   torch::NoGradGuard g;
-  for (auto& p : net->parameters()) p.normal_(0, 0.5);
   std::mt19937_64 rng(1);
   for (int n : {0, 1, 2, 5, 9, 20}) {
     std::vector<msg::Observation> obs;
@@ -56,13 +63,8 @@ TEST(Network, RowsSumToOneAndRespectTheMaskFor1To20TeammatesAndEnemies) {
 
 TEST(Network, OneNetworkServesAnyBatchTheSameWay) {
   // An agent's P does not depend on who else is in the batch (padding is masked).
-  torch::manual_seed(4);
-  cc::NetworkConfig small;
-  small.stream_hidden = 16;
-  small.hidden = 32;
-  cc::PolicyNet net(small);
+  auto net = random_small_net(4);
   torch::NoGradGuard g;
-  for (auto& p : net->parameters()) p.normal_(0, 0.5);
   std::mt19937_64 rng(2);
   std::vector<msg::Observation> obs{test::random_observation(rng, 2, 1), test::random_observation(rng, 9, 12)};
   auto alone = net->forward(cc::make_batch({&obs[0]}, {})).p;

@@ -2,6 +2,8 @@
 // profile, domain, backend or environment is refused with a message that says where.
 #include <gtest/gtest.h>
 
+#include "../support/errors.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,17 +16,7 @@
 namespace swarm::dds {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-#define EXPECT_ERROR_HAS(expr, text) \
-  EXPECT_NE(error_of([&] { (void)(expr); }).find(text), std::string::npos) << error_of([&] { (void)(expr); })
+using test::error_of;
 
 TEST(NetworkProfile, DefaultIsLoopbackOnly) {
   ParticipantOptions o;

@@ -2,6 +2,8 @@
 // of a fleet: pure, no sockets.
 #include <gtest/gtest.h>
 
+#include "../support/errors.hpp"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,16 +16,7 @@
 namespace swarm::launch {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-#define EXPECT_ERROR_HAS(expr, text) \
-  EXPECT_NE(error_of([&] { (void)(expr); }).find(text), std::string::npos) << error_of([&] { (void)(expr); })
+using test::error_of;
 
 const std::string kShipped = std::string(SWARM_SOURCE_DIR) + "/deploy/fleets/lan-3v3.yaml";
 const std::string kHead = "name: f\nhosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n";

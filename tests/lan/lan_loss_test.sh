@@ -15,11 +15,7 @@ loss=${3:-10}
 source tests/lan/netns.sh
 run=$(mktemp -d)
 trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
-passes=0
-failures=0
-check() {
-  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $1"; fi
-}
+source tests/support/checks.sh
 command -v iptables > /dev/null || lan_skip "iptables is not installed (deploy/packages.txt; apt-get install iptables)"
 fleet=deploy/fleets/lan-3v3.yaml
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }

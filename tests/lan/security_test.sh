@@ -18,11 +18,7 @@ vendors=${3:-cyclone fast}
 source tests/lan/netns.sh
 run=$(mktemp -d)
 trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
-passes=0
-failures=0
-check() {
-  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); echo "ok: $1"; else failures=$((failures + 1)); echo "FAIL: $1"; fi
-}
+source tests/support/checks.sh
 command -v openssl > /dev/null || lan_skip "openssl is not installed"
 fleet=deploy/fleets/lan-3v3.yaml
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }

@@ -24,3 +24,6 @@ expect() {
     passes=$((passes + 1))
   fi
 }
+
+# leftovers DOMAIN: passes (0) when no process started with `--domain DOMAIN` is left.
+leftovers() { pgrep -f -- "--domain $1( |$)" > /dev/null && return 1 || return 0; }

@@ -55,4 +55,7 @@ struct MatchResult {
 
 MatchResult play_match(const sim::Scenario& s, const MatchOptions& o);
 
+// The 95% Wilson interval of k wins in n matches, as fractions.
+std::pair<double, double> wilson(int k, int n);
+
 }  // namespace swarm::agent

@@ -42,7 +42,4 @@ struct EvalRow {
 EvalRow evaluate(const sim::Scenario& base, agent::DeciderKind red, const EvalSetup& setup, int team_size, int games,
                  std::uint64_t first_seed);
 
-// 95% Wilson interval of k successes in n, as fractions.
-std::pair<double, double> wilson(int k, int n);
-
 }  // namespace swarm::cc
