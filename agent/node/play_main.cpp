@@ -47,10 +47,10 @@ int main(int argc, char** argv) {
       dead[0] += r.red.mean.deadlock_fraction, dead[1] += r.blue.mean.deadlock_fraction;
       if (!quiet)
         std::printf("match %d seed %llu outcome %s ticks %u hash %016llx red_alive %d blue_alive %d red_shots %d "
-                    "blue_shots %d\n",
+                    "blue_shots %d red_missiles %d blue_missiles %d\n",
                     k + 1, static_cast<unsigned long long>(o.seed), std::string(swarm::msg::label(r.outcome)).c_str(),
                     r.ticks, static_cast<unsigned long long>(r.world_hash), r.red.alive, r.blue.alive, r.red.shots,
-                    r.blue.shots);
+                    r.blue.shots, r.red.missiles, r.blue.missiles);
     }
     double n = std::max(matches, 1);
     auto ci = [&](int w) { return swarm::agent::wilson(w, std::max(matches, 1)); };

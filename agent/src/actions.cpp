@@ -32,18 +32,30 @@ bool sight_blocked(const sim::Scenario& s, Vec2 a, Vec2 b) {
 }
 
 // Lawnmower lanes across the arena's length (towards the other side and back): lane `rank`
-// of `team_size` is a horizontal band, swept as a zig-zag within the band, so the team
-// covers the whole arena and no two teammates share a lane.
+// of `team_size` is a horizontal band; a band taller than the sensor's swath is split into
+// rows at most 1.4 r_d apart, and the legs go from side to side stepping one row each leg and back
+// (boustrophedon), so every point of the band passes within r_d of the agent once a cycle.
 Vec2 sweep_point(const sim::Scenario& s, msg::Team team, int rank, int team_size, int k) {
   if (team == msg::Team::blue) ++k;  // the first leg always heads for the other side
   double lane = s.height_m / std::max(team_size, 1);
-  double y = lane * (rank + 0.5);
+  int rows = std::max(1, static_cast<int>(std::ceil(lane / (1.4 * s.detection_radius_m))));
+  int period = std::max(1, 2 * (rows - 1));
+  int j = k % period;
+  if (j >= rows) j = period - j;
   double margin = std::min(1.0, s.width_m / 4);
-  double dy = lane * 0.25 * ((k / 2) % 2 ? 1 : -1);
-  return {k % 2 ? margin : s.width_m - margin, std::clamp(y + dy, margin, s.height_m - margin)};
+  double y = lane * rank + lane * (j + 0.5) / rows;
+  return {k % 2 ? margin : s.width_m - margin, std::clamp(y, margin, s.height_m - margin)};
 }
 
+// The lanes are shared among the live teammates (`p.teammates`, which holds this agent too):
+// when a teammate is destroyed the others widen their lanes over its band, so no part of the
+// arena goes unswept (with fixed lanes a lone enemy in a dead teammate's lane is never met).
 Vec2 search_goal(const sim::Scenario& s, const Perception& p, int rank, int team_size, ActionMemory& m) {
+  if (!p.teammates.empty()) {
+    rank = 0;
+    for (const auto& t : p.teammates) rank += t.id < p.id;
+    team_size = static_cast<int>(p.teammates.size());
+  }
   for (int tries = 0; tries < 8; ++tries) {
     Vec2 q = sweep_point(s, p.team, rank, team_size, m.sweep_point);
     if (!clear_spot(s, q, 0.3) || sim::norm(q - p.p) < 0.5) {

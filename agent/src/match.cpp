@@ -135,6 +135,8 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
   r.world_hash = sim::world_hash(w);
   for (auto [team, out] : {std::pair{msg::Team::red, &r.red}, std::pair{msg::Team::blue, &r.blue}}) {
     out->alive = w.alive(team);
+    for (const auto& v : w.vehicles)
+      if (v.alive && v.team == team) out->missiles += v.missiles;
     int n = 0;
     for (const auto& a : agents) {
       if (w.find(a.id())->team != team) continue;

@@ -42,6 +42,7 @@ struct TeamResult {
   int alive = 0;
   int shots = 0;
   int kills = 0;
+  int missiles = 0;  // missiles left among the survivors at the end
   BehaviourFigures mean;                  // per-agent figures averaged over the team
   std::array<double, kStates> occupancy{};  // fraction of alive time in each state
 };
