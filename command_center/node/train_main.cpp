@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     if (!csv) throw swarm::Error(log_file + ": cannot write the log");
     if (!append)
       csv << "episode,team_size,matches,wins,draws,losses,win_rate,mean_reward,policy_loss,value_loss,entropy,"
-             "template_distance,approx_kl,samples,inference_ms,seconds,update_seconds\n";
+             "template_distance,approx_kl,minibatches,samples,inference_ms,seconds,update_seconds\n";
     swarm::cc::Trainer trainer(config, s);
     spdlog::info("training {} ({}), {} episodes of {} matches, sizes {}, {} threads, against {}; checkpoint {}",
                  config.linear ? "the linear policy (pfsm-rl)" : "the compound network (pfsm-drl)", path, config.episodes,
@@ -69,10 +69,10 @@ int main(int argc, char** argv) {
     trainer.run(out, resume, [&](const swarm::cc::EpisodeLog& e) {
       total_s += e.seconds;
       const double win = static_cast<double>(e.wins) / e.matches;
-      csv << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.5f},{:.6f},{},{:.4f},{:.3f},{:.3f}\n", e.episode,
+      csv << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.5f},{:.6f},{},{},{:.4f},{:.3f},{:.3f}\n", e.episode,
                          e.team_size, e.matches, e.wins, e.draws, e.losses, win, e.mean_reward, e.update.policy_loss,
                          e.update.value_loss, e.update.entropy, e.update.template_distance, e.update.approx_kl,
-                         e.update.samples, e.inference_ms, e.seconds, e.update_seconds);
+                         e.update.minibatches, e.update.samples, e.inference_ms, e.seconds, e.update_seconds);
       csv.flush();
       const int done = e.episode + 1, width = 30;
       const int filled = width * done / config.episodes;

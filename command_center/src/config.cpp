@@ -77,6 +77,7 @@ TrainConfig load_train_config(const std::string& path, TrainConfig c) {
     maybe(g, "minibatch", p.minibatch, 1, 1 << 20);
     maybe(g, "entropy", p.entropy, 0, 10);
     maybe(g, "max_grad_norm", p.max_grad_norm, 0, 1e6);
+    maybe(g, "target_kl", p.target_kl, 0, 1e3);
     maybe(g, "lambda1", p.lambda1, 0, 1e3);
     maybe(g, "lambda2", p.lambda2, 0, 1e3);
   }

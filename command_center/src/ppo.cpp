@@ -109,7 +109,8 @@ UpdateStats Ppo::update(const std::vector<Trajectory>& data, std::mt19937_64& rn
   auto t_ret = torch::tensor(ret);
   std::vector<std::int64_t> order(obs.size());
   int batches = 0;
-  for (int epoch = 0; epoch < c.epochs; ++epoch) {
+  bool stop = false;
+  for (int epoch = 0; epoch < c.epochs && !stop; ++epoch) {
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
     for (std::size_t at = 0; at < order.size(); at += static_cast<std::size_t>(c.minibatch)) {
@@ -121,22 +122,28 @@ UpdateStats Ppo::update(const std::vector<Trajectory>& data, std::mt19937_64& rn
       actor_->zero_grad();
       critic_->zero_grad();
       l.total.backward();
-      torch::nn::utils::clip_grad_norm_(net_->parameters(), c.max_grad_norm);
+      // Apart: a large critic gradient must not scale the actor's step down.
+      torch::nn::utils::clip_grad_norm_(net_->actor_parameters(), c.max_grad_norm);
+      torch::nn::utils::clip_grad_norm_(net_->critic_parameters(), c.max_grad_norm);
       actor_->step();
       critic_->step();
       {
         torch::NoGradGuard g;
         auto out = net_->forward(all.index(idx));
         auto logp = out.logp_row.gather(1, t_actions.index_select(0, idx).view({-1, 1})).squeeze(1);
-        st.approx_kl += (t_old.index_select(0, idx) - logp).mean().item<double>();
+        double kl = (t_old.index_select(0, idx) - logp).mean().item<double>();
+        st.approx_kl += kl;
+        stop = c.target_kl > 0 && kl > c.target_kl;
       }
       st.policy_loss += l.policy.item<double>();
       st.value_loss += l.value.item<double>();
       st.entropy += l.entropy.item<double>();
       st.template_distance += l.template_distance.item<double>();
       ++batches;
+      if (stop) break;
     }
   }
+  st.minibatches = batches;
   for (double* v : {&st.policy_loss, &st.value_loss, &st.entropy, &st.template_distance, &st.approx_kl}) *v /= batches;
   return st;
 }

@@ -68,12 +68,12 @@ void RolloutServer::serve(const std::vector<msg::Observation>& obs, std::vector<
       r += reward_.eta * var;
     }
     if (sample_) {
-      // Served: P with the current row's mass on the drawn successor (pfsm_step obeys it).
-      for (int k = 0; k < kStates; ++k) m[static_cast<std::size_t>(s * kStates + k)] = k == action ? 1.0f : 0.0f;
       Sample smp;
       smp.obs = o;
       smp.action = action;
-      smp.logp = std::log(std::max(row[action], 1e-12f));
+      smp.logp = std::log(std::max(row[action], 1e-12f));  // before `row` (inside m) is overwritten
+      // Served: P with the current row's mass on the drawn successor (pfsm_step obeys it).
+      for (int k = 0; k < kStates; ++k) m[static_cast<std::size_t>(s * kStates + k)] = k == action ? 1.0f : 0.0f;
       smp.value = values[i];
       smp.reward = a.pending;
       a.pending = 0;

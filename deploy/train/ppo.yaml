@@ -22,7 +22,8 @@ ppo:
   epochs: 4                # ours
   minibatch: 256           # ours
   entropy: 0.01            # ours
-  max_grad_norm: 0.5       # ours
+  max_grad_norm: 0.5       # ours: the actor's and the critic's gradients clipped apart
+  target_kl: 0.03          # ours: an update stops early once the policy moved this far (mean KL)
   lambda1: 0.01            # ours: on the off-diagonal mass (||P||_1 of softmax rows is constant)
   lambda2: 0.05            # ours: lambda2 ||P - P^t||_F^2
 reward:                    # all ours: the paper gives the form, not the weights

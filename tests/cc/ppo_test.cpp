@@ -110,6 +110,41 @@ TEST(Ppo, TheRegularisersPullTowardsTheTemplateAndTowardsStaying) {
   EXPECT_LT(l.offdiagonal.item<float>(), 1.0f);
 }
 
+// What the rollout stores is what PPO's ratio needs: log P(state, successor) under the network
+// that served the decision (the update's first ratios are then exactly 1).
+TEST(Ppo, TheRolloutStoresTheLogProbabilityOfTheSuccessorItDrew) {
+  auto c = tiny();
+  cc::Ppo ppo(c);
+  auto s = scenario(60);
+  agent::MatchOptions o;
+  o.seed = 7;
+  o.red.decider = agent::DeciderKind::pfsm_drl;
+  cc::RolloutServer server(msg::Team::red, c.reward, &ppo.net(), true, 3);
+  o.red_server = &server;
+  agent::play_match(s, o);
+  std::vector<const msg::Observation*> obs;
+  std::vector<std::int64_t> actions;
+  std::vector<float> stored;
+  const auto trajectories = server.take_trajectories();
+  for (const auto& t : trajectories)
+    for (const auto& smp : t) {
+      obs.push_back(&smp.obs);
+      actions.push_back(smp.action);
+      stored.push_back(smp.logp);
+    }
+  ASSERT_GT(obs.size(), 20u);
+  torch::NoGradGuard g;
+  ppo.net()->eval();
+  auto out = ppo.net()->forward(cc::make_batch(obs, ppo.net()->normaliser()));
+  auto logp = out.logp_row.gather(1, torch::tensor(actions).view({-1, 1})).squeeze(1);
+  int uncertain = 0;
+  for (std::size_t k = 0; k < stored.size(); ++k) {
+    EXPECT_NEAR(stored[k], logp[static_cast<std::int64_t>(k)].item<float>(), 1e-4) << "decision " << k;
+    uncertain += stored[k] < -1e-3f;
+  }
+  EXPECT_GT(uncertain, 0);  // the softened P^t is not one-hot: some draws had P < 1
+}
+
 TEST(Ppo, ACheckpointResumesTheNextUpdateBitForBit) {
   torch::set_num_threads(1);
   test::TempDir dir;
@@ -143,10 +178,11 @@ TEST(Ppo, ShortTrainingLearnsToBeatTheUntrainedPolicy) {
   auto s = scenario(300);
   auto c = tiny();
   c.linear = true;
-  c.episodes = 12;
+  c.episodes = 30;
   c.matches_per_episode = 4;
   c.ppo.actor_lr = 3e-2;
   c.ppo.epochs = 4;
+  c.ppo.target_kl = 0;
   cc::Trainer untrained(c, s), trained(c, s);
   trained.run("", false, nullptr);
   cc::EvalSetup before, after;

@@ -27,7 +27,10 @@ struct PpoConfig {
   int epochs = 4;             // passes over each episode's samples
   int minibatch = 256;
   double entropy = 0.01;      // bonus on the entropy of the row used
-  double max_grad_norm = 0.5;
+  double max_grad_norm = 0.5;  // per network: the actor's and the critic's gradients apart
+  // Early stop: the update's remaining minibatches are skipped once the mean KL between the
+  // rollout's policy and the updated one passes this (0: never); it bounds each update's step.
+  double target_kl = 0.03;
   // Loss regularisers. lambda1 acts on the off-diagonal mass of the rows (the paper's
   // ||P||_1 is the constant 5 over softmax rows): it pulls towards staying (less jitter).
   double lambda1 = 0.01;

@@ -12,6 +12,7 @@ namespace swarm::cc {
 
 struct UpdateStats {
   double policy_loss = 0, value_loss = 0, entropy = 0, template_distance = 0, approx_kl = 0;
+  int minibatches = 0;  // optimiser steps taken (fewer than epochs x batches after an early stop)
   std::int64_t samples = 0;
 };
 
