@@ -15,6 +15,20 @@ void RolloutServer::add(std::uint16_t id, double r) {
   else if (a.steps.empty()) a.pending += static_cast<float>(r);
 }
 
+double decision_reward(const RewardConfig& c, const float* row, const float* rule, int s, int action) {
+  const int goal = static_cast<int>(std::max_element(rule, rule + kStates) - rule);
+  double r = c.r_s * row[goal] - c.r_c * (action != s) - c.step;
+  // Deadlock: the rules would leave this state, and P keeps (almost) all the row on staying.
+  // (A row that stays where the rules also stay is a confident decision, not a deadlock.)
+  if (goal != s && 1.0 - row[s] < c.deadlock_mass) r -= c.lambda_d;
+  if (c.eta != 0) {
+    double mean = 0.2, var = 0;
+    for (int k = 0; k < kStates; ++k) var += (row[k] - mean) * (row[k] - mean) / kStates;
+    r += c.eta * var;
+  }
+  return r;
+}
+
 void RolloutServer::serve(const std::vector<msg::Observation>& obs, std::vector<std::optional<agent::Matrix>>& p) {
   if (!net_) return;
   std::vector<const msg::Observation*> ptrs;
@@ -51,21 +65,13 @@ void RolloutServer::serve(const std::vector<msg::Observation>& obs, std::vector<
       action = static_cast<int>(agent::pfsm_step(m, o.state));
     }
     // The decision's own reward terms: R_t, the deadlock and jitter penalties, time.
-    const float* rule = o.template_p.data() + s * kStates;
-    const int goal = static_cast<int>(std::max_element(rule, rule + kStates) - rule);
-    double r = reward_.r_s * row[goal] - reward_.r_c * (action != s) - reward_.step;
-    if (1.0 - row[s] < reward_.deadlock_mass) r -= reward_.lambda_d;
+    double r = decision_reward(reward_, row, o.template_p.data() + s * kStates, s, action);
     auto& a = agents_[o.vehicle_id];
     const float now = o.own_window.empty() ? 0.0f : o.own_window.back().time_s;
     if (action != s) {
       if (a.left && *a.left == action && now - a.left_at <= 1.0f) r -= reward_.lambda_j;
       a.left = s;
       a.left_at = now;
-    }
-    if (reward_.eta != 0) {
-      double mean = 0.2, var = 0;
-      for (int k = 0; k < kStates; ++k) var += (row[k] - mean) * (row[k] - mean) / kStates;
-      r += reward_.eta * var;
     }
     if (sample_) {
       Sample smp;

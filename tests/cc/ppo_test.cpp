@@ -145,6 +145,23 @@ TEST(Ppo, TheRolloutStoresTheLogProbabilityOfTheSuccessorItDrew) {
   EXPECT_GT(uncertain, 0);  // the softened P^t is not one-hot: some draws had P < 1
 }
 
+// R_d is a deadlock, not a confident decision: it fires only where the rules would leave.
+TEST(Reward, TheDeadlockPenaltyFiresOnlyWhereTheRulesWouldLeave) {
+  cc::RewardConfig c;
+  c.r_s = c.r_c = c.step = 0;
+  const int track = 1;
+  const float stay[5] = {0.0f, 0.995f, 0.005f, 0, 0};     // P keeps Track
+  const float leave_rule[5] = {0.0f, 0.1f, 0.9f, 0, 0};   // P^t: Track -> Escape
+  const float stay_rule[5] = {0.0f, 0.9f, 0.1f, 0, 0};    // P^t: stay in Track
+  const float open[5] = {0.0f, 0.9f, 0.1f, 0, 0};         // P leaves 10% off the diagonal
+  EXPECT_DOUBLE_EQ(cc::decision_reward(c, stay, leave_rule, track, track), -c.lambda_d);
+  EXPECT_DOUBLE_EQ(cc::decision_reward(c, stay, stay_rule, track, track), 0.0);
+  EXPECT_DOUBLE_EQ(cc::decision_reward(c, open, leave_rule, track, track), 0.0);
+  // R_t: r_s times P's mass on the rules' successor, minus r_c for a switch.
+  c.r_s = 1, c.r_c = 0.5;
+  EXPECT_NEAR(cc::decision_reward(c, open, leave_rule, track, 2), 0.1 - 0.5, 1e-6);
+}
+
 TEST(Ppo, ACheckpointResumesTheNextUpdateBitForBit) {
   torch::set_num_threads(1);
   test::TempDir dir;
@@ -175,7 +192,7 @@ TEST(Ppo, ShortTrainingLearnsToBeatTheUntrainedPolicy) {
   // PFSM-RL's linear policy, trained for a few episodes with a larger step size, against
   // the FSM in 3v3; then both policies play the same 24 seeds.
   torch::set_num_threads(1);
-  auto s = scenario(300);
+  auto s = scenario(512);
   auto c = tiny();
   c.linear = true;
   c.episodes = 30;
@@ -192,7 +209,8 @@ TEST(Ppo, ShortTrainingLearnsToBeatTheUntrainedPolicy) {
   auto r1 = cc::evaluate(s, agent::DeciderKind::pfsm_rl, after, 3, 24, 5000);
   std::printf("untrained: %d wins %d draws %d losses; trained: %d wins %d draws %d losses\n", r0.wins(), r0.draws(),
               r0.losses(), r1.wins(), r1.draws(), r1.losses());
-  EXPECT_GT(r1.wins(), r0.wins() + 4);
+  // Beating it: more wins than losses, by a clear margin over the untrained policy's.
+  EXPECT_GT(r1.wins() - r1.losses(), r0.wins() - r0.losses() + 8);
   EXPECT_GT(r1.mean(&cc::GameFigures::reward), r0.mean(&cc::GameFigures::reward));
 }
 

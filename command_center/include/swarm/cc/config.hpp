@@ -41,7 +41,7 @@ struct PpoConfig {
 struct RewardConfig {
   double r_s = 0.01;      // R_t = r_s P(s_t, s_g) - r_c [switched]; s_g: P^t's preferred successor
   double r_c = 0.01;
-  double lambda_d = 0.1;  // R_d = 1 when the row used has less than deadlock_mass off the diagonal
+  double lambda_d = 0.1;  // R_d = 1 when P^t would leave but the row has < deadlock_mass off the diagonal
   double deadlock_mass = 0.02;
   double lambda_j = 0.1;  // R_j = 1 when the decision returns within 1 s to the state it left
   double eta = 0.0;       // the critic's target adds eta * var(row used) (the paper's eta Delta P)

@@ -23,6 +23,12 @@ struct Sample {  // one decision of one agent
 };
 using Trajectory = std::vector<Sample>;
 
+// The reward terms of one decision that depend on P alone: R_t = r_s P(s, s_g) - r_c [switched]
+// with s_g the successor P^t prefers, -lambda_d when the rules would leave s but the row keeps
+// more than 1 - deadlock_mass on staying, -step, and eta var(row). `row` and `rule` are the
+// rows of P and P^t for the current state `s`; `action` is the successor taken.
+double decision_reward(const RewardConfig& c, const float* row, const float* rule, int s, int action);
+
 class RolloutServer final : public agent::MatrixServer {
  public:
   // `net` may be null (no network: only the score is kept). `sample`: draw the successor
