@@ -80,7 +80,7 @@ int run_bench(const std::string& model_file) {
 int main(int argc, char** argv) {
   CLI::App app{"A team's command center: serves each agent's transition matrix P from the network.", "swarm center"};
   swarm::cli::DdsFlags dds;
-  std::string team_name, model_file, log_level = "info";
+  std::string team_name, model_file, log_level = "info", partition;
   int threads = 1;
   double window_ms = 2, reload_s = 1, run_s = 0, stats_s = 10;
   bool bench = false;
@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "torch threads")->capture_default_str();
   app.add_option("--stats-period", stats_s, "seconds between inference-latency log lines")->capture_default_str();
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
+  app.add_option("--partition", partition, "DDS partition of the team's topics (default: the team's name)");
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
                  model.net->linear() ? "linear" : "compound network");
     auto p = swarm::dds::Participant::create(dds.options("swarm-center-" + team_name));
     swarm::dds::EndpointOptions mine;
-    mine.partition = team_name;
+    mine.partition = partition.empty() ? team_name : partition;
     auto obs_r = p.reader<msg::Observation>(swarm::dds::topic::kObservation, mine);
     auto p_w = p.writer<msg::TransitionMatrix>(swarm::dds::topic::kTransition, mine);
     spdlog::info("center {}: {}", team_name, p.describe());

@@ -1,9 +1,10 @@
 # A 3v3 fleet on one LAN: a sim host running the bridge (in place of the vehicles' drivers
-# and the motion capture), a base station, and one vehicle per agent. Each host runs
+# and the motion capture), a base station (recorder, `swarm alive`, red's command center:
+# red is PFSM-DRL, its P comes from there), and one vehicle per agent. Each host runs
 #   swarm launch --host NAME deploy/fleets/lan-3v3.yaml
 # (deploy/systemd/ starts it on boot). tests/lan/ builds this very LAN in network namespaces.
 name: lan-3v3
-manifest: deploy/manifests/3v3.yaml   # the match: scenario, team size, deciders, matches
+manifest: deploy/manifests/3v3-pfsm.yaml   # the match: red pfsm-drl (model) vs blue fsm
 backend: cyclone                      # one vendor for the whole fleet (security needs it)
 domain: 42
 network:
@@ -14,7 +15,7 @@ partitions: {red: red, blue: blue}
 security: none                        # or the folder of `swarm security init`
 hosts:
   - {name: sim,   address: 10.42.0.2,  run: [bridge]}
-  - {name: base,  address: 10.42.0.3,  run: [record, monitor]}
+  - {name: base,  address: 10.42.0.3,  run: [record, monitor, center red]}
   - {name: red1,  address: 10.42.0.11, run: [agent 1]}
   - {name: red2,  address: 10.42.0.12, run: [agent 2]}
   - {name: red3,  address: 10.42.0.13, run: [agent 3]}

@@ -52,7 +52,8 @@ bool is_ipv4(const std::string& a) {
 }
 
 FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) r.fail(n, fmt::format("field '{}': expected 'bridge', 'record', 'monitor' or 'agent N'", field));
+  if (!n.IsScalar())
+    r.fail(n, fmt::format("field '{}': expected 'bridge', 'record', 'monitor', 'center red|blue' or 'agent N'", field));
   std::istringstream ss(n.Scalar());
   std::string word;
   ss >> word;
@@ -61,12 +62,16 @@ FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::stri
     p.kind = word == "bridge" ? FleetProcess::Kind::bridge : FleetProcess::Kind::record;
   } else if (word == "monitor") {
     p.kind = FleetProcess::Kind::monitor;
+  } else if (word == "center") {
+    p.kind = FleetProcess::Kind::center;
+    if (!(ss >> p.team) || (p.team != "red" && p.team != "blue"))
+      r.fail(n, fmt::format("field '{}': 'center T' needs a team, red or blue, got '{}'", field, n.Scalar()));
   } else if (word == "agent") {
     p.kind = FleetProcess::Kind::agent;
     if (!(ss >> p.id) || p.id < 1)
       r.fail(n, fmt::format("field '{}': 'agent N' needs a vehicle id N >= 1, got '{}'", field, n.Scalar()));
   } else {
-    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, monitor, agent N)", field, n.Scalar()));
+    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, monitor, center red|blue, agent N)", field, n.Scalar()));
   }
   std::string rest;
   if (ss >> rest) r.fail(n, fmt::format("field '{}': unexpected '{}' after '{}'", field, rest, word));
@@ -133,6 +138,7 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
     throw Error(fmt::format("{}: field 'hosts' must be a non-empty list of {{name, address, run}}", source));
   std::set<std::string> names, addresses;
   std::set<int> agents;
+  std::set<std::string> centers;
   int bridges = 0;
   for (std::size_t i = 0; i < hosts.size(); ++i) {
     const auto& n = hosts[i];
@@ -156,6 +162,8 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
         if (p.kind == FleetProcess::Kind::bridge) ++bridges;
         if (p.kind == FleetProcess::Kind::agent && !agents.insert(p.id).second)
           r.fail(run[k], fmt::format("field '{}run[{}]': agent {} runs on two hosts", where, k, p.id));
+        if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
+          r.fail(run[k], fmt::format("field '{}run[{}]': team {}'s command center runs twice", where, k, p.team));
         h.processes.push_back(p);
       }
     }
@@ -163,6 +171,13 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
   }
   if (bridges != 1) throw Error(fmt::format("{}: a fleet runs exactly one bridge; this one has {}", source, bridges));
   return f;
+}
+
+const FleetHost* center_host(const Fleet& f, const std::string& team) {
+  for (const auto& h : f.hosts)
+    for (const auto& p : h.processes)
+      if (p.kind == FleetProcess::Kind::center && p.team == team) return &h;
+  return nullptr;
 }
 
 Fleet load_fleet(const std::string& path) {

@@ -14,9 +14,10 @@
 namespace swarm::launch {
 
 struct FleetProcess {
-  enum class Kind { bridge, agent, record, monitor };  // monitor: `swarm alive`
+  enum class Kind { bridge, agent, record, monitor, center };  // monitor: `swarm alive`; center: `swarm center`
   Kind kind = Kind::agent;
-  int id = 0;  // agent: the vehicle id (1..2 * team_size, red first)
+  int id = 0;        // agent: the vehicle id (1..2 * team_size, red first)
+  std::string team;  // center: red or blue (a pfsm-drl team with a model in the manifest)
 };
 
 struct FleetHost {
@@ -42,6 +43,9 @@ struct Fleet {
 
   const FleetHost* host(const std::string& name) const;
 };
+
+// The host that runs team `team`'s command center, or nullptr.
+const FleetHost* center_host(const Fleet& f, const std::string& team);
 
 // Throws swarm::Error ("fleet.yaml:12:5: field 'hosts[3].run': ...").
 Fleet load_fleet(const std::string& path);

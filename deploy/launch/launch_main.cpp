@@ -218,10 +218,12 @@ int main(int argc, char** argv) {
         args.insert(args.end(), {"--security", (fs::path(fleet->security) / participant).string()});
     };
     // What runs here: everything (a manifest), or the host's share of the fleet.
-    auto runs_here = [&](swarm::launch::FleetProcess::Kind k, int id) {
+    auto runs_here = [&](swarm::launch::FleetProcess::Kind k, int id, const std::string& team = "") {
       if (!fleet) return true;
       for (const auto& p : host->processes)
-        if (p.kind == k && (k != swarm::launch::FleetProcess::Kind::agent || p.id == id)) return true;
+        if (p.kind == k && (k != swarm::launch::FleetProcess::Kind::agent || p.id == id) &&
+            (k != swarm::launch::FleetProcess::Kind::center || p.team == team))
+          return true;
       return false;
     };
     std::vector<Child> children;
@@ -240,17 +242,36 @@ int main(int argc, char** argv) {
       std::ofstream(fs::path(run_dir) / "pids.txt", std::ios::app) << name << " " << pid << "\n";
       spdlog::debug("launch: {} is pid {}", name, pid);
     };
-    // Not yet in a fleet file: no host, partition or security identity for them.
-    if (fleet && (!m.red.model.empty() || !m.blue.model.empty() || m.perception))
-      throw swarm::Error(fmt::format("{}: manifest {} runs a command center or the perception process, which a fleet "
-                                     "file cannot place yet", fleet->source, manifest_path));
+    // Not yet in a fleet file: no host, partition or security identity for it.
+    if (fleet && m.perception)
+      throw swarm::Error(fmt::format("{}: manifest {} runs the perception process, which a fleet file cannot place yet",
+                                     fleet->source, manifest_path));
+    // A fleet places each command center on a host ('center red' in its run list): one for
+    // every team the manifest gives a model, and none for a team without one.
+    if (fleet)
+      for (const auto* t : {&m.red, &m.blue}) {
+        std::string team = t == &m.red ? "red" : "blue";
+        const auto* where = swarm::launch::center_host(*fleet, team);
+        if (!t->model.empty() && !where)
+          throw swarm::Error(fmt::format("{}: manifest {} gives team {} a model (P from a command center), but no host "
+                                         "runs 'center {}'", fleet->source, manifest_path, team, team));
+        if (t->model.empty() && where)
+          throw swarm::Error(fmt::format("{}: host {} runs 'center {}', but manifest {} gives team {} no model (decider {})",
+                                         fleet->source, where->name, team, manifest_path, team, t->decider));
+      }
     // Each pfsm-drl team with a model gets its command center, started first.
-    for (const auto* t : {&m.red, &m.blue})
-      if (!t->model.empty())
-        launch(fmt::format("center-{}", t == &m.red ? "red" : "blue"),
-               {"center", "--team", t == &m.red ? "red" : "blue", "--model", t->model, "--backend", m.backend, "--domain",
-                std::to_string(domain), "--log-level", log_level},
-               false);
+    for (const auto* t : {&m.red, &m.blue}) {
+      std::string team = t == &m.red ? "red" : "blue";
+      if (t->model.empty() || !runs_here(swarm::launch::FleetProcess::Kind::center, 0, team)) continue;
+      std::vector<std::string> args{"center", "--team", team, "--model", t->model, "--backend", m.backend, "--domain",
+                                    std::to_string(domain), "--log-level", log_level};
+      if (fleet) {
+        args.insert(args.end(), {"--partition", team == "red" ? fleet->red_partition : fleet->blue_partition});
+        args.insert(args.end(), net.begin(), net.end());
+      }
+      secure(args, "center-" + team);
+      launch("center-" + team, args, false);
+    }
     for (int i = 1; i <= 2 * m.team_size; ++i) {
       if (!runs_here(swarm::launch::FleetProcess::Kind::agent, i)) continue;
       bool red = i <= m.team_size;
@@ -285,7 +306,8 @@ int main(int argc, char** argv) {
     }
     bool bridge_here = runs_here(swarm::launch::FleetProcess::Kind::bridge, 0);
     if (bridge_here) {
-      std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed)};
+      std::vector<std::string> bridge{"bridge", "--matches", std::to_string(m.matches), "--seed", std::to_string(m.seed),
+                                      "--decision-period", fmt::format("{}", m.decision_period_s)};
       if (m.lockstep) bridge.push_back("--lockstep");
       else bridge.insert(bridge.end(), {"--speed", fmt::format("{}", m.speed), "--start-together"});
       // On a LAN the hosts boot when they boot: the first tick waits longer for them.

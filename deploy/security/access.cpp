@@ -49,6 +49,8 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
         out.push_back({"record", "", {}, {{{"*"}, {"", f.red_partition, f.blue_partition, vehicles}}}});
       } else if (p.kind == launch::FleetProcess::Kind::monitor) {
         out.push_back({"monitor", "", {}, {{{s(t::kAgentState)}, {f.red_partition, f.blue_partition}}}});
+      } else if (p.kind == launch::FleetProcess::Kind::center) {
+        continue;  // both teams' centers get their folder below, placed in the fleet or not
       } else {
         bool red = p.id <= team_size;
         const auto& part = red ? f.red_partition : f.blue_partition;

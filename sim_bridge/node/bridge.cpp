@@ -294,6 +294,10 @@ struct Bridge::Impl {
     std::vector<msg::CombatEvent> events;
     std::uint32_t events_total = 0;
     std::vector<double> rtt_ms;  // clock sent -> that tick's command received, per vehicle and tick
+    std::vector<double> decision_rtt_ms[2];  // the same on decision ticks: red, blue
+    const int decision_every = options.decision_period_s > 0
+                                   ? std::max(1, static_cast<int>(std::lround(options.decision_period_s / dt)))
+                                   : 0;
     clock_resends = 0;
     while (!w.finished() && !stop) {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
@@ -336,8 +340,11 @@ struct Bridge::Impl {
         std::lock_guard lock(m);
         for (const auto& v : w.vehicles) {
           auto it = latest.find(v.id);
-          if (v.alive && it != latest.end() && it->second.any && it->second.cmd.tick == w.tick && it->second.first_at >= sent)
+          if (v.alive && it != latest.end() && it->second.any && it->second.cmd.tick == w.tick && it->second.first_at >= sent) {
             rtt_ms.push_back(std::chrono::duration<double, std::milli>(it->second.first_at - sent).count());
+            if (decision_every > 0 && w.tick > 0 && w.tick % static_cast<std::uint32_t>(decision_every) == 0)
+              decision_rtt_ms[v.team == msg::Team::red ? 0 : 1].push_back(rtt_ms.back());
+          }
         }
       }
       events.clear();
@@ -369,6 +376,16 @@ struct Bridge::Impl {
       sum.rtt_p99_ms = at(0.99);
       sum.rtt_max_ms = rtt_ms.back();
     }
+    for (auto& d : decision_rtt_ms) std::sort(d.begin(), d.end());
+    auto pick = [](const std::vector<double>& v, double q) {
+      return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+    };
+    sum.red_decisions = static_cast<int>(decision_rtt_ms[0].size());
+    sum.blue_decisions = static_cast<int>(decision_rtt_ms[1].size());
+    sum.red_decision_rtt_p50_ms = pick(decision_rtt_ms[0], 0.5);
+    sum.red_decision_rtt_p99_ms = pick(decision_rtt_ms[0], 0.99);
+    sum.blue_decision_rtt_p50_ms = pick(decision_rtt_ms[1], 0.5);
+    sum.blue_decision_rtt_p99_ms = pick(decision_rtt_ms[1], 0.99);
     // Slow: longer than a tick of wall time at this speed (lockstep: at speed 1).
     const double tick_ms = 1000 * dt / (options.lockstep ? 1.0 : options.speed);
     sum.slow_commands = static_cast<int>(std::count_if(rtt_ms.begin(), rtt_ms.end(), [&](double x) { return x > tick_ms; }));

@@ -29,6 +29,9 @@ struct BridgeOptions {
   // command, as in lockstep, so that the clock starts when the agents are up.
   bool start_together = false;
   std::string red_partition = "red", blue_partition = "blue";  // the teams' command partitions
+  // The agents' decision period in sim seconds (0: unknown): the round trip of the ticks an
+  // agent decides on (observation, a command center's P) is also given per team.
+  double decision_period_s = 0;
 };
 
 struct MatchSummary {
@@ -50,6 +53,11 @@ struct MatchSummary {
   // vehicle and tick (wall clock, at the bridge; includes the agent's decision).
   int commands = 0;  // round trips measured
   double rtt_p50_ms = 0, rtt_p99_ms = 0, rtt_max_ms = 0;
+  // The same on decision ticks only (tick > 0, a multiple of the decision period), per team:
+  // with a command center these include the P hop (observation -> center -> P -> agent).
+  int red_decisions = 0, blue_decisions = 0;
+  double red_decision_rtt_p50_ms = 0, red_decision_rtt_p99_ms = 0;
+  double blue_decision_rtt_p50_ms = 0, blue_decision_rtt_p99_ms = 0;
   int slow_commands = 0;    // round trips longer than one tick of wall time (dt / speed)
   int clock_resends = 0;    // lockstep: clocks said again for a missing command (losses)
   double first_tick_unix_s = 0;  // lockstep: when every vehicle had answered tick 0 (wall clock,

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   app.add_option("--red-partition", o.red_partition, "partition of red's commands")->capture_default_str();
   app.add_option("--blue-partition", o.blue_partition, "partition of blue's commands")->capture_default_str();
   app.add_option("--speed", o.speed, "real time: sim seconds per wall second")->capture_default_str();
+  app.add_option("--decision-period", o.decision_period_s,
+                 "the agents' decision period (sim s): the round trip on decision ticks is also given per team");
   app.add_flag("--start-together", o.start_together,
                "real time: the first tick waits (up to --start-timeout) for every vehicle's command");
   scenario.add(app);
@@ -42,12 +44,14 @@ int main(int argc, char** argv) {
       std::printf("match %u seed %llu outcome %s ticks %u hash %016llx sim_s %.1f red_alive %d blue_alive %d "
                   "red_shots %d blue_shots %d late_ticks %d commands_due %d late_commands %d deadline_missed %llu "
                   "commands %d rtt_p50_ms %.3f rtt_p99_ms %.3f rtt_max_ms %.3f slow_commands %d clock_resends %d "
-                  "first_tick_unix_s %.3f\n",
+                  "first_tick_unix_s %.3f red_decisions %d red_decision_rtt_p50_ms %.3f red_decision_rtt_p99_ms %.3f "
+                  "blue_decisions %d blue_decision_rtt_p50_ms %.3f blue_decision_rtt_p99_ms %.3f\n",
                   r.match_id, static_cast<unsigned long long>(r.seed), std::string(swarm::msg::label(r.outcome)).c_str(),
                   r.ticks, static_cast<unsigned long long>(r.world_hash), r.sim_s, r.red_alive, r.blue_alive, r.red_shots,
                   r.blue_shots, r.late_ticks, r.commands_due, r.late_commands,
                   static_cast<unsigned long long>(r.deadline_missed), r.commands, r.rtt_p50_ms, r.rtt_p99_ms, r.rtt_max_ms,
-                  r.slow_commands, r.clock_resends, r.first_tick_unix_s);
+                  r.slow_commands, r.clock_resends, r.first_tick_unix_s, r.red_decisions, r.red_decision_rtt_p50_ms,
+                  r.red_decision_rtt_p99_ms, r.blue_decisions, r.blue_decision_rtt_p50_ms, r.blue_decision_rtt_p99_ms);
     // What it wrote, per topic (compare with a recorder's counts).
     std::printf("published bridge");
     for (const auto& [topic, n] : bridge.published()) std::printf(" %s %llu", topic.c_str(), static_cast<unsigned long long>(n));

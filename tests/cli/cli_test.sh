@@ -45,6 +45,13 @@ expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "
 expect 2 "--host nope: no such host in deploy/fleets/lan-3v3.yaml (hosts: sim, base" -- "$bin/swarm" launch --host nope deploy/fleets/lan-3v3.yaml
 expect 0 "--network runs/" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
 expect 0 "discovery: multicast" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
+expect 0 "swarm-center --team red --model deploy/models/pfsm-drl.pt" -- "$bin/swarm" launch --host base deploy/fleets/lan-3v3.yaml --dry-run
+sed 's|^manifest: .*|manifest: deploy/manifests/3v3.yaml|' deploy/fleets/lan-3v3.yaml > "$tmp/f3.yaml"
+expect 2 "host base runs 'center red', but manifest deploy/manifests/3v3.yaml gives team red no model (decider fsm)" -- \
+  "$bin/swarm" launch --host red1 "$tmp/f3.yaml" --dry-run
+sed 's|, center red||' deploy/fleets/lan-3v3.yaml > "$tmp/f4.yaml"
+expect 2 "gives team red a model (P from a command center), but no host runs 'center red'" -- \
+  "$bin/swarm" launch --host red1 "$tmp/f4.yaml" --dry-run
 printf 'name: x\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge, agent 0]}\n' > "$tmp/f.yaml"
 expect 2 "f.yaml:3:48: field 'hosts[0].run[1]': 'agent N' needs a vehicle id N >= 1" -- "$bin/swarm" launch --host a "$tmp/f.yaml"
 expect 2 "not a folder (make one with \`swarm security init\`)" -- "$bin/swarm" echo swarm/mocap/pose --security /nonexistent

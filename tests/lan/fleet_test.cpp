@@ -32,6 +32,10 @@ TEST(Fleet, ShippedFleetParses) {
   EXPECT_EQ(f.host("red2")->processes[0].id, 2);
   EXPECT_EQ(f.host("red2")->interface_name, "eth0");
   EXPECT_EQ(f.host("nope"), nullptr);
+  // Red is PFSM-DRL: its command center runs on the base station.
+  ASSERT_NE(center_host(f, "red"), nullptr);
+  EXPECT_EQ(center_host(f, "red")->name, "base");
+  EXPECT_EQ(center_host(f, "blue"), nullptr);
 }
 
 TEST(Fleet, ErrorsNameFileLineAndField) {
@@ -49,7 +53,12 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
                    "'agent N' needs a vehicle id N >= 1");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
-                   "unknown process 'rocket' (bridge, record, monitor, agent N)");
+                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N)");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [center green]}\n", "f.yaml"),
+                   "f.yaml:4:40: field 'hosts[1].run[0]': 'center T' needs a team, red or blue, got 'center green'");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [center red]}\n"
+                                       "  - {name: c, address: 10.0.0.4, run: [center red]}\n", "f.yaml"),
+                   "f.yaml:5:40: field 'hosts[2].run[0]': team red's command center runs twice");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: s2, address: 10.0.0.3, run: [bridge]}\n", "f.yaml"),
                    "a fleet runs exactly one bridge; this one has 2");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");

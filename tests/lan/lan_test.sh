@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # A 3v3 match across a LAN of network namespaces (tests/lan/netns.sh): the bridge in the sim
-# host, each agent in its vehicle's namespace, the recorder in the base station, every host
+# host, each agent in its vehicle's namespace, the recorder and red's command center (red is
+# PFSM-DRL: its agents decide on the center's P) in the base station, every host
 # started with `swarm launch --host NAME deploy/fleets/lan-3v3.yaml`. Three runs: multicast
 # discovery on eth0, the unicast peer list, multicast with DDS Security on; all three on
 # Cyclone DDS, then multicast and peers on Fast DDS (one vendor per fleet). Each time: the
 # lockstep match ends, and whether it had the in-process outcome and length of the same seed
-# is printed (it does in most runs, not all), no tick ran on the timeout, the recorder on the base station saw the
-# match, each process's participant used eth0's address, and no DDS socket of ours was
+# is printed (it does in most runs, not all), no tick ran on the timeout, red's agents were served P by
+# the center, the recorder on the base station saw the match, each process's participant used eth0's address, and no DDS socket of ours was
 # opened in the machine's own namespace.
 # Usage: lan_test.sh BIN_DIR SOURCE_DIR        (exit 77: skipped, no root or no netns)
 set -u
@@ -20,7 +21,7 @@ source tests/support/checks.sh
 fleet=deploy/fleets/lan-3v3.yaml
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
 echo "LAN: ${#LAN_HOSTS[@]} hosts in namespaces ${LAN_PREFIX}*, bridge br0 in ${LAN_PREFIX}sw"
-local_outcome=$("$LAN_BIN/swarm-play" --red fsm --blue ifelse --matches 1 --seed 1 | awk '/^match/ {print $2, $6, $8}')
+local_outcome=$(lan_in_process "$run/eval")  # red PFSM-DRL (the shipped model) vs blue FSM
 
 # The third run: multicast, with DDS Security (swarm security init; every participant its
 # own certificate and permissions, discovery and payloads encrypted).
@@ -47,7 +48,7 @@ for vm in $modes; do
   sim=${LAN_PID[sim]}
   sleep 3
   # Our processes' sockets live in the namespaces: none in the machine's own.
-  ours=$(ss -uanp 2> /dev/null | grep -cE '"swarm-(agent|bridge|record)"')
+  ours=$(ss -uanp 2> /dev/null | grep -cE '"swarm-(agent|bridge|record|center|alive)"')
   wait "$sim"
   check "$mode: the sim host's launch exits 0" $?
   LAN_PID[sim]=
@@ -66,6 +67,12 @@ for vm in $modes; do
   check "$mode: no lockstep tick ran on the timeout (late_ticks 0)" $?
   [[ $ours -eq 0 ]]
   check "$mode: no swarm socket in the machine's own namespace ($ours found)" $?
+  # Red decides on the P of its command center on the base station (observation -> center -> P).
+  served=$(grep -ho "[0-9]* P served," "$run/$mode"/red[123]/agent-0[123].log | awk '{s += $1} END {print s + 0}')
+  [[ $served -gt 50 ]]
+  check "$mode: red's agents were served P by the center on the base station ($served P)" $?
+  grep -q "center red: .*${LAN_ADDR[base]//./\\.}" "$run/$mode/base/center-red.log"
+  check "$mode: the command center used the base station's eth0 address" $?
   for h in red1 red2 red3 blue1 blue2 blue3; do
     grep -q "^figures 1 " "$run/$mode/$h"/agent-*.log
     check "$mode: the agent on $h played the match" $?

@@ -97,6 +97,15 @@ lan_dropped() {
   done | awk '{s += $1} END {print s + 0}'
 }
 
+# lan_in_process DIR: "1 OUTCOME ticks" of the fleet's match (deploy/manifests/3v3-pfsm.yaml,
+# seed 1: red PFSM-DRL with the shipped model vs blue FSM) played in process (swarm eval).
+lan_in_process() {
+  timeout 120 "$LAN_BIN/swarm-eval" --deciders pfsm-drl --sizes 3 --games 1 --seed 1 \
+    --model deploy/models/pfsm-drl.pt -o "$1" --no-plots --log-level warn > /dev/null 2>&1
+  awk -F, 'NR == 2 {o = ($4 == "red") ? "OUTCOME_RED_WIN" : ($4 == "blue") ? "OUTCOME_BLUE_WIN" : "OUTCOME_DRAW"
+    print 1, o, $5}' "$1/games.csv" 2> /dev/null
+}
+
 lan_down() {
   local h pid
   for h in "${!LAN_PID[@]}"; do

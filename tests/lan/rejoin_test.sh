@@ -23,7 +23,7 @@ check() {
   if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); echo "ok: $1"; else failures=$((failures + 1)); echo "FAIL: $1"; fi
 }
 fleet=$run/fleet.yaml
-sed "s|^manifest: .*|manifest: tests/agent/braking.yaml|; s/^backend: cyclone/backend: $backend/" \
+sed "s|^manifest: .*|manifest: tests/agent/braking.yaml|; s|, center red||; s/^backend: cyclone/backend: $backend/" \
   deploy/fleets/lan-3v3.yaml > "$fleet"
 lan_up "$fleet" || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
 printf 'kind: lan\ninterface: eth0\ndiscovery: multicast\nmax_participants_per_host: 16\n' > "$run/net.yaml"
