@@ -13,6 +13,7 @@ swarm_command(topics SOURCES cli/topics_main.cpp LIBS swarm_cli)
 swarm_command(echo SOURCES cli/echo_main.cpp LIBS swarm_cli spdlog::spdlog)
 swarm_command(demo SOURCES cli/demo_main.cpp LIBS swarm_cli spdlog::spdlog)
 swarm_command(alive SOURCES cli/alive_main.cpp LIBS swarm_cli spdlog::spdlog)
+swarm_command(discovery-server SOURCES cli/discovery_server_main.cpp LIBS swarm_cli spdlog::spdlog fmt::fmt)
 
 # MCAP recording library and the record/replay/info commands (issue #6).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mcap/CMakeLists.txt)

@@ -20,6 +20,7 @@ constexpr Verb kVerbs[] = {
     {"launch", "run a manifest's matches: the bridge and one process per agent, with a result table"},
     {"security", "DDS Security for a fleet: security init (CAs, certificates, signed permissions), security verify"},
     {"alive", "which vehicles are up, down or destroyed, from their agents' states (a base station's view)"},
+    {"discovery-server", "the Fast DDS discovery server of a LAN profile with 'discovery: server'"},
     {"agent", "one vehicle's PFSM decision making as its own DDS participant"},
     {"play", "matches between deciders in process (no DDS): win rates, jitter, deadlock"},
     {"train", "train the network (or PFSM-RL's linear policy) with PPO, in process, against the FSM"},

@@ -108,16 +108,23 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
     r.fail(root["domain"], fmt::format("field 'domain': {} is not in 0..{}", f.domain_id, dds::kMaxDomainId));
   if (auto n = root["network"]) {
     if (!n.IsMap()) r.fail(n, "field 'network' must be a mapping like {interface: eth0, discovery: multicast}");
-    r.only(n, {"interface", "discovery", "max_participants_per_host"}, "network.");
+    r.only(n, {"interface", "discovery", "server", "max_participants_per_host"}, "network.");
     f.interface_name = r.get<std::string>(n, "interface", f.interface_name, "network.");
     auto d = r.get<std::string>(n, "discovery", "multicast", "network.");
     if (d == "multicast") {
       f.discovery = Fleet::Discovery::multicast;
     } else if (d == "peers") {
       f.discovery = Fleet::Discovery::peers;
+    } else if (d == "server") {
+      f.discovery = Fleet::Discovery::server;
+      f.server_host = r.get<std::string>(n, "server", "", "network.");
+      if (f.server_host.empty())
+        r.fail(n["discovery"], "field 'network.discovery': 'server' needs field 'network.server' (the host that runs it)");
     } else {
-      r.fail(n["discovery"], fmt::format("field 'network.discovery': expected multicast or peers, got '{}'", d));
+      r.fail(n["discovery"], fmt::format("field 'network.discovery': expected multicast, peers or server, got '{}'", d));
     }
+    if (n["server"] && f.discovery != Fleet::Discovery::server)
+      r.fail(n["server"], "field 'network.server': only with 'discovery: server'");
     f.max_participants_per_host = r.get<int>(n, "max_participants_per_host", f.max_participants_per_host, "network.");
     if (f.max_participants_per_host < 1 || f.max_participants_per_host > 1000)
       r.fail(n["max_participants_per_host"], "field 'network.max_participants_per_host' must be in 1..1000");
@@ -170,6 +177,14 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
     f.hosts.push_back(std::move(h));
   }
   if (bridges != 1) throw Error(fmt::format("{}: a fleet runs exactly one bridge; this one has {}", source, bridges));
+  if (f.discovery == Fleet::Discovery::server) {
+    const auto& n = root["network"]["server"];
+    if (!f.host(f.server_host))
+      r.fail(n, fmt::format("field 'network.server': no host named '{}' in 'hosts'", f.server_host));
+    if (f.backend != "fast")
+      r.fail(root["network"]["discovery"],
+             fmt::format("field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is {})", f.backend));
+  }
   return f;
 }
 
@@ -194,8 +209,9 @@ dds::NetworkProfile host_profile(const Fleet& f, const FleetHost& h) {
   p.kind = dds::NetworkProfile::Kind::lan;
   p.interface_name = h.interface_name;
   p.multicast = f.discovery == Fleet::Discovery::multicast;
-  if (!p.multicast)
+  if (f.discovery == Fleet::Discovery::peers)
     for (const auto& other : f.hosts) p.peers.push_back(other.address);
+  if (f.discovery == Fleet::Discovery::server) p.discovery_server = f.host(f.server_host)->address;
   p.max_participants_per_host = f.max_participants_per_host;
   p.source = f.source + " (host " + h.name + ")";
   return p;
@@ -204,7 +220,10 @@ dds::NetworkProfile host_profile(const Fleet& f, const FleetHost& h) {
 std::string profile_yaml(const dds::NetworkProfile& p) {
   std::string out = fmt::format("# generated from {}\nname: {}\n", p.source, p.name);
   if (p.kind == dds::NetworkProfile::Kind::loopback) return out + "kind: loopback\n";
-  out += fmt::format("kind: lan\ninterface: {}\ndiscovery: {}\n", p.interface_name, p.multicast ? "multicast" : "peers");
+  out += fmt::format("kind: lan\ninterface: {}\ndiscovery: {}\n", p.interface_name,
+                     p.multicast ? "multicast" : !p.discovery_server.empty() ? "server" : "peers");
+  if (!p.discovery_server.empty())
+    out += fmt::format("server: {}\nserver_port: {}\n", p.discovery_server, p.discovery_server_port);
   if (!p.peers.empty()) {
     out += "peers: [";
     for (std::size_t i = 0; i < p.peers.size(); ++i) out += (i ? ", " : "") + p.peers[i];

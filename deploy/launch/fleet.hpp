@@ -34,8 +34,9 @@ struct Fleet {
   std::string backend = "cyclone";
   int domain_id = 0;
   std::string interface_name = "eth0";
-  enum class Discovery { multicast, peers };
+  enum class Discovery { multicast, peers, server };  // server: Fast DDS discovery server
   Discovery discovery = Discovery::multicast;
+  std::string server_host;  // discovery server: the host that runs it (`swarm discovery-server`)
   int max_participants_per_host = 16;
   std::string red_partition = "red", blue_partition = "blue";
   std::string security;  // a folder made by `swarm security init`; "" is off

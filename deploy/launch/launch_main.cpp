@@ -259,6 +259,14 @@ int main(int argc, char** argv) {
           throw swarm::Error(fmt::format("{}: host {} runs 'center {}', but manifest {} gives team {} no model (decider {})",
                                          fleet->source, where->name, team, manifest_path, team, t->decider));
       }
+    // A fleet with a discovery server: its host starts it before anything else.
+    if (fleet && fleet->discovery == swarm::launch::Fleet::Discovery::server && fleet->server_host == host->name) {
+      std::vector<std::string> args{"discovery-server", "--backend", m.backend, "--domain", std::to_string(domain),
+                                    "--log-level", log_level};
+      args.insert(args.end(), net.begin(), net.end());
+      secure(args, "discovery-server");
+      launch("discovery-server", args, false);
+    }
     // Each pfsm-drl team with a model gets its command center, started first.
     for (const auto* t : {&m.red, &m.blue}) {
       std::string team = t == &m.red ? "red" : "blue";

@@ -63,6 +63,8 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
                         {{s(t::kAgentState), s(t::kTransition), s(t::kTeamSignal)}, {part}}}});
       }
     }
+  // A discovery server (Fast DDS) is a participant of the fleet with no endpoints.
+  if (f.discovery == launch::Fleet::Discovery::server) out.push_back({"discovery-server", "", {}, {}});
   for (const auto* team : {"red", "blue"}) {
     const auto& part = std::string(team) == "red" ? f.red_partition : f.blue_partition;
     out.push_back({fmt::format("center-{}", team), team, {{{s(t::kTransition)}, {part}}},
@@ -73,30 +75,32 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
 
 std::string subject_name(const std::string& participant) { return fmt::format("CN={},O=swarm", participant); }
 
-std::string governance_xml(int domain_id) {
-  // Unauthenticated participants are refused; discovery, liveliness and metadata are
-  // encrypted; every topic's reads and writes are access-controlled and payloads encrypted.
+std::string governance_xml(int domain_id, const Protection& protect) {
+  // Unauthenticated participants are refused; discovery, liveliness, metadata and whole
+  // messages are protected as `protect` says; every topic's reads and writes are
+  // access-controlled and payloads encrypted.
+  const bool discovery = protect.discovery != "NONE";
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
     <domain_rule>
       <domains>
-        <id>{}</id>
+        <id>{0}</id>
       </domains>
       <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>
-      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
-      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <discovery_protection_kind>{1}</discovery_protection_kind>
+      <liveliness_protection_kind>{1}</liveliness_protection_kind>
+      <rtps_protection_kind>{3}</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>
-          <enable_discovery_protection>true</enable_discovery_protection>
-          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_discovery_protection>{4}</enable_discovery_protection>
+          <enable_liveliness_protection>{4}</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <metadata_protection_kind>{2}</metadata_protection_kind>
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
@@ -104,7 +108,7 @@ std::string governance_xml(int domain_id) {
   </domain_access_rules>
 </dds>
 )",
-                     domain_id);
+                     domain_id, protect.discovery, protect.metadata, protect.rtps, discovery ? "true" : "false");
 }
 
 std::string permissions_xml(const Participant& p, int domain_id, const std::string& not_before,

@@ -33,7 +33,18 @@ struct Participant {
 std::vector<Participant> participants(const launch::Fleet& f, int team_size);
 
 std::string subject_name(const std::string& participant);  // "CN=agent-1,O=swarm"
-std::string governance_xml(int domain_id);
+// What the governance protects beyond the payloads, which are always encrypted (AES-GCM):
+// each of these is "ENCRYPT", "SIGN" (AES-GMAC: authenticated, readable) or "NONE".
+//  - discovery: the secure builtin discovery endpoints (participant/endpoint announcements)
+//    and liveliness messages (discovery_ and liveliness_protection_kind, and the topics'
+//    enable_discovery_/enable_liveliness_protection);
+//  - metadata: each user submessage (DATA, HEARTBEAT, ACKNACK, GAP) as a whole, on top of
+//    its payload (metadata_protection_kind);
+//  - rtps: every RTPS message as a whole (rtps_protection_kind).
+struct Protection {
+  std::string discovery = "ENCRYPT", metadata = "ENCRYPT", rtps = "NONE";
+};
+std::string governance_xml(int domain_id, const Protection& protect = {});
 std::string permissions_xml(const Participant& p, int domain_id, const std::string& not_before,
                             const std::string& not_after);
 

@@ -10,6 +10,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cctype>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -75,7 +76,8 @@ void sign(const fs::path& in, const fs::path& out, const fs::path& dir, const fs
           log);
 }
 
-int init(const std::string& fleet_path, const std::string& out_dir, int days, bool force) {
+int init(const std::string& fleet_path, const std::string& out_dir, int days, bool force,
+         const swarm::security::Protection& protect) {
   auto fleet = swarm::launch::load_fleet(fleet_path);
   auto manifest = swarm::launch::load_manifest(fleet.manifest);
   fs::path dir(out_dir);
@@ -94,7 +96,7 @@ int init(const std::string& fleet_path, const std::string& out_dir, int days, bo
   };
   ca("identity_ca", "swarm identity CA");
   ca("permissions_ca", "swarm permissions CA");
-  write(dir / "governance.xml", swarm::security::governance_xml(fleet.domain_id));
+  write(dir / "governance.xml", swarm::security::governance_xml(fleet.domain_id, protect));
   sign(dir / "governance.xml", dir / "governance.p7s", dir, log);
   auto now = std::chrono::system_clock::now();
   auto until = now + std::chrono::hours(24 * days);
@@ -119,6 +121,8 @@ int init(const std::string& fleet_path, const std::string& out_dir, int days, bo
   }
   std::printf("%zu participants of fleet %s (domain %d), valid %d days; CA keys in %s (keep them off the vehicles)\n",
               list.size(), fleet.name.c_str(), fleet.domain_id, days, (dir / "ca").string().c_str());
+  std::printf("governance: payloads ENCRYPT, discovery and liveliness %s, metadata (submessages) %s, whole messages %s\n",
+              protect.discovery.c_str(), protect.metadata.c_str(), protect.rtps.c_str());
   return swarm::cli::kExitOk;
 }
 
@@ -158,10 +162,23 @@ int main(int argc, char** argv) {
   init_cmd->add_option("--out", out_dir, "folder to write (one sub-folder per participant, CA keys in ca/)")->required();
   init_cmd->add_option("--days", days, "validity of certificates and permissions")->capture_default_str()->check(CLI::Range(1, 3650));
   init_cmd->add_flag("--force", force, "replace the CAs of an existing folder");
+  // Payloads are always encrypted; what else the governance protects (docs/lan.md).
+  std::string discovery = "encrypt", metadata = "encrypt", rtps = "none";
+  init_cmd->add_option("--discovery-protection", discovery, "discovery and liveliness: encrypt or sign (authenticated, readable)")
+      ->capture_default_str()->check(CLI::IsMember({"encrypt", "sign"}));
+  init_cmd->add_option("--metadata-protection", metadata,
+                       "each user submessage on top of its encrypted payload: encrypt, sign or none")
+      ->capture_default_str()->check(CLI::IsMember({"encrypt", "sign", "none"}));
+  init_cmd->add_option("--rtps-protection", rtps, "every RTPS message as a whole: encrypt, sign or none")
+      ->capture_default_str()->check(CLI::IsMember({"encrypt", "sign", "none"}));
   auto* verify_cmd = app.add_subcommand("verify", "check a participant folder: certificate and signatures");
   verify_cmd->add_option("folder", folder, "a participant's folder (DIR/NAME)")->required();
   return swarm::cli::run(app, argc, argv, [&] {
-    if (*init_cmd) return init(fleet_path, out_dir, days, force);
+    auto upper = [](std::string v) {
+      for (auto& c : v) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      return v;
+    };
+    if (*init_cmd) return init(fleet_path, out_dir, days, force, {upper(discovery), upper(metadata), upper(rtps)});
     return verify(folder);
   });
 }

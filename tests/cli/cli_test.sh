@@ -12,10 +12,12 @@ source tests/support/checks.sh
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive perception train center eval; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive discovery-server perception train center eval; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
+expect 2 "--network loopback: the profile has no 'discovery: server'" -- "$bin/swarm" discovery-server
+expect 2 "the discovery server is a Fast DDS participant (--backend fast)" -- "$bin/swarm" discovery-server --backend cyclone
 expect 0 "@final struct Motion2D" -- "$bin/swarm" topics swarm/mocap/pose --idl
 expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" topics swarm/nope
 expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" echo swarm/nope

@@ -43,7 +43,7 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "domain: 300\n", "f.yaml"), "f.yaml:4:9: field 'domain': 300 is not in 0..230");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "backend: opendds\n", "f.yaml"), "f.yaml:4:10: field 'backend': expected fast or cyclone");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "network: {discovery: smoke}\n", "f.yaml"),
-                   "f.yaml:4:22: field 'network.discovery': expected multicast or peers, got 'smoke'");
+                   "f.yaml:4:22: field 'network.discovery': expected multicast, peers or server, got 'smoke'");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.300, run: [agent 1]}\n", "f.yaml"),
                    "f.yaml:4:25: field 'hosts[1].address': '10.0.0.300' is not an IPv4 address");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: sim, address: 10.0.0.3}\n", "f.yaml"), "host 'sim' is named twice");
@@ -82,6 +82,34 @@ TEST(Fleet, HostProfilesRoundTrip) {
   EXPECT_EQ(back.peers, p.peers);
   EXPECT_EQ(back.multicast, p.multicast);
   EXPECT_EQ(back.max_participants_per_host, p.max_participants_per_host);
+}
+
+TEST(Fleet, DiscoveryServer) {
+  const std::string head = "name: f\nbackend: fast\n";
+  const std::string hosts = "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
+                            "  - {name: r1, address: 10.0.0.3, run: [agent 1]}\n";
+  auto f = parse_fleet(head + "network: {discovery: server, server: sim}\n" + hosts, "f.yaml");
+  EXPECT_EQ(f.discovery, Fleet::Discovery::server);
+  EXPECT_EQ(f.server_host, "sim");
+  auto p = host_profile(f, *f.host("r1"));
+  EXPECT_FALSE(p.multicast);
+  EXPECT_TRUE(p.peers.empty());
+  EXPECT_EQ(p.discovery_server, "10.0.0.2");
+  auto back = dds::parse_profile(profile_yaml(p), "generated.yaml");
+  EXPECT_EQ(back.discovery_server, "10.0.0.2");
+  EXPECT_EQ(back.discovery_server_port, 11811);
+  // The server has a certificate of its own (no topics).
+  bool has = false;
+  for (const auto& q : security::participants(f, 1)) has |= q.name == "discovery-server" && q.publish.empty();
+  EXPECT_TRUE(has);
+  EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: server}\n" + hosts, "f.yaml"),
+                   "f.yaml:3:22: field 'network.discovery': 'server' needs field 'network.server'");
+  EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: server, server: base}\n" + hosts, "f.yaml"),
+                   "f.yaml:3:38: field 'network.server': no host named 'base' in 'hosts'");
+  EXPECT_ERROR_HAS(parse_fleet("name: f\nnetwork: {discovery: server, server: sim}\n" + hosts, "f.yaml"),
+                   "field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is cyclone)");
+  EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: peers, server: sim}\n" + hosts, "f.yaml"),
+                   "field 'network.server': only with 'discovery: server'");
 }
 
 TEST(FleetSecurity, PermissionsFollowTheTeams) {

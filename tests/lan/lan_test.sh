@@ -29,13 +29,15 @@ timeout 60 "$LAN_BIN/swarm-security" init $fleet --out "$run/sec" > "$run/sec.ou
 check "swarm security init makes the fleet's material" $?
 # fast-secure is left out by default: a secure Fast DDS lockstep match stalls in some runs
 # (README); SWL_MODES="fast-secure" runs it.
-modes=${SWL_MODES:-cyclone-multicast cyclone-peers cyclone-secure fast-multicast fast-peers}
+modes=${SWL_MODES:-cyclone-multicast cyclone-peers cyclone-secure fast-multicast fast-peers fast-server}
 for vm in $modes; do
   vendor=${vm%%-*}
   mode=$vm
   f="$run/$mode.yaml"
   if [[ $mode == *secure ]]; then
     sed "s|^security: none|security: $run/sec|; s/^backend: cyclone/backend: $vendor/" $fleet > "$f"
+  elif [[ $mode == *server ]]; then  # Fast DDS discovery server on the sim host
+    sed "s/discovery: multicast.*/discovery: server\n  server: sim/; s/^backend: cyclone/backend: $vendor/" $fleet > "$f"
   else
     sed "s/discovery: multicast/discovery: ${mode#*-}/; s/^backend: cyclone/backend: $vendor/" $fleet > "$f"
   fi
@@ -83,6 +85,12 @@ for vm in $modes; do
   disc=${disc/secure/multicast}
   grep -q "^discovery: $disc" "$run/$mode/red1/network.yaml"
   check "$mode: the generated profile says discovery $disc" $?
+  if [[ $mode == *server ]]; then
+    grep -q "discovery SERVER on ${LAN_ADDR[sim]}:11811" "$run/$mode/sim/discovery-server.log"
+    check "$mode: the sim host ran the discovery server on ${LAN_ADDR[sim]}:11811" $?
+    grep -q "discovery client of server ${LAN_ADDR[sim]}:11811" "$run/$mode/red1/agent-01.log"
+    check "$mode: the agent on red1 was a client of it" $?
+  fi
   if [[ $mode == *secure ]]; then
     grep -q "security $run/sec/agent-1" "$run/$mode/red1/agent-01.log"
     check "$mode: the agent on red1 ran with its own certificate and permissions" $?

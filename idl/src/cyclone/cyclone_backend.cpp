@@ -253,6 +253,10 @@ const ddsi_sertype_ops kSertypeOps = [] {
 namespace cyclone_config {
 std::string domain_config(const ParticipantOptions& o) {
   const auto& p = o.network;
+  if (!p.discovery_server.empty() || o.discovery_server)
+    throw Error(fmt::format("network profile {} ({}): 'discovery: server' is a Fast DDS option; Cyclone DDS has no "
+                            "discovery server (use multicast or peers, or --backend fast)",
+                            p.name, p.source));
   std::string iface = p.kind == NetworkProfile::Kind::loopback ? "lo" : p.interface_name;
   bool multicast = p.kind == NetworkProfile::Kind::lan && p.multicast;
   std::string peers;

@@ -50,13 +50,13 @@ NetworkProfile parse_profile(const std::string& yaml_text, const std::string& so
   p.source = source;
   p.name = std::filesystem::path(source).stem().string();
   static const std::set<std::string> known{"name", "kind", "interface", "discovery", "peers",
-                                           "max_participants_per_host"};
+                                           "max_participants_per_host", "server", "server_port"};
   for (const auto& kv : root) {
     auto key = kv.first.as<std::string>();
     if (!known.count(key))
       bad(source, kv.first,
           fmt::format("unknown field '{}' (known: name, kind, interface, discovery, peers, "
-                      "max_participants_per_host)",
+                      "max_participants_per_host, server, server_port)",
                       key));
   }
   if (root["name"]) p.name = scalar(source, root["name"], "name");
@@ -76,10 +76,32 @@ NetworkProfile parse_profile(const std::string& yaml_text, const std::string& so
       p.multicast = true;
     } else if (d == "peers") {
       p.multicast = false;
+    } else if (d == "server") {
+      p.multicast = false;
+      if (!root["server"])
+        bad(source, root["discovery"], "field 'discovery': 'server' needs field 'server' (the discovery server's IPv4 address)");
     } else {
       bad(source, root["discovery"],
-          fmt::format("field 'discovery': expected multicast or peers, got '{}'", d));
+          fmt::format("field 'discovery': expected multicast, peers or server, got '{}'", d));
     }
+  }
+  if (auto n = root["server"]) {
+    auto a = scalar(source, n, "server");
+    in_addr addr{};
+    if (inet_pton(AF_INET, a.c_str(), &addr) != 1)
+      bad(source, n, fmt::format("field 'server': '{}' is not an IPv4 address", a));
+    if (!root["discovery"] || root["discovery"].Scalar() != "server")
+      bad(source, n, "field 'server': only with 'discovery: server'");
+    p.discovery_server = a;
+  }
+  if (auto n = root["server_port"]) {
+    try {
+      p.discovery_server_port = n.as<int>();
+    } catch (const YAML::Exception&) {
+      bad(source, n, "field 'server_port' must be an integer");
+    }
+    if (p.discovery_server_port < 1024 || p.discovery_server_port > 65535)
+      bad(source, n, "field 'server_port' must be in 1024..65535");
   }
   if (auto peers = root["peers"]) {
     if (!peers.IsSequence()) bad(source, peers, "field 'peers' must be a list of IPv4 addresses");
@@ -103,11 +125,11 @@ NetworkProfile parse_profile(const std::string& yaml_text, const std::string& so
   if (p.kind == NetworkProfile::Kind::lan) {
     if (p.interface_name.empty())
       throw Error(fmt::format("{}: a lan profile needs field 'interface'", source));
-    if (!p.multicast && p.peers.empty())
+    if (!p.multicast && p.peers.empty() && p.discovery_server.empty())
       throw Error(fmt::format(
-          "{}: a lan profile needs 'discovery: multicast' or a 'peers' list, or nothing is found",
+          "{}: a lan profile needs 'discovery: multicast', a 'peers' list or 'discovery: server', or nothing is found",
           source));
-  } else if (!p.interface_name.empty() || p.multicast || !p.peers.empty()) {
+  } else if (!p.interface_name.empty() || p.multicast || !p.peers.empty() || !p.discovery_server.empty()) {
     throw Error(fmt::format(
         "{}: a loopback profile takes no interface, discovery or peers (it is 127.0.0.1 only)",
         source));
@@ -179,8 +201,8 @@ void validate(const NetworkProfile& p) {
   }
   if (p.interface_name.empty())
     throw Error(fmt::format("network profile {} ({}): a lan profile needs an interface", p.name, p.source));
-  if (!p.multicast && p.peers.empty())
-    throw Error(fmt::format("network profile {} ({}): a lan profile needs multicast discovery or peers",
+  if (!p.multicast && p.peers.empty() && p.discovery_server.empty())
+    throw Error(fmt::format("network profile {} ({}): a lan profile needs multicast discovery, peers or a discovery server",
                             p.name, p.source));
   if (if_nametoindex(p.interface_name.c_str()) == 0)
     throw Error(fmt::format("network profile {} ({}): interface '{}' does not exist on this host",

@@ -16,6 +16,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -173,6 +174,34 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, std::str
   wp.default_unicast_locator_list.push_back(udp_locator(address));
   if (o.network.kind == NetworkProfile::Kind::loopback) {
     b.initialPeersList.push_back(udp_locator("127.0.0.1"));
+  } else if (!o.network.discovery_server.empty()) {
+    // Discovery server: the SERVER (`swarm discovery-server`) listens for metatraffic on
+    // server:port under a GUID prefix fixed per domain; every other participant is its
+    // CLIENT and learns the others (and their endpoints) from it, with no multicast and
+    // no peer probing. The domain id is in the prefix: a server serves one domain.
+    eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+    const std::uint8_t bytes[12] = {'S', 'W', 'A', 'R', 'M', '-', 'D', 'S', static_cast<std::uint8_t>(o.domain_id), 0, 0, 1};
+    std::memcpy(prefix.value, bytes, sizeof bytes);
+    Locator_t server = udp_locator(o.network.discovery_server);
+    server.port = static_cast<std::uint32_t>(o.network.discovery_server_port);
+    if (o.discovery_server) {
+      if (address != o.network.discovery_server)
+        throw Error(fmt::format("Fast DDS discovery server: this host's address on {} is {}, not the profile's "
+                                "server {} (network profile {})",
+                                o.network.interface_name, address, o.network.discovery_server, o.network.source));
+      b.discovery_config.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SERVER;
+      wp.prefix = prefix;
+      b.metatrafficUnicastLocatorList.clear();
+      b.metatrafficUnicastLocatorList.push_back(server);
+    } else {
+      b.discovery_config.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+      eprosima::fastdds::rtps::RemoteServerAttributes r;
+      r.guidPrefix = prefix;
+      r.metatrafficUnicastLocatorList.push_back(server);
+      b.discovery_config.m_DiscoveryServers.push_back(r);
+      // Ping the server until it answers (default 450 ms).
+      b.discovery_config.discoveryServer_client_syncperiod = eprosima::fastrtps::Duration_t(0, 250'000'000);
+    }
   } else {
     for (const auto& peer : o.network.peers) b.initialPeersList.push_back(udp_locator(peer));
     if (o.network.multicast) {
@@ -385,8 +414,12 @@ class FastParticipant final : public Participant {
 
   std::string describe() const override {
     const auto& q = participant_->get_qos();
-    return fmt::format("Fast DDS, domain {}, profile {}, security {}, metatraffic {}, user {}, initial peers {} (x{} ids)",
-                       options_.domain_id, options_.network.name,
+    std::string server;
+    if (!options_.network.discovery_server.empty())
+      server = fmt::format(", discovery {} {}:{}", options_.discovery_server ? "SERVER on" : "client of server",
+                           options_.network.discovery_server, options_.network.discovery_server_port);
+    return fmt::format("Fast DDS, domain {}, profile {}{}, security {}, metatraffic {}, user {}, initial peers {} (x{} ids)",
+                       options_.domain_id, options_.network.name, server,
                        options_.security.enabled() ? options_.security.folder : "off",
                        locators_text(q.wire_protocol().builtin.metatrafficUnicastLocatorList),
                        locators_text(q.wire_protocol().default_unicast_locator_list),

@@ -16,6 +16,10 @@ struct NetworkProfile {
   std::string interface_name;           // lan: the one interface to use, e.g. "eth0"
   bool multicast = false;               // lan: SPDP multicast discovery on that interface
   std::vector<std::string> peers;       // lan: unicast discovery peers (IPv4 addresses)
+  // lan, Fast DDS only ("discovery: server"): every participant is a CLIENT of the discovery
+  // server at this address and port (`swarm discovery-server` on that host is the SERVER).
+  std::string discovery_server;
+  int discovery_server_port = 11811;
   int max_participants_per_host = 128;  // discovery probes this many participant ids per peer
   std::string source = "built-in";      // the file it was read from, for messages
 };

@@ -41,6 +41,9 @@ struct ParticipantOptions {
   NetworkProfile network = loopback_profile();
   std::string name = "swarm";
   SecurityFiles security;  // off unless a participant folder is named (--security)
+  // Fast DDS, a "discovery: server" profile: this participant is the SERVER (on the
+  // profile's discovery_server address), not one of its clients.
+  bool discovery_server = false;
 };
 
 struct EndpointOptions {
