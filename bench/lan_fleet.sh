@@ -11,7 +11,7 @@
 #    live vehicle and tick, median and p99 over each match (all ticks); then on decision ticks
 #    only: red's (sensors and clock out, observation -> center -> P -> agent decision ->
 #    command back: the P hop included) and blue's (the same without a command center).
-#    The median over the runs is printed.
+#    The median over the runs is printed; the cases take turns, run by run.
 #  - starts that did not get every vehicle's first command within the bridge's 30 s wait
 #    (late ticks > 0 on tick 0): "slow starts".
 # CASES: VENDOR:SECURITY words; SECURITY is off, on (the default governance of `swarm
@@ -21,7 +21,8 @@
 #   disc-sign   payloads encrypted, submessages unprotected, discovery signed
 #   rtps-sign   payloads encrypted, submessages unprotected, discovery encrypted, every
 #               RTPS message signed as a whole
-# Usage: bench/lan_fleet.sh [BIN_DIR] [RUNS] [CASES...]   (from the repository root)
+# Usage: bench/lan_fleet.sh [BIN_DIR] [RUNS] [CASES...]   (from the repository root;
+#        SWL_KEEP=DIR keeps every run's logs there)
 #        default CASES: cyclone:off cyclone:on fast:off fast:on
 set -u
 LAN_BIN=${1:-build/bin}
@@ -58,6 +59,9 @@ sec_dir() {
 
 printf "%-8s %-10s %4s  %-20s %-15s %-15s %-15s %-9s %-6s %s\n" vendor security runs "discovery s (max)" \
   "rtt p50/p99" "red+P p50/p99" "blue p50/p99" "P served" "slow" "outcomes"
+# The cases take turns (run 1 of every case, then run 2, ...), so that a change in the
+# machine's load (2 shared cores) falls on every case alike.
+declare -A slow outcomes
 for c in "${cases[@]}"; do
   vendor=${c%%:*} security=${c#*:}
   f="$run/$vendor-$security.yaml"
@@ -66,9 +70,13 @@ for c in "${cases[@]}"; do
     sd=$(sec_dir "$security") || { echo "swarm security init failed"; exit 1; }
     sed -i "s|^security: none|security: $sd|" "$f"
   fi
-  for k in disc p50 p99 rp50 rp99 bp50 bp99 served; do : > "$run/$k"; done
-  outcomes="" slow=0
-  for ((k = 1; k <= runs; k++)); do
+  mkdir -p "$run/fig/$c"
+  slow[$c]=0 outcomes[$c]=""
+done
+for ((k = 1; k <= runs; k++)); do
+  for c in "${cases[@]}"; do
+    vendor=${c%%:*} security=${c#*:}
+    f="$run/$vendor-$security.yaml" o="$run/fig/$c"
     d="$run/$vendor-$security-$k"
     t0=$(date +%s.%N)
     for h in "${LAN_HOSTS[@]}"; do
@@ -81,21 +89,26 @@ for c in "${cases[@]}"; do
     lan_stop red1 red2 red3 blue1 blue2 blue3 base
     b="$d/sim/bridge.log"
     t1=$(field first_tick_unix_s "$b")
-    [[ -n $t1 ]] && awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.3f\n", b - a}' >> "$run/disc"
-    field rtt_p50_ms "$b" >> "$run/p50"
-    field rtt_p99_ms "$b" >> "$run/p99"
-    field red_decision_rtt_p50_ms "$b" >> "$run/rp50"
-    field red_decision_rtt_p99_ms "$b" >> "$run/rp99"
-    field blue_decision_rtt_p50_ms "$b" >> "$run/bp50"
-    field blue_decision_rtt_p99_ms "$b" >> "$run/bp99"
-    grep -ho "[0-9]* P served," "$d"/red[123]/agent-0[123].log 2> /dev/null | awk '{s += $1} END {print s + 0}' >> "$run/served"
-    grep -q "tick 0 ran without every vehicle's command" "$b" 2> /dev/null && slow=$((slow + 1))
-    outcomes+="$(field outcome "$b" | sed 's/OUTCOME_//') "
-    [[ -n ${SWL_KEEP:-} ]] && cp -r "$d" "$SWL_KEEP/" 2> /dev/null
+    [[ -n $t1 ]] && awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.3f\n", b - a}' >> "$o/disc"
+    field rtt_p50_ms "$b" >> "$o/p50"
+    field rtt_p99_ms "$b" >> "$o/p99"
+    field red_decision_rtt_p50_ms "$b" >> "$o/rp50"
+    field red_decision_rtt_p99_ms "$b" >> "$o/rp99"
+    field blue_decision_rtt_p50_ms "$b" >> "$o/bp50"
+    field blue_decision_rtt_p99_ms "$b" >> "$o/bp99"
+    grep -ho "[0-9]* P served," "$d"/red[123]/agent-0[123].log 2> /dev/null | awk '{s += $1} END {print s + 0}' >> "$o/served"
+    grep -q "tick 0 ran without every vehicle's command" "$b" 2> /dev/null && slow[$c]=$((slow[$c] + 1))
+    outcomes[$c]+="$(field outcome "$b" | sed 's/OUTCOME_//') "
+    [[ -n ${SWL_KEEP:-} ]] && mkdir -p "$SWL_KEEP" && cp -r "$d" "$SWL_KEEP/"
+    rm -rf "$d"
   done
+done
+for c in "${cases[@]}"; do
+  vendor=${c%%:*} security=${c#*:} o="$run/fig/$c"
+  touch "$o"/{disc,p50,p99,rp50,rp99,bp50,bp99,served}
   printf "%-8s %-10s %4s  %-20s %-15s %-15s %-15s %-9s %-6s %s\n" "$vendor" "$security" "$runs" \
-    "$(median < "$run/disc") ($(sort -g "$run/disc" | tail -1))" "$(median < "$run/p50")/$(median < "$run/p99")" \
-    "$(median < "$run/rp50")/$(median < "$run/rp99")" "$(median < "$run/bp50")/$(median < "$run/bp99")" \
-    "$(median < "$run/served")" "$slow" "$outcomes"
+    "$(median < "$o/disc") ($(sort -g "$o/disc" | tail -1))" "$(median < "$o/p50")/$(median < "$o/p99")" \
+    "$(median < "$o/rp50")/$(median < "$o/rp99")" "$(median < "$o/bp50")/$(median < "$o/bp99")" \
+    "$(median < "$o/served")" "${slow[$c]}" "${outcomes[$c]}"
 done
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
