@@ -6,6 +6,7 @@
 // multicast on the LAN interface. Fast DDS headers stay in this file.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -385,6 +386,15 @@ class FastParticipant final : public Participant {
     if (const char* v = std::getenv("ROS_DISCOVERY_SERVER"); v && *v)
       throw Error("Fast DDS: ROS_DISCOVERY_SERVER is set; it would replace the network profile's "
                   "discovery. Unset it (a discovery server is a LAN profile option)");
+    // Diagnostics: SWARM_FASTDDS_LOG=warning (or info, where the library was built with it)
+    // lets Fast DDS print its warnings too (default: errors only), e.g. the security plugins'.
+    if (const char* v = std::getenv("SWARM_FASTDDS_LOG"); v && *v) {
+      std::string level(v);
+      if (level == "warning") fdds::Log::SetVerbosity(fdds::Log::Kind::Warning);
+      else if (level == "info") fdds::Log::SetVerbosity(fdds::Log::Kind::Info);
+      else if (level != "error")
+        throw Error(fmt::format("SWARM_FASTDDS_LOG={}: expected error, warning or info", level));
+    }
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     std::string address;
     auto pq = fastdds_config::participant_qos(o, address);
