@@ -242,9 +242,19 @@ int main(int argc, char** argv) {
       }
       return true;
     };
+    // A start-up failure's trace: no clock at all after 10 s (what DDS matched by then).
+    const auto started = std::chrono::steady_clock::now();
+    bool said_no_clock = false;
     while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end)) {
       std::unique_lock lock(in.m);
-      if (!in.cv.wait_for(lock, 100ms, [&] { return !in.ticks.empty(); })) continue;
+      if (!in.cv.wait_for(lock, 100ms, [&] { return !in.ticks.empty(); })) {
+        if (!said_no_clock && in.match_id == 0 && std::chrono::steady_clock::now() - started > 10s) {
+          said_no_clock = true;
+          spdlog::warn("agent {}: no clock from the bridge after 10 s (clock writers matched {}, velocity readers matched {})",
+                       id, clock_r.matched(), vel_w.matched());
+        }
+        continue;
+      }
       auto c = in.ticks.back();  // a late agent answers the newest tick only
       in.ticks.clear();
       if (c.tick == last_tick && c.match_id == in.match_id) {

@@ -315,6 +315,20 @@ struct Bridge::Impl {
         bool complete = gather(w, c, cmds, fires, deadline, true);
         if (w.tick == 0)
           sum.first_tick_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        if (!complete && w.tick == 0) {
+          // Which vehicles never answered, and what DDS matched: a start-up failure's trace.
+          std::string missing;
+          {
+            std::lock_guard lock(m);
+            for (const auto& v : w.vehicles)
+              if (latest.find(v.id) == latest.end()) missing += (missing.empty() ? "" : ", ") + std::to_string(v.id);
+          }
+          std::string readers;
+          for (const auto& r : velocity_readers) readers += (readers.empty() ? "" : "/") + std::to_string(r.matched());
+          spdlog::warn("match {}: tick 0: no command yet from vehicle(s) {}; clock readers matched {}, velocity "
+                       "writers matched {} (default/red/blue partitions)",
+                       match_id, missing.empty() ? "none (late ones)" : missing, clock_writer.matched(), readers);
+        }
         if (!complete) {
           ++sum.late_ticks;
           if (sum.late_ticks == 1 || sum.late_ticks % 100 == 0)
