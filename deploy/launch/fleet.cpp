@@ -184,6 +184,11 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
     if (f.backend != "fast")
       r.fail(root["network"]["discovery"],
              fmt::format("field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is {})", f.backend));
+    // Tried: with DDS Security the clients of the server discovered (almost) nobody with
+    // Fast DDS 2.9 (docs/lan.md, Known limits). Refused rather than started broken.
+    if (!f.security.empty())
+      r.fail(root["security"], "field 'security': a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
+                               "its clients did not discover each other; docs/lan.md); use multicast or peers");
   }
   return f;
 }

@@ -263,8 +263,7 @@ int main(int argc, char** argv) {
     if (fleet && fleet->discovery == swarm::launch::Fleet::Discovery::server && fleet->server_host == host->name) {
       std::vector<std::string> args{"discovery-server", "--backend", m.backend, "--domain", std::to_string(domain),
                                     "--log-level", log_level};
-      args.insert(args.end(), net.begin(), net.end());
-      secure(args, "discovery-server");
+      args.insert(args.end(), net.begin(), net.end());  // never secure: the fleet reader refuses that
       launch("discovery-server", args, false);
     }
     // Each pfsm-drl team with a model gets its command center, started first.

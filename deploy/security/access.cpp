@@ -63,8 +63,6 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
                         {{s(t::kAgentState), s(t::kTransition), s(t::kTeamSignal)}, {part}}}});
       }
     }
-  // A discovery server (Fast DDS) is a participant of the fleet with no endpoints.
-  if (f.discovery == launch::Fleet::Discovery::server) out.push_back({"discovery-server", "", {}, {}});
   for (const auto* team : {"red", "blue"}) {
     const auto& part = std::string(team) == "red" ? f.red_partition : f.blue_partition;
     out.push_back({fmt::format("center-{}", team), team, {{{s(t::kTransition)}, {part}}},

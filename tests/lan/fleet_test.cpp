@@ -98,16 +98,14 @@ TEST(Fleet, DiscoveryServer) {
   auto back = dds::parse_profile(profile_yaml(p), "generated.yaml");
   EXPECT_EQ(back.discovery_server, "10.0.0.2");
   EXPECT_EQ(back.discovery_server_port, 11811);
-  // The server has a certificate of its own (no topics).
-  bool has = false;
-  for (const auto& q : security::participants(f, 1)) has |= q.name == "discovery-server" && q.publish.empty();
-  EXPECT_TRUE(has);
   EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: server}\n" + hosts, "f.yaml"),
                    "f.yaml:3:22: field 'network.discovery': 'server' needs field 'network.server'");
   EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: server, server: base}\n" + hosts, "f.yaml"),
                    "f.yaml:3:38: field 'network.server': no host named 'base' in 'hosts'");
   EXPECT_ERROR_HAS(parse_fleet("name: f\nnetwork: {discovery: server, server: sim}\n" + hosts, "f.yaml"),
                    "field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is cyclone)");
+  EXPECT_ERROR_HAS(parse_fleet(head + "security: sec\nnetwork: {discovery: server, server: sim}\n" + hosts, "f.yaml"),
+                   "f.yaml:3:11: field 'security': a secure fleet cannot use 'discovery: server'");
   EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: peers, server: sim}\n" + hosts, "f.yaml"),
                    "field 'network.server': only with 'discovery: server'");
 }
