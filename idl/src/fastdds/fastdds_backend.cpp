@@ -215,8 +215,14 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, std::str
     }
   }
   wp.participant_id = -1;
+  // 1 MiB socket buffers. On the transport descriptor: the participant-level sizes apply only
+  // to Fast DDS's built-in transports (off here); left at 0, the user transport got the
+  // system default (212992 bytes here) and dropped datagrams at start-up bursts (counted as
+  // UDP RcvbufErrors in the namespaced LAN, most with security on).
   pq.transport().send_socket_buffer_size = 1 << 20;
   pq.transport().listen_socket_buffer_size = 1 << 20;
+  udp->sendBufferSize = 1 << 20;
+  udp->receiveBufferSize = 1 << 20;
   // Probe this many participant ids on each peer: at least 128 on one host.
   udp->maxInitialPeersRange = static_cast<std::uint32_t>(o.network.max_participants_per_host);
   if (o.security.enabled()) {
