@@ -52,7 +52,8 @@ bool is_ipv4(const std::string& a) {
 }
 
 FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) r.fail(n, fmt::format("field '{}': expected 'bridge', 'record', 'monitor' or 'agent N'", field));
+  if (!n.IsScalar())
+    r.fail(n, fmt::format("field '{}': expected 'bridge', 'record', 'monitor', 'center red|blue' or 'agent N'", field));
   std::istringstream ss(n.Scalar());
   std::string word;
   ss >> word;
@@ -61,12 +62,16 @@ FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::stri
     p.kind = word == "bridge" ? FleetProcess::Kind::bridge : FleetProcess::Kind::record;
   } else if (word == "monitor") {
     p.kind = FleetProcess::Kind::monitor;
+  } else if (word == "center") {
+    p.kind = FleetProcess::Kind::center;
+    if (!(ss >> p.team) || (p.team != "red" && p.team != "blue"))
+      r.fail(n, fmt::format("field '{}': 'center T' needs a team, red or blue, got '{}'", field, n.Scalar()));
   } else if (word == "agent") {
     p.kind = FleetProcess::Kind::agent;
     if (!(ss >> p.id) || p.id < 1)
       r.fail(n, fmt::format("field '{}': 'agent N' needs a vehicle id N >= 1, got '{}'", field, n.Scalar()));
   } else {
-    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, monitor, agent N)", field, n.Scalar()));
+    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, monitor, center red|blue, agent N)", field, n.Scalar()));
   }
   std::string rest;
   if (ss >> rest) r.fail(n, fmt::format("field '{}': unexpected '{}' after '{}'", field, rest, word));
@@ -103,16 +108,23 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
     r.fail(root["domain"], fmt::format("field 'domain': {} is not in 0..{}", f.domain_id, dds::kMaxDomainId));
   if (auto n = root["network"]) {
     if (!n.IsMap()) r.fail(n, "field 'network' must be a mapping like {interface: eth0, discovery: multicast}");
-    r.only(n, {"interface", "discovery", "max_participants_per_host"}, "network.");
+    r.only(n, {"interface", "discovery", "server", "max_participants_per_host"}, "network.");
     f.interface_name = r.get<std::string>(n, "interface", f.interface_name, "network.");
     auto d = r.get<std::string>(n, "discovery", "multicast", "network.");
     if (d == "multicast") {
       f.discovery = Fleet::Discovery::multicast;
     } else if (d == "peers") {
       f.discovery = Fleet::Discovery::peers;
+    } else if (d == "server") {
+      f.discovery = Fleet::Discovery::server;
+      f.server_host = r.get<std::string>(n, "server", "", "network.");
+      if (f.server_host.empty())
+        r.fail(n["discovery"], "field 'network.discovery': 'server' needs field 'network.server' (the host that runs it)");
     } else {
-      r.fail(n["discovery"], fmt::format("field 'network.discovery': expected multicast or peers, got '{}'", d));
+      r.fail(n["discovery"], fmt::format("field 'network.discovery': expected multicast, peers or server, got '{}'", d));
     }
+    if (n["server"] && f.discovery != Fleet::Discovery::server)
+      r.fail(n["server"], "field 'network.server': only with 'discovery: server'");
     f.max_participants_per_host = r.get<int>(n, "max_participants_per_host", f.max_participants_per_host, "network.");
     if (f.max_participants_per_host < 1 || f.max_participants_per_host > 1000)
       r.fail(n["max_participants_per_host"], "field 'network.max_participants_per_host' must be in 1..1000");
@@ -133,6 +145,7 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
     throw Error(fmt::format("{}: field 'hosts' must be a non-empty list of {{name, address, run}}", source));
   std::set<std::string> names, addresses;
   std::set<int> agents;
+  std::set<std::string> centers;
   int bridges = 0;
   for (std::size_t i = 0; i < hosts.size(); ++i) {
     const auto& n = hosts[i];
@@ -156,13 +169,35 @@ Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
         if (p.kind == FleetProcess::Kind::bridge) ++bridges;
         if (p.kind == FleetProcess::Kind::agent && !agents.insert(p.id).second)
           r.fail(run[k], fmt::format("field '{}run[{}]': agent {} runs on two hosts", where, k, p.id));
+        if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
+          r.fail(run[k], fmt::format("field '{}run[{}]': team {}'s command center runs twice", where, k, p.team));
         h.processes.push_back(p);
       }
     }
     f.hosts.push_back(std::move(h));
   }
   if (bridges != 1) throw Error(fmt::format("{}: a fleet runs exactly one bridge; this one has {}", source, bridges));
+  if (f.discovery == Fleet::Discovery::server) {
+    const auto& n = root["network"]["server"];
+    if (!f.host(f.server_host))
+      r.fail(n, fmt::format("field 'network.server': no host named '{}' in 'hosts'", f.server_host));
+    if (f.backend != "fast")
+      r.fail(root["network"]["discovery"],
+             fmt::format("field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is {})", f.backend));
+    // Tried: with DDS Security the clients of the server discovered (almost) nobody with
+    // Fast DDS 2.9 (docs/lan.md, Known limits). Refused rather than started broken.
+    if (!f.security.empty())
+      r.fail(root["security"], "field 'security': a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
+                               "its clients did not discover each other; docs/lan.md); use multicast or peers");
+  }
   return f;
+}
+
+const FleetHost* center_host(const Fleet& f, const std::string& team) {
+  for (const auto& h : f.hosts)
+    for (const auto& p : h.processes)
+      if (p.kind == FleetProcess::Kind::center && p.team == team) return &h;
+  return nullptr;
 }
 
 Fleet load_fleet(const std::string& path) {
@@ -179,8 +214,9 @@ dds::NetworkProfile host_profile(const Fleet& f, const FleetHost& h) {
   p.kind = dds::NetworkProfile::Kind::lan;
   p.interface_name = h.interface_name;
   p.multicast = f.discovery == Fleet::Discovery::multicast;
-  if (!p.multicast)
+  if (f.discovery == Fleet::Discovery::peers)
     for (const auto& other : f.hosts) p.peers.push_back(other.address);
+  if (f.discovery == Fleet::Discovery::server) p.discovery_server = f.host(f.server_host)->address;
   p.max_participants_per_host = f.max_participants_per_host;
   p.source = f.source + " (host " + h.name + ")";
   return p;
@@ -189,7 +225,10 @@ dds::NetworkProfile host_profile(const Fleet& f, const FleetHost& h) {
 std::string profile_yaml(const dds::NetworkProfile& p) {
   std::string out = fmt::format("# generated from {}\nname: {}\n", p.source, p.name);
   if (p.kind == dds::NetworkProfile::Kind::loopback) return out + "kind: loopback\n";
-  out += fmt::format("kind: lan\ninterface: {}\ndiscovery: {}\n", p.interface_name, p.multicast ? "multicast" : "peers");
+  out += fmt::format("kind: lan\ninterface: {}\ndiscovery: {}\n", p.interface_name,
+                     p.multicast ? "multicast" : !p.discovery_server.empty() ? "server" : "peers");
+  if (!p.discovery_server.empty())
+    out += fmt::format("server: {}\nserver_port: {}\n", p.discovery_server, p.discovery_server_port);
   if (!p.peers.empty()) {
     out += "peers: [";
     for (std::size_t i = 0; i < p.peers.size(); ++i) out += (i ? ", " : "") + p.peers[i];

@@ -14,9 +14,10 @@
 namespace swarm::launch {
 
 struct FleetProcess {
-  enum class Kind { bridge, agent, record, monitor };  // monitor: `swarm alive`
+  enum class Kind { bridge, agent, record, monitor, center };  // monitor: `swarm alive`; center: `swarm center`
   Kind kind = Kind::agent;
-  int id = 0;  // agent: the vehicle id (1..2 * team_size, red first)
+  int id = 0;        // agent: the vehicle id (1..2 * team_size, red first)
+  std::string team;  // center: red or blue (a pfsm-drl team with a model in the manifest)
 };
 
 struct FleetHost {
@@ -33,8 +34,9 @@ struct Fleet {
   std::string backend = "cyclone";
   int domain_id = 0;
   std::string interface_name = "eth0";
-  enum class Discovery { multicast, peers };
+  enum class Discovery { multicast, peers, server };  // server: Fast DDS discovery server
   Discovery discovery = Discovery::multicast;
+  std::string server_host;  // discovery server: the host that runs it (`swarm discovery-server`)
   int max_participants_per_host = 16;
   std::string red_partition = "red", blue_partition = "blue";
   std::string security;  // a folder made by `swarm security init`; "" is off
@@ -42,6 +44,9 @@ struct Fleet {
 
   const FleetHost* host(const std::string& name) const;
 };
+
+// The host that runs team `team`'s command center, or nullptr.
+const FleetHost* center_host(const Fleet& f, const std::string& team);
 
 // Throws swarm::Error ("fleet.yaml:12:5: field 'hosts[3].run': ...").
 Fleet load_fleet(const std::string& path);

@@ -12,10 +12,12 @@ source tests/support/checks.sh
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
-for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive perception train center eval; do
+for c in topics echo demo bench record replay info render bridge sim scripted agent play launch security alive discovery-server perception train center eval; do
   expect 0 "Usage" -- "$bin/swarm" $c --help
 done
 expect 0 "swarm_idl::VehiclePose" -- "$bin/swarm" topics
+expect 2 "--network loopback: the profile has no 'discovery: server'" -- "$bin/swarm" discovery-server
+expect 2 "the discovery server is a Fast DDS participant (--backend fast)" -- "$bin/swarm" discovery-server --backend cyclone
 expect 0 "@final struct Motion2D" -- "$bin/swarm" topics swarm/mocap/pose --idl
 expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" topics swarm/nope
 expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" echo swarm/nope
@@ -45,6 +47,13 @@ expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "
 expect 2 "--host nope: no such host in deploy/fleets/lan-3v3.yaml (hosts: sim, base" -- "$bin/swarm" launch --host nope deploy/fleets/lan-3v3.yaml
 expect 0 "--network runs/" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
 expect 0 "discovery: multicast" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
+expect 0 "swarm-center --team red --model deploy/models/pfsm-drl.pt" -- "$bin/swarm" launch --host base deploy/fleets/lan-3v3.yaml --dry-run
+sed 's|^manifest: .*|manifest: deploy/manifests/3v3.yaml|' deploy/fleets/lan-3v3.yaml > "$tmp/f3.yaml"
+expect 2 "host base runs 'center red', but manifest deploy/manifests/3v3.yaml gives team red no model (decider fsm)" -- \
+  "$bin/swarm" launch --host red1 "$tmp/f3.yaml" --dry-run
+sed 's|, center red||' deploy/fleets/lan-3v3.yaml > "$tmp/f4.yaml"
+expect 2 "gives team red a model (P from a command center), but no host runs 'center red'" -- \
+  "$bin/swarm" launch --host red1 "$tmp/f4.yaml" --dry-run
 printf 'name: x\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge, agent 0]}\n' > "$tmp/f.yaml"
 expect 2 "f.yaml:3:48: field 'hosts[0].run[1]': 'agent N' needs a vehicle id N >= 1" -- "$bin/swarm" launch --host a "$tmp/f.yaml"
 expect 2 "not a folder (make one with \`swarm security init\`)" -- "$bin/swarm" echo swarm/mocap/pose --security /nonexistent
