@@ -38,7 +38,7 @@ class Collector final : public swarm::agent::MatrixServer {
 
 int run_bench(const std::string& model_file) {
   auto model = swarm::cc::load_model(model_file);
-  auto s = swarm::sim::load_scenario(std::string(SWARM_SOURCE_DIR) + "/deploy/scenarios/paper-3v3.yaml");
+  auto s = swarm::sim::load_scenario(swarm::cli::project_file("deploy/scenarios/paper-3v3.yaml"));
   std::printf("batched inference of %s (version %u): one call per team decision, ms\n", model_file.c_str(), model.version);
   std::printf("%-6s %-8s %8s %8s %8s %9s\n", "team", "threads", "median", "p99", "max", "enemies");
   for (int n : {3, 5, 10, 20}) {

@@ -132,11 +132,7 @@ int main(int argc, char** argv) {
     swarm::cli::setup_logging(log_level);
     torch::set_num_threads(1);
     auto s = scenario.load();
-    std::string cfg = config_file;
-    if (cfg.empty()) {
-      cfg = "deploy/train/ppo.yaml";
-      if (!std::ifstream(cfg)) cfg = std::string(SWARM_SOURCE_DIR) + "/" + cfg;
-    }
+    const std::string cfg = config_file.empty() ? swarm::cli::project_file("deploy/train/ppo.yaml") : config_file;
     cc::EvalSetup setup;
     setup.reward = cc::load_train_config(cfg).reward;
     setup.enemy = ag::parse_decider(enemy);

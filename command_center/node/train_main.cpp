@@ -36,11 +36,7 @@ int main(int argc, char** argv) {
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);
-    std::string path = config_file;
-    if (path.empty()) {
-      path = "deploy/train/ppo.yaml";
-      if (!std::ifstream(path)) path = std::string(SWARM_SOURCE_DIR) + "/" + path;
-    }
+    const std::string path = config_file.empty() ? swarm::cli::project_file("deploy/train/ppo.yaml") : config_file;
     auto config = swarm::cc::load_train_config(path);
     if (episodes > 0) config.episodes = episodes;
     if (matches > 0) config.matches_per_episode = matches;

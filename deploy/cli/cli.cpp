@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -61,6 +62,15 @@ std::vector<std::string> profile_dirs() {
   dirs.push_back(std::string(SWARM_SOURCE_DIR) + "/deploy/profiles");
 #endif
   return dirs;
+}
+
+std::string project_file(const std::string& relative) {
+  if (std::ifstream(relative)) return relative;
+#ifdef SWARM_SOURCE_DIR
+  std::string in_tree = std::string(SWARM_SOURCE_DIR) + "/" + relative;
+  if (std::ifstream(in_tree)) return in_tree;
+#endif
+  return relative;
 }
 
 void install_signal_handlers() {

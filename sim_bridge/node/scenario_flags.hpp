@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "swarm/cli/cli.hpp"
 #include "swarm/sim/scenario.hpp"
 
 namespace swarm::sim {
@@ -22,13 +23,7 @@ struct ScenarioFlags {
     app.add_option("--max-steps", max_steps, "time limit in steps (overrides the file)");
   }
   Scenario load() const {
-    std::string path = file;
-    if (path.empty()) {
-      path = "deploy/scenarios/paper-3v3.yaml";
-#ifdef SWARM_SOURCE_DIR
-      if (!std::ifstream(path)) path = std::string(SWARM_SOURCE_DIR) + "/" + path;
-#endif
-    }
+    const std::string path = file.empty() ? cli::project_file("deploy/scenarios/paper-3v3.yaml") : file;
     Scenario s = load_scenario(path);
     if (team_size > 0) s.red.count = s.blue.count = team_size;
     if (max_steps > 0) s.max_steps = max_steps;

@@ -36,6 +36,11 @@ void setup_logging(const std::string& level);
 // Folders searched for named network profiles: ./deploy/profiles, then the source tree's.
 std::vector<std::string> profile_dirs();
 
+// A default file of the project's (`deploy/train/ppo.yaml`, a scenario): `relative` from the
+// working directory when it is there, else from the source tree this build came from, else
+// `relative` as given (opening it then fails with that name).
+std::string project_file(const std::string& relative);
+
 // SIGINT/SIGTERM set this; long-running commands poll it.
 extern std::atomic<bool> g_stop;
 void install_signal_handlers();
