@@ -27,14 +27,11 @@ using swarm::Error;
 std::string scenario_path(const std::string& flag, const std::string& recorded) {
   if (!flag.empty()) return flag;
   const std::string name = recorded.empty() ? "paper-3v3" : recorded;
-  std::vector<std::string> tried;
-  for (const std::string& dir : {std::string("deploy/scenarios"), std::string(SWARM_SOURCE_DIR) + "/deploy/scenarios"}) {
-    auto p = dir + "/" + name + ".yaml";
-    if (std::ifstream(p)) return p;
-    tried.push_back(p);
-  }
-  throw Error(fmt::format("the recording's scenario '{}' is not in {} or {}: pass --scenario YAML", name, tried[0],
-                          tried[1]));
+  const std::string relative = "deploy/scenarios/" + name + ".yaml";
+  auto p = swarm::cli::project_file(relative);
+  if (std::ifstream(p)) return p;
+  throw Error(fmt::format("the recording's scenario '{}' is not in {} or {}/{}: pass --scenario YAML", name, relative,
+                          SWARM_SOURCE_DIR, relative));
 }
 
 }  // namespace
