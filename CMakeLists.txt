@@ -6,6 +6,13 @@ option(SWARM_WITH_CYCLONEDDS "Build the Cyclone DDS backend" ON)
 option(SWARM_BUILD_TESTS "Build the tests" ON)
 option(SWARM_BUILD_BENCH "Build the benchmarks" ON)
 option(SWARM_WERROR "Treat warnings as errors" OFF)
+# What a vehicle does not need: without libtorch no command center (train, center, eval);
+# without OpenCV no perception, synthetic camera or rendering; without AprilTag no perception
+# or synthetic camera. The DDS layer, the agent, the bridge and launch build with all three off.
+option(SWARM_WITH_TORCH "Build the command center (libtorch)" ON)
+option(SWARM_WITH_OPENCV "Build perception, the synthetic camera and rendering (OpenCV)" ON)
+option(SWARM_WITH_APRILTAG "Build perception and the synthetic camera (AprilTag)" ON)
+option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,18 +38,45 @@ endif()
 
 include(cmake/SwarmTarget.cmake)
 
+if(SWARM_SANITIZE)
+  # Every target, generated vendor code included; the vendors' own libraries are not rebuilt.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+set(SWARM_PERCEPTION OFF)
+if(SWARM_WITH_OPENCV AND SWARM_WITH_APRILTAG)
+  set(SWARM_PERCEPTION ON)
+endif()
+
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(SWARM_WITH_FASTDDS)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+endif()
+if(SWARM_WITH_CYCLONEDDS)
+  find_package(CycloneDDS REQUIRED)
+endif()
 
-add_subdirectory(idl)
-add_subdirectory(perception)
-add_subdirectory(sim_bridge)
-add_subdirectory(agent)
-add_subdirectory(command_center)
-add_subdirectory(deploy)
+# Layers, lowest first: each folder uses only those above it in this list.
+add_subdirectory(core)            # swarm::Error, the YAML reader
+add_subdirectory(idl)             # message types: IDL, plain structs, CDR codec
+add_subdirectory(dds)             # the vendor-neutral DDS layer and its backends
+add_subdirectory(sim_bridge/scenario)  # the scenario description and geometry
+add_subdirectory(cli)             # the `swarm` umbrella, shared flags, the DDS tools
+if(SWARM_PERCEPTION)
+  add_subdirectory(perception)    # AprilTag localisation, the synthetic camera
+endif()
+add_subdirectory(sim_bridge)      # the world stepper and the bridge node
+add_subdirectory(agent)           # the decision core, the DWA, the agent node
+if(SWARM_WITH_TORCH)
+  add_subdirectory(command_center)  # the network, PPO, train/center/eval
+endif()
+add_subdirectory(recording)       # MCAP record/replay/info, rendering
+add_subdirectory(deploy)          # launch, fleets, security
 if(SWARM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

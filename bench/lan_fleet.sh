@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark (prints figures): the 3v3 fleet of deploy/fleets/lan-3v3.yaml (red PFSM-DRL with
 # its command center on the base station, blue FSM) across a LAN of network namespaces
-# (tests/lan/netns.sh; needs root), each vendor without and with DDS Security, RUNS lockstep
+# (tests/deploy/lan/netns.sh; needs root), each vendor without and with DDS Security, RUNS lockstep
 # matches each:
 #  - discovery: from starting every host's `swarm launch --host` to the bridge's first tick
 #    answered by all six vehicles (every agent found the bridge, its teammates and, for red,
@@ -30,7 +30,7 @@ runs=${2:-3}
 if [[ $# -ge 2 ]]; then shift 2; else shift $#; fi
 cases=("$@")
 [[ ${#cases[@]} -gt 0 ]] || cases=(cyclone:off cyclone:on fast:off fast:on)
-source tests/lan/netns.sh
+source tests/deploy/lan/netns.sh
 run=$(mktemp -d)
 trap 'lan_down; rm -rf "$run"' EXIT
 fleet=deploy/fleets/lan-3v3.yaml

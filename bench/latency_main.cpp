@@ -35,7 +35,7 @@
 #include "cyclone/cyclone_config.hpp"
 #include "fastdds/fastdds_config.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/msg/command.hpp"
 #include "perception_bench.hpp"
 #include "replay_compare.hpp"

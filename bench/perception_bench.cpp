@@ -19,13 +19,13 @@
 #include <random>
 #include <thread>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/msg/camera.hpp"
 #include "swarm/msg/sensing.hpp"
 #include "swarm/perception/frame_message.hpp"
 #include "swarm/perception/localiser.hpp"
-#include "swarm/sim_camera/synthetic_camera.hpp"
+#include "swarm/perception/synthetic_camera.hpp"
 
 extern char** environ;
 
@@ -33,7 +33,7 @@ namespace swarm::bench {
 namespace {
 
 namespace sp = swarm::perception;
-namespace sc = swarm::sim_camera;
+namespace sc = swarm::perception;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 

@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 #include <cmath>
 
-#include "bridge.hpp"
+#include "swarm/sim/bridge.hpp"
 #include "sim_bench.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/sim/script.hpp"
 #include "swarm/sim/world.hpp"
 

@@ -13,12 +13,12 @@
 #include <thread>
 #include <cmath>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/agent/agent.hpp"
 #include "swarm/agent/observation.hpp"
 #include "swarm/agent/pose_fusion.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/msg/agent.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
@@ -54,7 +54,7 @@ struct Inbox {
 int main(int argc, char** argv) {
   CLI::App app{"One agent: the PFSM decision making of one vehicle, on DDS.", "swarm agent"};
   swarm::cli::DdsFlags dds;
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   std::string log_level = "info", team_name, decider_name = "fsm", policy_file, partition;
   int id = 0;
   double period_s = 0.2, run_s = 0, matrix_wait_ms = 50, center_wait_s = 0;

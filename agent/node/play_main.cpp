@@ -5,14 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/agent/match.hpp"
 #include "swarm/cli/cli.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Matches between two deciders in process, no DDS: outcomes, survivors, shots, jitter and deadlock.",
                "swarm play"};
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   std::string red = "pfsm-drl", blue = "fsm", log_level = "warn";
   std::uint64_t seed = 1;
   int matches = 20;

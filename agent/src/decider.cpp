@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::agent {
 

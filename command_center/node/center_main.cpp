@@ -12,7 +12,7 @@
 #include "swarm/agent/pfsm.hpp"
 #include "swarm/cc/ppo.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace {
 

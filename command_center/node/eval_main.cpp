@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cc/evaluate.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace {
 
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   double period_s = 0.2;
   bool no_plots = false, dds = false;
   int domain = 60;
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   app.add_option("--model", model_file, "pfsm-drl's network (swarm train's checkpoint); P^t without one");
   app.add_option("--policy", linear_file, "pfsm-rl's linear policy (swarm train --linear --export-linear); P^t without one");
   app.add_option("--deciders", deciders, "red's deciders to evaluate")->delimiter(',')->capture_default_str();

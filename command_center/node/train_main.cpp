@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <fstream>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cc/trainer.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Trains the network that serves P (PPO, in process, against the FSM enemy).", "swarm train"};
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   std::uint64_t seed = 0;
   bool resume = false, linear = false;
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   app.add_option("--config", config_file, "training config (default: deploy/train/ppo.yaml)");
   app.add_option("-o,--output", out, "checkpoint to write after every episode")->capture_default_str();
   app.add_option("--log", log_file, "per-episode CSV log (default: OUTPUT with .csv)");

@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "swarm/sim/yaml_fields.hpp"
+#include "swarm/core/yaml.hpp"
 
 namespace swarm::cc {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::cc {
 namespace {

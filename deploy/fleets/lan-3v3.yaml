@@ -2,7 +2,7 @@
 # and the motion capture), a base station (recorder, `swarm alive`, red's command center:
 # red is PFSM-DRL, its P comes from there), and one vehicle per agent. Each host runs
 #   swarm launch --host NAME deploy/fleets/lan-3v3.yaml
-# (deploy/systemd/ starts it on boot). tests/lan/ builds this very LAN in network namespaces.
+# (deploy/systemd/ starts it on boot). tests/deploy/lan/ builds this very LAN in network namespaces.
 name: lan-3v3
 manifest: deploy/manifests/3v3-pfsm.yaml   # the match: red pfsm-drl (model) vs blue fsm
 backend: cyclone                      # one vendor for the whole fleet (security needs it)

@@ -1,4 +1,4 @@
-#include "fleet.hpp"
+#include "swarm/launch/fleet.hpp"
 
 #include <arpa/inet.h>
 #include <yaml-cpp/yaml.h>
@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
 
 namespace swarm::launch {

@@ -21,10 +21,10 @@
 #include <sstream>
 #include <thread>
 
-#include "fleet.hpp"
-#include "manifest.hpp"
+#include "swarm/launch/fleet.hpp"
+#include "swarm/launch/manifest.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace {
 

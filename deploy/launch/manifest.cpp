@@ -1,4 +1,4 @@
-#include "manifest.hpp"
+#include "swarm/launch/manifest.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::launch {
 namespace {

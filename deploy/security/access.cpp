@@ -1,4 +1,4 @@
-#include "access.hpp"
+#include "swarm/security/access.hpp"
 
 #include <fmt/format.h>
 

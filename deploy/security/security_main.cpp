@@ -18,11 +18,11 @@
 
 #include <fmt/format.h>
 
-#include "../launch/fleet.hpp"
-#include "../launch/manifest.hpp"
-#include "access.hpp"
+#include "swarm/launch/fleet.hpp"
+#include "swarm/launch/manifest.hpp"
+#include "swarm/security/access.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 extern char** environ;
 

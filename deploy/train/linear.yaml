@@ -23,7 +23,7 @@ ppo:
   minibatch: 256           # ours
   entropy: 0.01            # ours
   max_grad_norm: 0.5       # ours
-  target_kl: 0             # ours: no early stop (the large step is the point; tests/cc/ppo_test.cpp)
+  target_kl: 0             # ours: no early stop (the large step is the point; tests/command_center/ppo_test.cpp)
   lambda1: 0.01            # ours: on the off-diagonal mass (||P||_1 of softmax rows is constant)
   lambda2: 0.05            # ours: lambda2 ||P - P^t||_F^2
 reward:                    # all ours: the paper gives the form, not the weights

@@ -12,9 +12,9 @@
 #include <fstream>
 #include <map>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/msg/sensing.hpp"
 #include "swarm/perception/frame_source.hpp"
 #include "swarm/perception/localiser.hpp"
@@ -46,7 +46,7 @@ bool worth_logging(std::uint64_t n) {
 int main(int argc, char** argv) {
   CLI::App app{"AprilTag localisation of one camera: vehicle poses on swarm/perception/pose.", "swarm perception"};
   swarm::cli::DdsFlags dds;
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   std::string log_level = "info", camera = "topic", config_file, calibration, method;
   int threads = 0, count = 0;
   double decimate = 0, folder_rate_hz = 10, timeout_s = 0, run_s = 0;

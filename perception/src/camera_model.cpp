@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <opencv2/calib3d.hpp>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::perception {
 

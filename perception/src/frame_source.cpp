@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/perception/frame_message.hpp"
 
 namespace swarm::perception {

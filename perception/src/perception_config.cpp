@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::perception {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::perception {
 namespace {

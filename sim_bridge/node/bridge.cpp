@@ -1,4 +1,4 @@
-#include "bridge.hpp"
+#include "swarm/sim/bridge.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -12,13 +12,16 @@
 #include <optional>
 #include <thread>
 
+#include "swarm/core/error.hpp"
 #include "swarm/msg/camera.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
+#include "swarm/sim/world.hpp"
+#ifdef SWARM_HAVE_SYNTHETIC_CAMERA
 #include "swarm/perception/frame_message.hpp"
 #include "swarm/perception/perception_config.hpp"
-#include "swarm/sim/world.hpp"
-#include "swarm/sim_camera/synthetic_camera.hpp"
+#include "swarm/perception/synthetic_camera.hpp"
+#endif
 
 namespace swarm::sim {
 
@@ -58,12 +61,21 @@ struct Bridge::Impl {
   std::deque<std::pair<double, msg::VehiclePose>> delayed;  // (due sim time, pose)
 
   // The synthetic overhead camera, when the scenario has one.
-  std::optional<sim_camera::SyntheticCamera> camera;
+#ifdef SWARM_HAVE_SYNTHETIC_CAMERA
+  std::optional<perception::SyntheticCamera> camera;
+#else
+  std::optional<int> camera;  // never set: this build has no synthetic camera
+#endif
   int tag_offset = 0;  // tag id = vehicle id - the config's id_offset
   std::uint32_t frames = 0;
 
   Impl(dds::Participant& p, Scenario s, BridgeOptions o) : participant(p), scenario(std::move(s)), options(o) {
     if (scenario.camera.enabled) {
+#ifndef SWARM_HAVE_SYNTHETIC_CAMERA
+      throw Error(fmt::format("scenario {}: it has a camera section, but this build has no synthetic camera "
+                              "(configured with SWARM_WITH_OPENCV or SWARM_WITH_APRILTAG off)",
+                              scenario.name));
+#else
       auto c = perception::load_perception_config(scenario.camera.config);
       std::vector<std::vector<cv::Point2d>> obstacles;
       for (const auto& poly : scenario.obstacles) {
@@ -71,12 +83,13 @@ struct Bridge::Impl {
         for (const auto& v : poly.vertices()) obstacles.back().emplace_back(v.x, v.y);
       }
       const auto& cs = scenario.camera;
-      camera.emplace(c.camera, c.tag, sim_camera::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, o.seed},
+      camera.emplace(c.camera, c.tag, perception::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, o.seed},
                      obstacles, scenario.vehicle_radius_m);
       tag_offset = c.id_offset;
       frame_writer = p.writer<msg::CameraFrame>(dds::topic::kCameraImage);
       spdlog::info("bridge: synthetic camera {} at {} Hz, {}x{} ({})", cs.camera_id, cs.rate_hz, c.camera.intrinsics.width_px,
                    c.camera.intrinsics.height_px, cs.config);
+#endif
     }
     pose_writer = p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
     detection_writer = p.writer<msg::Detections>(dds::topic::kDetections);
@@ -167,12 +180,14 @@ struct Bridge::Impl {
   }
 
   // What the overhead camera sees now: every live vehicle's tag at its true pose.
-  void publish_frame(const WorldState& w) {
-    std::vector<sim_camera::TagInView> tags;
+  void publish_frame([[maybe_unused]] const WorldState& w) {
+#ifdef SWARM_HAVE_SYNTHETIC_CAMERA
+    std::vector<perception::TagInView> tags;
     for (const auto& v : w.vehicles)
       if (v.alive) tags.push_back({v.id - tag_offset, v.p.x, v.p.y, v.yaw_rad});
     frame_writer.write(perception::to_message(camera->render(tags), static_cast<std::uint16_t>(scenario.camera.camera_id),
                                               frames++, sim_ns(w.time_s)));
+#endif
   }
 
   void publish_sensors(const WorldState& w, bool poses, bool detections) {

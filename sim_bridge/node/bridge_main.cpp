@@ -3,8 +3,8 @@
 
 #include <fstream>
 
-#include "bridge.hpp"
-#include "scenario_flags.hpp"
+#include "swarm/sim/bridge.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
 
 int main(int argc, char** argv) {
@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
                "detections, match status, combat events and the sim clock; takes velocity and fire commands.",
                "swarm bridge"};
   swarm::cli::DdsFlags dds;
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   swarm::sim::BridgeOptions o;
   std::string log_level = "info";
   app.add_flag("--lockstep", o.lockstep, "step as soon as every live vehicle's command for the tick has arrived");

@@ -5,7 +5,7 @@
 #include <map>
 #include <thread>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/world.hpp"
@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Scripted vehicles: answer the bridge's clock with the wander script's velocity and fire commands.",
                "swarm scripted"};
   swarm::cli::DdsFlags dds;
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   std::string log_level = "warn";
   std::uint64_t seed = 1;
   double run_s = 0;

@@ -4,15 +4,15 @@
 
 #include <chrono>
 
-#include "scenario_flags.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/sim/script.hpp"
 #include "swarm/sim/world.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Run headless matches in process with scripted or random vehicles.", "swarm sim"};
-  swarm::sim::ScenarioFlags scenario;
+  swarm::cli::ScenarioFlags scenario;
   std::string script = "chase", log_level = "info";
   std::uint64_t seed = 1;
   int matches = 1;

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "swarm/agent/metrics.hpp"
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/sim/rng.hpp"
 
 namespace swarm::agent {

@@ -7,9 +7,9 @@
 #include <set>
 #include <thread>
 
-#include "../support/dds_helpers.hpp"
-#include "../support/fill.hpp"
-#include "swarm/dds/error.hpp"
+#include "support/dds_helpers.hpp"
+#include "support/fill.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/msg/cdr.hpp"
 #include "swarm/msg/messages.hpp"
 

@@ -7,8 +7,8 @@
 
 #include <dds/dds.h>
 
-#include "../support/dds_helpers.hpp"
-#include "../support/fill.hpp"
+#include "support/dds_helpers.hpp"
+#include "support/fill.hpp"
 #include "Agent.h"
 #include "Camera.h"
 #include "Command.h"

@@ -2,14 +2,14 @@
 // profile, domain, backend or environment is refused with a message that says where.
 #include <gtest/gtest.h>
 
-#include "../support/errors.hpp"
+#include "support/errors.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-#include "../support/dds_helpers.hpp"
-#include "swarm/dds/error.hpp"
+#include "support/dds_helpers.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/dds/network_profile.hpp"
 #include "swarm/msg/sensing.hpp"
 

@@ -10,7 +10,7 @@
 
 #include <set>
 
-#include "../support/dds_helpers.hpp"
+#include "support/dds_helpers.hpp"
 #include "swarm/msg/agent.hpp"
 
 namespace swarm::dds {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../support/fill.hpp"
+#include "support/fill.hpp"
 #include "swarm/msg/messages.hpp"
 #include "swarm/msg/type_support.hpp"
 

@@ -9,7 +9,7 @@
 #include <regex>
 #include <sstream>
 
-#include "../support/fill.hpp"
+#include "support/fill.hpp"
 #include "swarm/msg/cdr.hpp"
 #include "swarm/msg/messages.hpp"
 #include "swarm/msg/type_support.hpp"

@@ -12,10 +12,10 @@
 #include <random>
 
 #include "swarm/perception/localiser.hpp"
-#include "swarm/sim_camera/synthetic_camera.hpp"
+#include "swarm/perception/synthetic_camera.hpp"
 
 namespace sp = swarm::perception;
-namespace sc = swarm::sim_camera;
+namespace sc = swarm::perception;
 
 namespace {
 

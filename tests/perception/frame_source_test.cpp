@@ -6,10 +6,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/perception/frame_message.hpp"
 #include "swarm/perception/frame_source.hpp"
-#include "temp_files.hpp"
+#include "support/temp_files.hpp"
 
 namespace sp = swarm::perception;
 using namespace std::chrono_literals;

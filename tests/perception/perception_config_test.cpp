@@ -4,9 +4,9 @@
 
 #include <fstream>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/perception/perception_config.hpp"
-#include "temp_files.hpp"
+#include "support/temp_files.hpp"
 
 namespace sp = swarm::perception;
 

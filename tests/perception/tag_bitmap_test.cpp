@@ -7,7 +7,7 @@ extern "C" {  // (common/image_u8.h has no C++ guard)
 
 #include <cstdlib>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/perception/tag_bitmap.hpp"
 
 namespace sp = swarm::perception;

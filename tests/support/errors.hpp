@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "swarm/dds/error.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::test {
 

@@ -12,7 +12,7 @@
 #include "swarm/agent/dwa.hpp"
 #include "swarm/agent/metrics.hpp"
 #include "swarm/msg/sensing.hpp"
-#include "swarm/sim/world.hpp"
+#include "swarm/sim/command.hpp"
 
 namespace swarm::agent {
 

@@ -25,7 +25,7 @@
 
 #include "swarm/sim/geometry.hpp"
 #include "swarm/sim/scenario.hpp"
-#include "swarm/sim/world.hpp"
+#include "swarm/sim/command.hpp"
 
 namespace swarm::agent {
 

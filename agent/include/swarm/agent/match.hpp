@@ -1,10 +1,12 @@
 // A whole match in process: the sim core and one AgentCore per vehicle, no DDS. This is the
 // path the trainer and the experiments take; the DDS agent node runs the same AgentCore.
+// (Library swarm_match: the only part of agent/ that steps the world.)
 #pragma once
 
 #include "swarm/agent/agent.hpp"
 #include "swarm/msg/agent.hpp"
 #include "swarm/msg/world.hpp"
+#include "swarm/sim/world.hpp"
 
 namespace swarm::agent {
 

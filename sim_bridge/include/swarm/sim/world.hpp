@@ -11,6 +11,7 @@
 
 #include "swarm/msg/sensing.hpp"
 #include "swarm/msg/world.hpp"
+#include "swarm/sim/command.hpp"
 #include "swarm/sim/rng.hpp"
 #include "swarm/sim/scenario.hpp"
 
@@ -43,15 +44,6 @@ struct WorldState {
   int alive(msg::Team t) const;
   Vehicle* find(std::uint16_t id);
   const Vehicle* find(std::uint16_t id) const;
-};
-
-// A velocity set-point; the vehicle accelerates towards it within its limits.
-struct Command {
-  double vx_mps = 0, vy_mps = 0;
-};
-
-struct FireRequest {
-  std::uint16_t shooter = 0, target = 0;
 };
 
 // Places the teams at random, without overlap, in their start regions.

@@ -1,0 +1,160 @@
+#include "swarm/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "swarm/core/error.hpp"
+#include "swarm/core/yaml.hpp"
+
+namespace swarm::sim {
+namespace {
+
+using yaml::Fields;
+
+Box read_box(Fields& f) {
+  Box b{{f.number("x_min_m", -1e6, 1e6), f.number("y_min_m", -1e6, 1e6)},
+        {f.number("x_max_m", -1e6, 1e6), f.number("y_max_m", -1e6, 1e6)}};
+  return b;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  Scenario s;
+  {
+    Fields f(root, source, "");
+    s.name = f.text("name");
+    {
+      auto a = f.sub("arena");
+      s.width_m = a.number("width_m", 1, 1e4);
+      s.height_m = a.number("height_m", 1, 1e4);
+    }
+    s.obstacles.clear();
+    auto obs = f.get("obstacles");
+    if (!obs.IsSequence()) f.fail(obs, "must be a list of boxes or polygons", "obstacles");
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      Fields o(obs[i], source, fmt::format("obstacles[{}]", i));
+      if (o.has("polygon")) {
+        auto pts = o.get("polygon");
+        std::vector<Vec2> v;
+        for (const auto& p : pts) {
+          if (!p.IsSequence() || p.size() != 2) o.fail(p, "each vertex is [x_m, y_m]", "polygon");
+          v.push_back({p[0].as<double>(), p[1].as<double>()});
+        }
+        if (v.size() < 3) o.fail(pts, "a polygon needs at least 3 vertices", "polygon");
+        s.obstacles.emplace_back(std::move(v));
+      } else {
+        auto b = read_box(o);
+        if (!(b.min.x < b.max.x && b.min.y < b.max.y))
+          throw Error(fmt::format("{}: field 'obstacles[{}]': the box is empty (min must be below max)", source, i));
+        s.obstacles.push_back(Polygon::box(b));
+      }
+    }
+    {
+      auto t = f.sub("teams");
+      for (auto [name, team] : {std::pair{"red", &s.red}, std::pair{"blue", &s.blue}}) {
+        auto tf = t.sub(name);
+        team->count = tf.integer("count", 1, 500);
+        auto start = tf.sub("start");
+        team->start = read_box(start);
+      }
+    }
+    {
+      auto v = f.sub("vehicle");
+      s.vehicle_radius_m = v.number("radius_m", 1e-3, 10);
+      s.max_speed_mps = v.number("max_speed_mps", 1e-3, 100);
+      s.max_accel_mps2 = v.number("max_accel_mps2", 1e-3, 1000);
+    }
+    {
+      auto w = f.sub("sensor");
+      s.detection_radius_m = w.number("detection_radius_m", 1e-3, 1e4);
+    }
+    {
+      auto w = f.sub("weapon");
+      s.attack_radius_m = w.number("attack_radius_m", 1e-3, 1e4);
+      s.attack_sector_deg = w.number("attack_sector_deg", 1e-3, 360);
+      s.missiles = w.integer("missiles", 0, 1000);
+      s.hit_probability = w.number("hit_probability", 0, 1);
+      s.missile_speed_mps = w.number("missile_speed_mps", 0, 1e4);
+      s.missile_max_flight_s = w.number("missile_max_flight_s", 0, 1e4);
+    }
+    {
+      auto t = f.sub("time");
+      s.dt_s = t.number("dt_s", 1e-4, 10);
+      s.max_steps = t.integer("max_steps", 1, 100'000'000);
+    }
+    {
+      auto b = f.sub("bridge");
+      s.pose_rate_hz = b.number("pose_rate_hz", 0.01, 1e4);
+      s.detection_rate_hz = b.number("detection_rate_hz", 0.01, 1e4);
+      s.mocap_noise_m = b.number("mocap_noise_m", 0, 10);
+      s.mocap_latency_s = b.number("mocap_latency_s", 0, 10);
+      s.mocap_dropout_start_s = b.number("mocap_dropout_start_s", -1, 1e6);
+      s.mocap_dropout_duration_s = b.number("mocap_dropout_duration_s", 0, 1e6);
+      s.command_timeout_s = b.number("command_timeout_s", 1e-3, 1e3);
+      s.lockstep_timeout_s = b.number("lockstep_timeout_s", 1e-3, 1e3);
+    }
+    if (f.has("camera")) {
+      auto c = f.sub("camera");
+      s.camera.enabled = true;
+      std::filesystem::path config = c.text("config");
+      if (config.is_relative()) config = std::filesystem::path(source).parent_path() / config;
+      s.camera.config = config.lexically_normal().string();
+      if (c.has("rate_hz")) s.camera.rate_hz = c.number("rate_hz", 0.01, 1e3);
+      if (c.has("camera_id")) s.camera.camera_id = c.integer("camera_id", 0, 65535);
+      if (c.has("exposure")) s.camera.exposure = c.number("exposure", 0.01, 100);
+      if (c.has("blur_sigma_px")) s.camera.blur_sigma_px = c.number("blur_sigma_px", 0, 100);
+      if (c.has("noise_sigma")) s.camera.noise_sigma = c.number("noise_sigma", 0, 255);
+    }
+  }
+  validate(s, source);
+  return s;
+}
+
+void validate(const Scenario& s, const std::string& source) {
+  auto fail = [&](const std::string& field, const std::string& why) {
+    throw Error(fmt::format("{}: field '{}': {}", source, field, why));
+  };
+  Box arena{{0, 0}, {s.width_m, s.height_m}};
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto& b = s.obstacles[i].bounds();
+    if (!arena.contains(b.min) || !arena.contains(b.max))
+      fail(fmt::format("obstacles[{}]", i), fmt::format("lies outside the {} x {} m arena", s.width_m, s.height_m));
+  }
+  for (auto [name, t] : {std::pair{"teams.red.start", &s.red}, std::pair{"teams.blue.start", &s.blue}}) {
+    const auto& b = t->start;
+    if (!(b.min.x < b.max.x && b.min.y < b.max.y)) fail(name, "the region is empty (min must be below max)");
+    if (!arena.contains(b.min) || !arena.contains(b.max)) fail(name, "lies outside the arena");
+    double area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+    double need = t->count * 4 * s.vehicle_radius_m * s.vehicle_radius_m * 4;
+    if (area < need) fail(name, fmt::format("too small for {} vehicles of radius {} m", t->count, s.vehicle_radius_m));
+  }
+  if (s.red.start.overlaps(s.blue.start)) fail("teams.blue.start", "overlaps the red start region");
+  if (s.attack_radius_m > s.detection_radius_m)
+    fail("weapon.attack_radius_m", "is beyond the detection radius: a target must be detected to be hit");
+  // No tunnelling: one step never moves a vehicle further than its radius.
+  if (s.max_speed_mps * s.dt_s > 10 * s.vehicle_radius_m)
+    fail("time.dt_s", "too long for the speed limit (a vehicle would cross 10 radii in one step)");
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("scenario {}: cannot open the file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+}  // namespace swarm::sim

@@ -1,0 +1,165 @@
+// Fleet files, the per-host profiles generated from them, and the DDS Security documents
+// of a fleet: pure, no sockets.
+#include <gtest/gtest.h>
+
+#include "support/errors.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "swarm/launch/fleet.hpp"
+#include "swarm/security/access.hpp"
+#include "swarm/core/error.hpp"
+#include "swarm/dds/security.hpp"
+
+namespace swarm::launch {
+namespace {
+
+using test::error_of;
+
+const std::string kShipped = std::string(SWARM_SOURCE_DIR) + "/deploy/fleets/lan-3v3.yaml";
+const std::string kHead = "name: f\nhosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n";
+
+TEST(Fleet, ShippedFleetParses) {
+  auto f = load_fleet(kShipped);
+  EXPECT_EQ(f.hosts.size(), 8u);
+  EXPECT_EQ(f.domain_id, 42);
+  EXPECT_EQ(f.discovery, Fleet::Discovery::multicast);
+  EXPECT_TRUE(f.security.empty());
+  ASSERT_NE(f.host("red2"), nullptr);
+  ASSERT_EQ(f.host("red2")->processes.size(), 1u);
+  EXPECT_EQ(f.host("red2")->processes[0].id, 2);
+  EXPECT_EQ(f.host("red2")->interface_name, "eth0");
+  EXPECT_EQ(f.host("nope"), nullptr);
+  // Red is PFSM-DRL: its command center runs on the base station.
+  ASSERT_NE(center_host(f, "red"), nullptr);
+  EXPECT_EQ(center_host(f, "red")->name, "base");
+  EXPECT_EQ(center_host(f, "blue"), nullptr);
+}
+
+TEST(Fleet, ErrorsNameFileLineAndField) {
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "domian: 3\n", "f.yaml"), "f.yaml:4:1: unknown field 'domian'");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "domain: 300\n", "f.yaml"), "f.yaml:4:9: field 'domain': 300 is not in 0..230");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "backend: opendds\n", "f.yaml"), "f.yaml:4:10: field 'backend': expected fast or cyclone");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "network: {discovery: smoke}\n", "f.yaml"),
+                   "f.yaml:4:22: field 'network.discovery': expected multicast, peers or server, got 'smoke'");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.300, run: [agent 1]}\n", "f.yaml"),
+                   "f.yaml:4:25: field 'hosts[1].address': '10.0.0.300' is not an IPv4 address");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: sim, address: 10.0.0.3}\n", "f.yaml"), "host 'sim' is named twice");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.2}\n", "f.yaml"), "10.0.0.2 is used by two hosts");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent 1, agent 1]}\n", "f.yaml"),
+                   "f.yaml:4:50: field 'hosts[1].run[1]': agent 1 runs on two hosts");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
+                   "'agent N' needs a vehicle id N >= 1");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
+                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N)");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [center green]}\n", "f.yaml"),
+                   "f.yaml:4:40: field 'hosts[1].run[0]': 'center T' needs a team, red or blue, got 'center green'");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [center red]}\n"
+                                       "  - {name: c, address: 10.0.0.4, run: [center red]}\n", "f.yaml"),
+                   "f.yaml:5:40: field 'hosts[2].run[0]': team red's command center runs twice");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: s2, address: 10.0.0.3, run: [bridge]}\n", "f.yaml"),
+                   "a fleet runs exactly one bridge; this one has 2");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");
+  EXPECT_ERROR_HAS(parse_fleet("name: f\n", "f.yaml"), "f.yaml: field 'hosts' must be a non-empty list");
+  EXPECT_ERROR_HAS(load_fleet("/nonexistent.yaml"), "fleet /nonexistent.yaml: cannot open the file");
+}
+
+TEST(Fleet, HostProfilesRoundTrip) {
+  auto f = load_fleet(kShipped);
+  auto p = host_profile(f, *f.host("blue3"));
+  EXPECT_EQ(p.kind, dds::NetworkProfile::Kind::lan);
+  EXPECT_TRUE(p.multicast);
+  EXPECT_TRUE(p.peers.empty());
+  f.discovery = Fleet::Discovery::peers;
+  p = host_profile(f, *f.host("blue3"));
+  EXPECT_FALSE(p.multicast);
+  ASSERT_EQ(p.peers.size(), 8u);  // every host, this one included
+  EXPECT_EQ(p.peers[0], "10.42.0.2");
+  auto back = dds::parse_profile(profile_yaml(p), "generated.yaml");
+  EXPECT_EQ(back.interface_name, "eth0");
+  EXPECT_EQ(back.peers, p.peers);
+  EXPECT_EQ(back.multicast, p.multicast);
+  EXPECT_EQ(back.max_participants_per_host, p.max_participants_per_host);
+}
+
+TEST(Fleet, DiscoveryServer) {
+  const std::string head = "name: f\nbackend: fast\n";
+  const std::string hosts = "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
+                            "  - {name: r1, address: 10.0.0.3, run: [agent 1]}\n";
+  auto f = parse_fleet(head + "network: {discovery: server, server: sim}\n" + hosts, "f.yaml");
+  EXPECT_EQ(f.discovery, Fleet::Discovery::server);
+  EXPECT_EQ(f.server_host, "sim");
+  auto p = host_profile(f, *f.host("r1"));
+  EXPECT_FALSE(p.multicast);
+  EXPECT_TRUE(p.peers.empty());
+  EXPECT_EQ(p.discovery_server, "10.0.0.2");
+  auto back = dds::parse_profile(profile_yaml(p), "generated.yaml");
+  EXPECT_EQ(back.discovery_server, "10.0.0.2");
+  EXPECT_EQ(back.discovery_server_port, 11811);
+  EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: server}\n" + hosts, "f.yaml"),
+                   "f.yaml:3:22: field 'network.discovery': 'server' needs field 'network.server'");
+  EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: server, server: base}\n" + hosts, "f.yaml"),
+                   "f.yaml:3:38: field 'network.server': no host named 'base' in 'hosts'");
+  EXPECT_ERROR_HAS(parse_fleet("name: f\nnetwork: {discovery: server, server: sim}\n" + hosts, "f.yaml"),
+                   "field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is cyclone)");
+  EXPECT_ERROR_HAS(parse_fleet(head + "security: sec\nnetwork: {discovery: server, server: sim}\n" + hosts, "f.yaml"),
+                   "f.yaml:3:11: field 'security': a secure fleet cannot use 'discovery: server'");
+  EXPECT_ERROR_HAS(parse_fleet(head + "network: {discovery: peers, server: sim}\n" + hosts, "f.yaml"),
+                   "field 'network.server': only with 'discovery: server'");
+}
+
+TEST(FleetSecurity, PermissionsFollowTheTeams) {
+  auto f = load_fleet(kShipped);
+  auto list = security::participants(f, 3);
+  ASSERT_EQ(list.size(), 11u);  // bridge, record, monitor, 6 agents, 2 command centers
+  auto find = [&](const std::string& n) -> const security::Participant& {
+    for (const auto& p : list)
+      if (p.name == n) return p;
+    ADD_FAILURE() << n;
+    return list[0];
+  };
+  const auto& red = find("agent-1");
+  EXPECT_EQ(red.team, "red");
+  for (const auto& r : red.publish) EXPECT_EQ(r.partitions, std::vector<std::string>{"red"});
+  const auto& blue = find("agent-4");
+  for (const auto& r : blue.publish) EXPECT_EQ(r.partitions, std::vector<std::string>{"blue"});
+  auto xml = security::permissions_xml(blue, 42, "2026-01-01T00:00:00", "2027-01-01T00:00:00");
+  EXPECT_NE(xml.find("<subject_name>CN=agent-4,O=swarm</subject_name>"), std::string::npos);
+  EXPECT_EQ(xml.find("<partition>red</partition>"), std::string::npos);  // blue never touches red
+  EXPECT_NE(xml.find("<default>DENY</default>"), std::string::npos);
+  // Only the bridge publishes poses and match status.
+  for (const auto& p : list)
+    for (const auto& r : p.publish)
+      for (const auto& t : r.topics)
+        if (t == "swarm/mocap/pose" || t == "swarm/world/status") {
+          EXPECT_EQ(p.name, "bridge");
+        }
+  // An agent reads its own vehicle's poses and detections only (per-vehicle partitions).
+  bool own_pose = false;
+  for (const auto& r : blue.subscribe)
+    for (const auto& t : r.topics)
+      if (t == "swarm/mocap/pose") own_pose = r.partitions == std::vector<std::string>{"vehicle/4"};
+  EXPECT_TRUE(own_pose);
+  // A team's command center writes that team's P, and only there.
+  const auto& center = find("center-red");
+  ASSERT_EQ(center.publish.size(), 1u);
+  EXPECT_EQ(center.publish[0].topics, std::vector<std::string>{"swarm/decision/transition"});
+  EXPECT_EQ(center.publish[0].partitions, std::vector<std::string>{"red"});
+  auto gov = security::governance_xml(42);
+  EXPECT_NE(gov.find("<allow_unauthenticated_participants>false"), std::string::npos);
+  EXPECT_NE(gov.find("<data_protection_kind>ENCRYPT"), std::string::npos);
+  EXPECT_NE(gov.find("<discovery_protection_kind>ENCRYPT"), std::string::npos);
+}
+
+TEST(FleetSecurity, MissingFilesAreNamed) {
+  EXPECT_ERROR_HAS(dds::load_security("/nonexistent-folder"), "not a folder");
+  auto dir = std::filesystem::temp_directory_path() / ("swarm-sec-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_ERROR_HAS(dds::load_security(dir.string()), "identity_ca.pem is missing");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swarm::launch

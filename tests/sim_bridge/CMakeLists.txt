@@ -1,0 +1,10 @@
+# tests/sim_bridge/: the scenario files, the world stepper (determinism), the bridge node.
+swarm_test(world_test SOURCES world_test.cpp LIBS swarm::sim)
+target_compile_definitions(world_test PRIVATE GOLDEN_HASH=10026063476321242959ull)
+swarm_test(scenario_test SOURCES scenario_test.cpp LIBS swarm::scenario)
+swarm_test(bridge_test SOURCES bridge_test.cpp LIBS swarm::bridge)
+if(SWARM_PERCEPTION)
+  target_link_libraries(bridge_test PRIVATE swarm::perception_io)
+  target_compile_definitions(bridge_test PRIVATE SWARM_HAVE_SYNTHETIC_CAMERA)
+endif()
+swarm_script_test(lockstep_test TIMEOUT 120)
