@@ -51,3 +51,10 @@ if(SWARM_WITH_TORCH)
 endif()
 add_subdirectory(recording)
 add_subdirectory(deploy)
+
+# The folders' layering, from the sources' #include lines (tests/layering/layering_test.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME layering_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layering_test PROPERTIES LABELS unit TIMEOUT 60)
+endif()

@@ -1,6 +1,7 @@
-// The error of the DDS layer and of configuration: thrown at set-up time (bad flag, bad
-// file, a participant that cannot apply its network profile), never from a data path.
-// `main` catches it at one seam (swarm/dds/cli.hpp) and exits with a message and code.
+// The project's one error type: bad input found at set-up time (a bad flag, a bad file, a
+// participant that cannot apply its network profile), never thrown from a data path.
+// Every command catches it at one seam (swarm::cli::run in swarm/cli/cli.hpp), which prints
+// the message and exits with code 2.
 #pragma once
 
 #include <stdexcept>
