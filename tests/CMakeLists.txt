@@ -38,6 +38,7 @@ function(swarm_script_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(idl)
 add_subdirectory(dds)
 add_subdirectory(cli)

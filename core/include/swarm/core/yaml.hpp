@@ -1,79 +1,105 @@
-// Reading one YAML mapping with errors that name the file, line, column and field, and
-// refusing unknown keys: the scenario loader and the training config share it.
+// The one YAML reader of every config file: open and parse, typed fields with their range,
+// unknown keys refused. Every error is a swarm::Error "file:line:col: field 'a.b': reason"
+// (no line:col where the node has none). Not thread-safe per object; allocates.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
-#include <exception>
+#include <cstdint>
+#include <optional>
 #include <set>
 #include <string>
-
-#include <fmt/format.h>
-
-#include "swarm/core/error.hpp"
+#include <string_view>
+#include <utility>
+#include <vector>
 
 namespace swarm::yaml {
 
-// Reads one mapping, refusing unknown keys and reporting file:line:column.
-class Fields {
+class Fields;
+
+// `text` parsed; `source` names it in errors ("source:line:col: malformed YAML: ...").
+YAML::Node parse(const std::string& text, const std::string& source);
+// The file parsed; `what` names it when it cannot be opened ("manifest PATH: cannot open the file").
+YAML::Node load_file(const std::string& path, const std::string& what);
+
+// One node and its field path ("hosts[1].run[0]"), read as a typed value.
+class Value {
  public:
-  Fields(const YAML::Node& node, std::string source, std::string path)
-      : node_(node), source_(std::move(source)), path_(std::move(path)) {
-    if (!node_.IsMap()) fail(node_, "must be a mapping");
-  }
-  Fields(const Fields&) = delete;
-  Fields& operator=(const Fields&) = delete;
-  ~Fields() noexcept(false) {
-    if (std::uncaught_exceptions()) return;
-    for (const auto& kv : node_) {
-      auto k = kv.first.as<std::string>();
-      if (!used_.count(k)) fail(kv.first, fmt::format("unknown field '{}'", k), k);
-    }
-  }
-  double number(const std::string& key, double lo, double hi) {
-    auto n = get(key);
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, "must be a number", key);
-    }
-    if (!(v >= lo && v <= hi)) fail(n, fmt::format("{} is out of range [{}, {}]", v, lo, hi), key);
-    return v;
-  }
-  int integer(const std::string& key, int lo, int hi) {
-    auto n = get(key);
-    int v = 0;
-    try {
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(n, "must be an integer", key);
-    }
-    if (v < lo || v > hi) fail(n, fmt::format("{} is out of range [{}, {}]", v, lo, hi), key);
-    return v;
-  }
-  std::string text(const std::string& key) { return get(key).as<std::string>(); }
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-  YAML::Node get(const std::string& key) {
-    used_.insert(key);
-    auto n = node_[key];
-    if (!n) fail(node_, fmt::format("missing field '{}'", key), key);
-    return n;
-  }
-  Fields sub(const std::string& key) { return Fields(get(key), source_, join(key)); }
-  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what, const std::string& key = {}) const {
-    auto m = n.Mark();
-    std::string where = m.line >= 0 ? fmt::format("{}:{}:{}", source_, m.line + 1, m.column + 1) : source_;
-    std::string field = key.empty() ? path_ : join(key);
-    throw Error(fmt::format("{}: {}{}", where, field.empty() ? "" : "field '" + field + "': ", what));
-  }
+  Value(YAML::Node node, std::string source, std::string path);
+
+  double number(double lo, double hi) const;
+  std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
+  bool boolean() const;
+  std::string text() const;  // a scalar; a list or mapping is refused
+  // A list; `what` says what it must be in the error ("a list of IPv4 addresses").
+  std::vector<Value> items(std::string_view what = "a list", std::size_t min_size = 0) const;
+  // A list of `count` numbers in [lo, hi] (any length when count is 0).
+  std::vector<double> numbers(std::size_t count, double lo, double hi) const;
+  // A mapping; `like` is an example for the error ("{decider: fsm}").
+  Fields fields(std::string_view like = {}) const;
+
+  // "source:line:col" of the node, or "source" when it has no mark.
+  std::string where() const;
+  [[noreturn]] void fail(const std::string& why) const;
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
   const std::string& source() const { return source_; }
 
  private:
   YAML::Node node_;
   std::string source_, path_;
-  std::set<std::string> used_;
+};
+
+// One mapping: each key asked for becomes known; at destruction a key never asked for is
+// refused ("field 'ppo.gama': unknown field (known: ...)"), unless an exception is unwinding.
+class Fields {
+ public:
+  Fields(const YAML::Node& node, std::string source, std::string path = {}, std::string_view like = {});
+  Fields(const Fields&) = delete;
+  Fields& operator=(const Fields&) = delete;
+  ~Fields() noexcept(false);
+
+  bool has(const std::string& key);  // marks the key known
+  Value get(const std::string& key);  // "field 'a.b': missing" when absent
+  std::optional<Value> find(const std::string& key);
+
+  double number(const std::string& key, double lo, double hi) { return get(key).number(lo, hi); }
+  int integer(const std::string& key, int lo, int hi) { return static_cast<int>(get(key).integer(lo, hi)); }
+  bool boolean(const std::string& key) { return get(key).boolean(); }
+  std::string text(const std::string& key) { return get(key).text(); }
+  Fields sub(const std::string& key, std::string_view like = {}) { return get(key).fields(like); }
+
+  // Optional fields: the fallback when the key is absent.
+  double number_or(const std::string& key, double fallback, double lo, double hi);
+  int integer_or(const std::string& key, int fallback, int lo, int hi);
+  std::int64_t integer64_or(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi);
+  bool boolean_or(const std::string& key, bool fallback);
+  std::string text_or(const std::string& key, const std::string& fallback);
+
+  // One of `names` ("field 'kind': expected loopback or lan, got 'wan'"): its index.
+  std::size_t choice(const std::string& key, const std::vector<std::string>& names);
+  template <class T>
+  T choice(const std::string& key, std::initializer_list<std::pair<std::string, T>> options) {
+    std::vector<std::string> names;
+    for (const auto& o : options) names.push_back(o.first);
+    return std::data(options)[choice(key, names)].second;
+  }
+  template <class T>
+  T choice_or(const std::string& key, T fallback, std::initializer_list<std::pair<std::string, T>> options) {
+    return has(key) ? choice(key, options) : fallback;
+  }
+
+  // The mapping itself, for errors about it as a whole.
+  Value self() const { return Value(node_, source_, path_); }
+  [[noreturn]] void fail(const std::string& why) const { self().fail(why); }
+  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& source() const { return source_; }
+
+ private:
+  YAML::Node node_;
+  std::string source_, path_;
+  std::set<std::string> known_;
+  int unwinding_at_start_;
 };
 
 }  // namespace swarm::yaml
