@@ -1,63 +1,29 @@
 #include "swarm/cc/config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include "swarm/core/yaml.hpp"
 
 namespace swarm::cc {
 namespace {
 
-using yaml::Fields;
-
-void maybe(Fields& f, const char* key, double& v, double lo, double hi) {
-  if (f.has(key)) v = f.number(key, lo, hi);
-}
-void maybe(Fields& f, const char* key, int& v, int lo, int hi) {
-  if (f.has(key)) v = f.integer(key, lo, hi);
-}
+void maybe(yaml::Fields& f, const char* key, double& v, double lo, double hi) { v = f.number_or(key, v, lo, hi); }
+void maybe(yaml::Fields& f, const char* key, int& v, int lo, int hi) { v = f.integer_or(key, v, lo, hi); }
 
 }  // namespace
 
 TrainConfig load_train_config(const std::string& path, TrainConfig c) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(fmt::format("{}: cannot open the training config", path));
-  } catch (const YAML::Exception& e) {
-    throw Error(fmt::format("{}:{}:{}: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-  Fields f(root, path, "");
-  if (f.has("seed")) c.seed = static_cast<std::uint64_t>(f.integer("seed", 0, 1 << 30));
+  yaml::Fields f(yaml::load_file(path, "training config"), path);
+  if (auto n = f.find("seed")) c.seed = static_cast<std::uint64_t>(n->integer(0, 1 << 30));
   maybe(f, "episodes", c.episodes, 1, 1000000);
   maybe(f, "matches_per_episode", c.matches_per_episode, 1, 100000);
-  if (f.has("team_sizes")) {
-    auto n = f.get("team_sizes");
-    if (!n.IsSequence() || n.size() == 0) f.fail(n, "must be a list of team sizes", "team_sizes");
+  if (auto n = f.find("team_sizes")) {
     c.team_sizes.clear();
-    for (const auto& x : n) {
-      int v = 0;
-      try {
-        v = x.as<int>();
-      } catch (const YAML::Exception&) {
-        f.fail(x, "must be an integer", "team_sizes");
-      }
-      if (v < 1 || v > 50) f.fail(x, fmt::format("{} is out of range [1, 50]", v), "team_sizes");
-      c.team_sizes.push_back(v);
-    }
+    for (const auto& x : n->items("a list of team sizes", 1)) c.team_sizes.push_back(static_cast<int>(x.integer(1, 50)));
   }
-  if (f.has("scenario")) c.scenario = f.text("scenario");
-  if (f.has("enemy")) c.enemy = f.text("enemy");
+  c.scenario = f.text_or("scenario", c.scenario);
+  c.enemy = f.text_or("enemy", c.enemy);
   maybe(f, "decision_period_s", c.decision_period_s, 0.01, 10);
   maybe(f, "threads", c.threads, 1, 256);
-  if (f.has("linear")) {
-    auto n = f.get("linear");
-    try {
-      c.linear = n.as<bool>();
-    } catch (const YAML::Exception&) {
-      f.fail(n, "must be true or false", "linear");
-    }
-  }
+  c.linear = f.boolean_or("linear", c.linear);
   if (f.has("network")) {
     auto g = f.sub("network");
     maybe(g, "stream_hidden", c.network.stream_hidden, 4, 4096);

@@ -1,6 +1,7 @@
 #include "swarm/core/yaml.hpp"
 
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -49,7 +50,7 @@ YAML::Node parse(const std::string& text, const std::string& source) {
 
 YAML::Node load_file(const std::string& path, const std::string& what) {
   std::ifstream in(path);
-  if (!in) throw Error(fmt::format("{} {}: cannot open the file", what, path));
+  if (!in || !std::filesystem::is_regular_file(path)) throw Error(fmt::format("{} {}: cannot open the file", what, path));
   std::stringstream ss;
   ss << in.rdbuf();
   return parse(ss.str(), path);
@@ -74,7 +75,7 @@ double Value::number(double lo, double hi) const {
 std::int64_t Value::integer(std::int64_t lo, std::int64_t hi) const {
   auto v = convert<std::int64_t>(*this, "an integer");
   if (v < lo || v > hi) {
-    if (hi == std::numeric_limits<std::int64_t>::max()) fail(fmt::format("{} is below the minimum {}", v, lo));
+    if (hi >= std::numeric_limits<int>::max()) fail(fmt::format("must be at least {}, got {}", lo, v));
     fail(fmt::format("{} is out of range [{}, {}]", v, lo, hi));
   }
   return v;
@@ -111,7 +112,7 @@ Fields::Fields(const YAML::Node& node, std::string source, std::string path, std
 }
 
 Fields::~Fields() noexcept(false) {
-  if (std::uncaught_exceptions() > unwinding_at_start_) return;
+  if (!check_unknown_ || std::uncaught_exceptions() > unwinding_at_start_) return;
   for (const auto& kv : node_) {
     auto key = kv.first.as<std::string>();
     if (known_.count(key)) continue;
@@ -164,6 +165,7 @@ std::string Fields::text_or(const std::string& key, const std::string& fallback)
 }
 
 std::size_t Fields::choice(const std::string& key, const std::vector<std::string>& names) {
+  if (!has(key)) Value(node_, source_, join(key)).fail(fmt::format("missing ({})", one_of(names)));
   auto v = get(key);
   auto t = v.text();
   for (std::size_t i = 0; i < names.size(); ++i)

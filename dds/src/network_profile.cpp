@@ -4,16 +4,13 @@
 #include <ifaddrs.h>
 #include <net/if.h>
 #include <netinet/in.h>
-#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
-#include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/yaml.hpp"
 
 namespace swarm::dds {
 
@@ -21,106 +18,46 @@ NetworkProfile loopback_profile() { return NetworkProfile{}; }
 
 namespace {
 
-std::string where(const std::string& source, const YAML::Mark& m) {
-  if (m.line < 0) return source;
-  return fmt::format("{}:{}:{}", source, m.line + 1, m.column + 1);
+bool is_ipv4(const std::string& a) {
+  in_addr addr{};
+  return inet_pton(AF_INET, a.c_str(), &addr) == 1;
 }
 
-[[noreturn]] void bad(const std::string& source, const YAML::Node& n, const std::string& what) {
-  throw Error(fmt::format("{}: {}", where(source, n.Mark()), what));
+std::string ipv4(const yaml::Value& v) {
+  auto a = v.text();
+  if (!is_ipv4(a)) v.fail(fmt::format("'{}' is not an IPv4 address", a));
+  return a;
 }
 
-std::string scalar(const std::string& source, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) bad(source, n, fmt::format("field '{}' must be a single value", field));
-  return n.Scalar();
-}
-
-}  // namespace
-
-NetworkProfile parse_profile(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}: malformed YAML: {}", where(source, e.mark), e.msg));
-  }
-  if (!root.IsMap()) throw Error(fmt::format("{}: a network profile must be a YAML mapping", source));
-
+// The fields of the file; the checks across fields follow in read_profile.
+NetworkProfile read_fields(yaml::Fields& f, const std::string& source) {
   NetworkProfile p;
   p.source = source;
-  p.name = std::filesystem::path(source).stem().string();
-  static const std::set<std::string> known{"name", "kind", "interface", "discovery", "peers",
-                                           "max_participants_per_host", "server", "server_port"};
-  for (const auto& kv : root) {
-    auto key = kv.first.as<std::string>();
-    if (!known.count(key))
-      bad(source, kv.first,
-          fmt::format("unknown field '{}' (known: name, kind, interface, discovery, peers, "
-                      "max_participants_per_host, server, server_port)",
-                      key));
+  p.name = f.text_or("name", std::filesystem::path(source).stem().string());
+  p.kind = f.choice<NetworkProfile::Kind>("kind", {{"loopback", NetworkProfile::Kind::loopback},
+                                                   {"lan", NetworkProfile::Kind::lan}});
+  p.interface_name = f.text_or("interface", p.interface_name);
+  auto discovery = f.find("discovery");
+  auto d = f.choice_or("discovery", "", {"multicast", "peers", "server"});
+  if (!d.empty()) p.multicast = d == "multicast";
+  auto server = f.find("server");
+  if (d == "server" && !server) discovery->fail("'server' needs field 'server' (the discovery server's IPv4 address)");
+  if (server) {
+    p.discovery_server = ipv4(*server);
+    if (d != "server") server->fail("only with 'discovery: server'");
   }
-  if (root["name"]) p.name = scalar(source, root["name"], "name");
-  if (!root["kind"]) throw Error(fmt::format("{}: missing field 'kind' (loopback or lan)", source));
-  auto kind = scalar(source, root["kind"], "kind");
-  if (kind == "loopback") {
-    p.kind = NetworkProfile::Kind::loopback;
-  } else if (kind == "lan") {
-    p.kind = NetworkProfile::Kind::lan;
-  } else {
-    bad(source, root["kind"], fmt::format("field 'kind': expected loopback or lan, got '{}'", kind));
-  }
-  if (root["interface"]) p.interface_name = scalar(source, root["interface"], "interface");
-  if (root["discovery"]) {
-    auto d = scalar(source, root["discovery"], "discovery");
-    if (d == "multicast") {
-      p.multicast = true;
-    } else if (d == "peers") {
-      p.multicast = false;
-    } else if (d == "server") {
-      p.multicast = false;
-      if (!root["server"])
-        bad(source, root["discovery"], "field 'discovery': 'server' needs field 'server' (the discovery server's IPv4 address)");
-    } else {
-      bad(source, root["discovery"],
-          fmt::format("field 'discovery': expected multicast, peers or server, got '{}'", d));
-    }
-  }
-  if (auto n = root["server"]) {
-    auto a = scalar(source, n, "server");
-    in_addr addr{};
-    if (inet_pton(AF_INET, a.c_str(), &addr) != 1)
-      bad(source, n, fmt::format("field 'server': '{}' is not an IPv4 address", a));
-    if (!root["discovery"] || root["discovery"].Scalar() != "server")
-      bad(source, n, "field 'server': only with 'discovery: server'");
-    p.discovery_server = a;
-  }
-  if (auto n = root["server_port"]) {
-    try {
-      p.discovery_server_port = n.as<int>();
-    } catch (const YAML::Exception&) {
-      bad(source, n, "field 'server_port' must be an integer");
-    }
-    if (p.discovery_server_port < 1024 || p.discovery_server_port > 65535)
-      bad(source, n, "field 'server_port' must be in 1024..65535");
-  }
-  if (auto peers = root["peers"]) {
-    if (!peers.IsSequence()) bad(source, peers, "field 'peers' must be a list of IPv4 addresses");
-    for (const auto& n : peers) {
-      auto a = scalar(source, n, "peers");
-      in_addr addr{};
-      if (inet_pton(AF_INET, a.c_str(), &addr) != 1)
-        bad(source, n, fmt::format("field 'peers': '{}' is not an IPv4 address", a));
-      p.peers.push_back(a);
-    }
-  }
-  if (auto m = root["max_participants_per_host"]) {
-    try {
-      p.max_participants_per_host = m.as<int>();
-    } catch (const YAML::Exception&) {
-      bad(source, m, "field 'max_participants_per_host' must be an integer");
-    }
-    if (p.max_participants_per_host < 1 || p.max_participants_per_host > 1000)
-      bad(source, m, "field 'max_participants_per_host' must be in 1..1000");
+  p.discovery_server_port = f.integer_or("server_port", p.discovery_server_port, 1024, 65535);
+  if (auto peers = f.find("peers"))
+    for (const auto& n : peers->items("a list of IPv4 addresses")) p.peers.push_back(ipv4(n));
+  p.max_participants_per_host = f.integer_or("max_participants_per_host", p.max_participants_per_host, 1, 1000);
+  return p;
+}
+
+NetworkProfile read_profile(const YAML::Node& node, const std::string& source) {
+  NetworkProfile p;
+  {
+    yaml::Fields f(node, source);
+    p = read_fields(f, source);
   }
   if (p.kind == NetworkProfile::Kind::lan) {
     if (p.interface_name.empty())
@@ -135,6 +72,12 @@ NetworkProfile parse_profile(const std::string& yaml_text, const std::string& so
         source));
   }
   return p;
+}
+
+}  // namespace
+
+NetworkProfile parse_profile(const std::string& yaml_text, const std::string& source) {
+  return read_profile(yaml::parse(yaml_text, source), source);
 }
 
 NetworkProfile load_profile(const std::string& name_or_path,
@@ -166,11 +109,7 @@ NetworkProfile load_profile(const std::string& name_or_path,
                               name_or_path, name_or_path, dirs.empty() ? "no folder" : dirs));
     }
   }
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("network profile {}: cannot open the file", path.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_profile(ss.str(), path.string());
+  return read_profile(yaml::load_file(path.string(), "network profile"), path.string());
 }
 
 std::string interface_ipv4(const std::string& interface_name) {

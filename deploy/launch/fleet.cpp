@@ -1,60 +1,29 @@
 #include "swarm/launch/fleet.hpp"
 
 #include <arpa/inet.h>
-#include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/yaml.hpp"
 #include "swarm/dds/participant.hpp"
 
 namespace swarm::launch {
 namespace {
-
-struct Reader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    auto m = n.Mark();
-    throw Error(m.line >= 0 ? fmt::format("{}:{}:{}: {}", source, m.line + 1, m.column + 1, what)
-                            : fmt::format("{}: {}", source, what));
-  }
-  void only(const YAML::Node& map, const std::set<std::string>& known, const std::string& where) const {
-    for (const auto& kv : map) {
-      auto k = kv.first.as<std::string>();
-      if (!known.count(k)) {
-        std::string list;
-        for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-        fail(kv.first, fmt::format("unknown field '{}{}' (known: {})", where, k, list));
-      }
-    }
-  }
-  template <class T>
-  T get(const YAML::Node& map, const std::string& key, T fallback, const std::string& where = "") const {
-    auto n = map[key];
-    if (!n) return fallback;
-    if (!n.IsScalar()) fail(n, fmt::format("field '{}{}' must be a single value", where, key));
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, fmt::format("field '{}{}' has the wrong type ('{}')", where, key, n.Scalar()));
-    }
-  }
-};
 
 bool is_ipv4(const std::string& a) {
   in_addr addr{};
   return inet_pton(AF_INET, a.c_str(), &addr) == 1;
 }
 
-FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar())
-    r.fail(n, fmt::format("field '{}': expected 'bridge', 'record', 'monitor', 'center red|blue' or 'agent N'", field));
-  std::istringstream ss(n.Scalar());
+FleetProcess parse_process(const yaml::Value& n) {
+  if (!n.node().IsScalar()) n.fail("expected 'bridge', 'record', 'monitor', 'center red|blue' or 'agent N'");
+  const auto text = n.text();
+  std::istringstream ss(text);
   std::string word;
   ss >> word;
   FleetProcess p;
@@ -65,17 +34,108 @@ FleetProcess parse_process(const Reader& r, const YAML::Node& n, const std::stri
   } else if (word == "center") {
     p.kind = FleetProcess::Kind::center;
     if (!(ss >> p.team) || (p.team != "red" && p.team != "blue"))
-      r.fail(n, fmt::format("field '{}': 'center T' needs a team, red or blue, got '{}'", field, n.Scalar()));
+      n.fail(fmt::format("'center T' needs a team, red or blue, got '{}'", text));
   } else if (word == "agent") {
     p.kind = FleetProcess::Kind::agent;
-    if (!(ss >> p.id) || p.id < 1)
-      r.fail(n, fmt::format("field '{}': 'agent N' needs a vehicle id N >= 1, got '{}'", field, n.Scalar()));
+    if (!(ss >> p.id) || p.id < 1) n.fail(fmt::format("'agent N' needs a vehicle id N >= 1, got '{}'", text));
   } else {
-    r.fail(n, fmt::format("field '{}': unknown process '{}' (bridge, record, monitor, center red|blue, agent N)", field, n.Scalar()));
+    n.fail(fmt::format("unknown process '{}' (bridge, record, monitor, center red|blue, agent N)", text));
   }
   std::string rest;
-  if (ss >> rest) r.fail(n, fmt::format("field '{}': unexpected '{}' after '{}'", field, rest, word));
+  if (ss >> rest) n.fail(fmt::format("unexpected '{}' after '{}'", rest, word));
   return p;
+}
+
+// The nodes that later checks across fields point at.
+struct Marks {
+  std::optional<yaml::Value> discovery, server, security;
+};
+
+void read_network(yaml::Fields& root, Fleet& f, Marks& marks) {
+  if (!root.has("network")) return;
+  auto n = root.sub("network", "{interface: eth0, discovery: multicast}");
+  f.interface_name = n.text_or("interface", f.interface_name);
+  marks.discovery = n.find("discovery");
+  f.discovery = n.choice_or<Fleet::Discovery>("discovery", f.discovery,
+                                              {{"multicast", Fleet::Discovery::multicast},
+                                               {"peers", Fleet::Discovery::peers},
+                                               {"server", Fleet::Discovery::server}});
+  marks.server = n.find("server");
+  if (marks.server) f.server_host = marks.server->text();
+  if (f.discovery == Fleet::Discovery::server && f.server_host.empty())
+    marks.discovery->fail("'server' needs field 'network.server' (the host that runs it)");
+  if (marks.server && f.discovery != Fleet::Discovery::server) marks.server->fail("only with 'discovery: server'");
+  f.max_participants_per_host = n.integer_or("max_participants_per_host", f.max_participants_per_host, 1, 1000);
+}
+
+void read_partitions(yaml::Fields& root, Fleet& f) {
+  if (!root.has("partitions")) return;
+  auto n = root.sub("partitions", "{red: red, blue: blue}");
+  f.red_partition = n.text_or("red", f.red_partition);
+  f.blue_partition = n.text_or("blue", f.blue_partition);
+  if (f.red_partition.empty() || f.red_partition == f.blue_partition)
+    n.fail("the two teams need two different, non-empty partitions");
+}
+
+void read_hosts(yaml::Fields& root, Fleet& f) {
+  std::set<std::string> names, addresses;
+  std::set<int> agents;
+  std::set<std::string> centers;
+  int bridges = 0;
+  for (const auto& item : root.get("hosts").items("a non-empty list of {name, address, run}", 1)) {
+    auto n = item.fields("{name, address, run}");
+    FleetHost h;
+    auto name = n.get("name");
+    h.name = name.text();
+    if (h.name.empty()) name.fail("must not be empty");
+    if (!names.insert(h.name).second) name.fail(fmt::format("host '{}' is named twice", h.name));
+    auto address = n.get("address");
+    h.address = address.text();
+    if (!is_ipv4(h.address)) address.fail(fmt::format("'{}' is not an IPv4 address", h.address));
+    if (!addresses.insert(h.address).second) address.fail(fmt::format("{} is used by two hosts", h.address));
+    h.interface_name = n.text_or("interface", f.interface_name);
+    if (auto run = n.find("run")) {
+      for (const auto& r : run->items("a list like [bridge] or [agent 1]")) {
+        auto p = parse_process(r);
+        if (p.kind == FleetProcess::Kind::bridge) ++bridges;
+        if (p.kind == FleetProcess::Kind::agent && !agents.insert(p.id).second)
+          r.fail(fmt::format("agent {} runs on two hosts", p.id));
+        if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
+          r.fail(fmt::format("team {}'s command center runs twice", p.team));
+        h.processes.push_back(p);
+      }
+    }
+    f.hosts.push_back(std::move(h));
+  }
+  if (bridges != 1) throw Error(fmt::format("{}: a fleet runs exactly one bridge; this one has {}", f.source, bridges));
+}
+
+Fleet read_fleet(const YAML::Node& node, const std::string& source) {
+  yaml::Fields root(node, source);
+  Fleet f;
+  Marks marks;
+  f.source = source;
+  f.name = root.text_or("name", "fleet");
+  f.manifest = root.text_or("manifest", f.manifest);
+  f.backend = root.choice_or("backend", f.backend, {"fast", "cyclone"});
+  f.domain_id = root.integer_or("domain", f.domain_id, 0, dds::kMaxDomainId);
+  read_network(root, f, marks);
+  read_partitions(root, f);
+  marks.security = root.find("security");
+  if (marks.security) f.security = marks.security->text();
+  if (f.security == "none" || f.security == "off") f.security.clear();
+  read_hosts(root, f);
+  if (f.discovery == Fleet::Discovery::server) {
+    if (!f.host(f.server_host)) marks.server->fail(fmt::format("no host named '{}' in 'hosts'", f.server_host));
+    if (f.backend != "fast")
+      marks.discovery->fail(fmt::format("'server' is a Fast DDS option (this fleet's backend is {})", f.backend));
+    // Tried: with DDS Security the clients of the server discovered (almost) nobody with
+    // Fast DDS 2.9 (docs/lan.md, Known limits). Refused rather than started broken.
+    if (!f.security.empty())
+      marks.security->fail("a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
+                           "its clients did not discover each other; docs/lan.md); use multicast or peers");
+  }
+  return f;
 }
 
 }  // namespace
@@ -87,110 +147,7 @@ const FleetHost* Fleet::host(const std::string& host_name) const {
 }
 
 Fleet parse_fleet(const std::string& yaml_text, const std::string& source) {
-  Reader r{source};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-  if (!root.IsMap()) throw Error(fmt::format("fleet {}: must be a YAML mapping", source));
-  r.only(root, {"name", "manifest", "backend", "domain", "network", "partitions", "security", "hosts"}, "");
-  Fleet f;
-  f.source = source;
-  f.name = r.get<std::string>(root, "name", "fleet");
-  f.manifest = r.get<std::string>(root, "manifest", f.manifest);
-  f.backend = r.get<std::string>(root, "backend", f.backend);
-  if (f.backend != "fast" && f.backend != "cyclone")
-    r.fail(root["backend"], fmt::format("field 'backend': expected fast or cyclone, got '{}'", f.backend));
-  f.domain_id = r.get<int>(root, "domain", f.domain_id);
-  if (f.domain_id < 0 || f.domain_id > dds::kMaxDomainId)
-    r.fail(root["domain"], fmt::format("field 'domain': {} is not in 0..{}", f.domain_id, dds::kMaxDomainId));
-  if (auto n = root["network"]) {
-    if (!n.IsMap()) r.fail(n, "field 'network' must be a mapping like {interface: eth0, discovery: multicast}");
-    r.only(n, {"interface", "discovery", "server", "max_participants_per_host"}, "network.");
-    f.interface_name = r.get<std::string>(n, "interface", f.interface_name, "network.");
-    auto d = r.get<std::string>(n, "discovery", "multicast", "network.");
-    if (d == "multicast") {
-      f.discovery = Fleet::Discovery::multicast;
-    } else if (d == "peers") {
-      f.discovery = Fleet::Discovery::peers;
-    } else if (d == "server") {
-      f.discovery = Fleet::Discovery::server;
-      f.server_host = r.get<std::string>(n, "server", "", "network.");
-      if (f.server_host.empty())
-        r.fail(n["discovery"], "field 'network.discovery': 'server' needs field 'network.server' (the host that runs it)");
-    } else {
-      r.fail(n["discovery"], fmt::format("field 'network.discovery': expected multicast, peers or server, got '{}'", d));
-    }
-    if (n["server"] && f.discovery != Fleet::Discovery::server)
-      r.fail(n["server"], "field 'network.server': only with 'discovery: server'");
-    f.max_participants_per_host = r.get<int>(n, "max_participants_per_host", f.max_participants_per_host, "network.");
-    if (f.max_participants_per_host < 1 || f.max_participants_per_host > 1000)
-      r.fail(n["max_participants_per_host"], "field 'network.max_participants_per_host' must be in 1..1000");
-  }
-  if (auto n = root["partitions"]) {
-    if (!n.IsMap()) r.fail(n, "field 'partitions' must be a mapping like {red: red, blue: blue}");
-    r.only(n, {"red", "blue"}, "partitions.");
-    f.red_partition = r.get<std::string>(n, "red", f.red_partition, "partitions.");
-    f.blue_partition = r.get<std::string>(n, "blue", f.blue_partition, "partitions.");
-    if (f.red_partition.empty() || f.red_partition == f.blue_partition)
-      r.fail(n, "field 'partitions': the two teams need two different, non-empty partitions");
-  }
-  f.security = r.get<std::string>(root, "security", "");
-  if (f.security == "none" || f.security == "off") f.security.clear();
-
-  auto hosts = root["hosts"];
-  if (!hosts || !hosts.IsSequence() || hosts.size() == 0)
-    throw Error(fmt::format("{}: field 'hosts' must be a non-empty list of {{name, address, run}}", source));
-  std::set<std::string> names, addresses;
-  std::set<int> agents;
-  std::set<std::string> centers;
-  int bridges = 0;
-  for (std::size_t i = 0; i < hosts.size(); ++i) {
-    const auto& n = hosts[i];
-    auto where = fmt::format("hosts[{}].", i);
-    if (!n.IsMap()) r.fail(n, fmt::format("field 'hosts[{}]' must be a mapping {{name, address, run}}", i));
-    r.only(n, {"name", "address", "interface", "run"}, where);
-    FleetHost h;
-    h.name = r.get<std::string>(n, "name", "", where);
-    if (h.name.empty()) r.fail(n, fmt::format("field '{}name' is missing", where));
-    if (!names.insert(h.name).second) r.fail(n["name"], fmt::format("field '{}name': host '{}' is named twice", where, h.name));
-    h.address = r.get<std::string>(n, "address", "", where);
-    if (!is_ipv4(h.address))
-      r.fail(n["address"] ? n["address"] : n, fmt::format("field '{}address': '{}' is not an IPv4 address", where, h.address));
-    if (!addresses.insert(h.address).second)
-      r.fail(n["address"], fmt::format("field '{}address': {} is used by two hosts", where, h.address));
-    h.interface_name = r.get<std::string>(n, "interface", f.interface_name, where);
-    if (auto run = n["run"]) {
-      if (!run.IsSequence()) r.fail(run, fmt::format("field '{}run' must be a list like [bridge] or [agent 1]", where));
-      for (std::size_t k = 0; k < run.size(); ++k) {
-        auto p = parse_process(r, run[k], fmt::format("{}run[{}]", where, k));
-        if (p.kind == FleetProcess::Kind::bridge) ++bridges;
-        if (p.kind == FleetProcess::Kind::agent && !agents.insert(p.id).second)
-          r.fail(run[k], fmt::format("field '{}run[{}]': agent {} runs on two hosts", where, k, p.id));
-        if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
-          r.fail(run[k], fmt::format("field '{}run[{}]': team {}'s command center runs twice", where, k, p.team));
-        h.processes.push_back(p);
-      }
-    }
-    f.hosts.push_back(std::move(h));
-  }
-  if (bridges != 1) throw Error(fmt::format("{}: a fleet runs exactly one bridge; this one has {}", source, bridges));
-  if (f.discovery == Fleet::Discovery::server) {
-    const auto& n = root["network"]["server"];
-    if (!f.host(f.server_host))
-      r.fail(n, fmt::format("field 'network.server': no host named '{}' in 'hosts'", f.server_host));
-    if (f.backend != "fast")
-      r.fail(root["network"]["discovery"],
-             fmt::format("field 'network.discovery': 'server' is a Fast DDS option (this fleet's backend is {})", f.backend));
-    // Tried: with DDS Security the clients of the server discovered (almost) nobody with
-    // Fast DDS 2.9 (docs/lan.md, Known limits). Refused rather than started broken.
-    if (!f.security.empty())
-      r.fail(root["security"], "field 'security': a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
-                               "its clients did not discover each other; docs/lan.md); use multicast or peers");
-  }
-  return f;
+  return read_fleet(yaml::parse(yaml_text, source), source);
 }
 
 const FleetHost* center_host(const Fleet& f, const std::string& team) {
@@ -200,13 +157,7 @@ const FleetHost* center_host(const Fleet& f, const std::string& team) {
   return nullptr;
 }
 
-Fleet load_fleet(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("fleet {}: cannot open the file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_fleet(ss.str(), path);
-}
+Fleet load_fleet(const std::string& path) { return read_fleet(yaml::load_file(path, "fleet"), path); }
 
 dds::NetworkProfile host_profile(const Fleet& f, const FleetHost& h) {
   dds::NetworkProfile p;

@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/yaml.hpp"
 
 namespace swarm::perception {
 
@@ -18,7 +21,51 @@ cv::Matx33d rotation_from_rpy_deg(double roll_deg, double pitch_deg, double yaw_
   return rz * ry * rx;
 }
 
-Intrinsics load_calibration(const std::string& path) {
+namespace {
+
+using Fail = std::function<void(const char* field, const std::string& why)>;  // throws
+
+// The checks on a calibration, whichever format it was read from.
+Intrinsics checked(int width_px, int height_px, cv::Mat k, cv::Mat d, const Fail& fail) {
+  Intrinsics in;
+  for (auto [field, v] : {std::pair{"image_width", width_px}, std::pair{"image_height", height_px}})
+    if (v < 1 || v > 65535) fail(field, "must be an integer in [1, 65535]");
+  in.width_px = width_px;
+  in.height_px = height_px;
+  if (k.rows != 3 || k.cols != 3) fail("camera_matrix", fmt::format("must be 3x3, got {}x{}", k.rows, k.cols));
+  k.convertTo(k, CV_64F);
+  in.k = cv::Matx33d(k.ptr<double>());
+  if (!(in.k(0, 0) > 0 && in.k(1, 1) > 0)) fail("camera_matrix", "fx and fy must be positive");
+  if (!d.empty()) {
+    if (d.total() != 4 && d.total() != 5 && d.total() != 8 && d.total() != 12 && d.total() != 14)
+      fail("distortion_coefficients", fmt::format("expected 4, 5, 8, 12 or 14 values, got {}", d.total()));
+    d.convertTo(d, CV_64F);
+    in.distortion.assign(d.ptr<double>(), d.ptr<double>() + d.total());
+  }
+  return in;
+}
+
+// OpenCV's YAML (%YAML:1.0, !!opencv-matrix) through the project's reader: errors with line:col.
+Intrinsics read_yaml(const std::string& path) {
+  yaml::Fields f(yaml::load_file(path, "calibration"), path);
+  f.allow_unknown();  // calibration tools write more (calibration_time, avg_reprojection_error, ...)
+  auto matrix = [&](const yaml::Value& v) {
+    auto m = v.fields("{rows, cols, dt, data}");
+    int rows = m.integer("rows", 1, 64), cols = m.integer("cols", 1, 64);
+    m.text("dt");  // any element type: read as doubles
+    constexpr double kAny = std::numeric_limits<double>::infinity();
+    auto data = m.get("data").numbers(static_cast<std::size_t>(rows * cols), -kAny, kAny);
+    return cv::Mat(data, true).reshape(1, rows);
+  };
+  int width_px = f.integer("image_width", 1, 65535), height_px = f.integer("image_height", 1, 65535);
+  auto k = matrix(f.get("camera_matrix"));
+  auto d = f.find("distortion_coefficients");
+  return checked(width_px, height_px, k, d ? matrix(*d) : cv::Mat(),
+                 [&](const char* field, const std::string& why) { f.get(field).fail(why); });
+}
+
+// XML and JSON through cv::FileStorage.
+Intrinsics read_opencv(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("calibration {}: cannot open the file", path));
   cv::FileStorage fs;
   try {
@@ -26,36 +73,33 @@ Intrinsics load_calibration(const std::string& path) {
   } catch (const cv::Exception& e) {
     throw Error(fmt::format("calibration {}: malformed: {}", path, e.msg));
   }
-  auto fail = [&](const char* field, const std::string& why) -> Error {
-    return Error(fmt::format("calibration {}: field '{}': {}", path, field, why));
+  Fail fail = [&](const char* field, const std::string& why) {
+    throw Error(fmt::format("calibration {}: field '{}': {}", path, field, why));
   };
-  Intrinsics in;
-  for (auto [field, out] : {std::pair{"image_width", &in.width_px}, std::pair{"image_height", &in.height_px}}) {
+  int size_px[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    const char* field = i == 0 ? "image_width" : "image_height";
     auto n = fs[field];
-    if (n.empty()) throw fail(field, "missing");
-    if (!n.isInt() || static_cast<int>(n) < 1 || static_cast<int>(n) > 65535) throw fail(field, "must be an integer in [1, 65535]");
-    *out = static_cast<int>(n);
+    if (n.empty()) fail(field, "missing");
+    size_px[i] = n.isInt() ? static_cast<int>(n) : 0;
   }
   cv::Mat k, d;
   for (auto [field, out] : {std::pair{"camera_matrix", &k}, std::pair{"distortion_coefficients", &d}}) {
     try {
       fs[field] >> *out;
     } catch (const cv::Exception& e) {
-      throw fail(field, fmt::format("malformed matrix ({})", e.err));
+      fail(field, fmt::format("malformed matrix ({})", e.err));
     }
   }
-  if (fs["camera_matrix"].empty()) throw fail("camera_matrix", "missing");
-  if (k.rows != 3 || k.cols != 3) throw fail("camera_matrix", fmt::format("must be 3x3, got {}x{}", k.rows, k.cols));
-  k.convertTo(k, CV_64F);
-  in.k = cv::Matx33d(k.ptr<double>());
-  if (!(in.k(0, 0) > 0 && in.k(1, 1) > 0)) throw fail("camera_matrix", "fx and fy must be positive");
-  if (!d.empty()) {
-    if (d.total() != 4 && d.total() != 5 && d.total() != 8 && d.total() != 12 && d.total() != 14)
-      throw fail("distortion_coefficients", fmt::format("expected 4, 5, 8, 12 or 14 values, got {}", d.total()));
-    d.convertTo(d, CV_64F);
-    in.distortion.assign(d.ptr<double>(), d.ptr<double>() + d.total());
-  }
-  return in;
+  if (fs["camera_matrix"].empty()) fail("camera_matrix", "missing");
+  return checked(size_px[0], size_px[1], k, d, fail);
+}
+
+}  // namespace
+
+Intrinsics load_calibration(const std::string& path) {
+  auto ext = std::filesystem::path(path).extension();
+  return ext == ".yaml" || ext == ".yml" ? read_yaml(path) : read_opencv(path);
 }
 
 bool CameraModel::project(const cv::Vec3d& arena_m, cv::Point2d& pixel) const {

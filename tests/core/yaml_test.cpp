@@ -36,7 +36,7 @@ TEST(Yaml, IntegersWithRange) {
   EXPECT_ERROR_HAS(read("n: 0\n", [](Fields& f) { f.integer("n", 1, 10); }), "f.yaml:1:4: field 'n': 0 is out of range [1, 10]");
   EXPECT_ERROR_HAS(read("n: 1.5\n", [](Fields& f) { f.integer("n", 1, 10); }), "f.yaml:1:4: field 'n': must be an integer, got '1.5'");
   EXPECT_ERROR_HAS(read("n: -3\n", [](Fields& f) { f.integer64_or("n", 1, 0, INT64_MAX); }),
-                   "f.yaml:1:4: field 'n': -3 is below the minimum 0");
+                   "f.yaml:1:4: field 'n': must be at least 0, got -3");
   EXPECT_ERROR_HAS(read("n: 3000000000\n", [](Fields& f) { f.integer("n", 1, 10); }), "3000000000 is out of range [1, 10]");
 }
 
@@ -103,6 +103,7 @@ TEST(Yaml, ChoicesFromNames) {
     k = f.choice_or<Kind>("kind", Kind::loopback, {{"loopback", Kind::loopback}, {"lan", Kind::lan}});
   });
   EXPECT_EQ(k, Kind::loopback);
+  read("b: cyclone\n", [&](Fields& f) { EXPECT_EQ(f.choice_or("b", "fast", {"fast", "cyclone"}), "cyclone"); });
   EXPECT_ERROR_HAS(read("d: smoke\n", [](Fields& f) { f.choice("d", {"multicast", "peers", "server"}); }),
                    "f.yaml:1:4: field 'd': expected multicast, peers or server, got 'smoke'");
 }
@@ -136,6 +137,7 @@ TEST(Yaml, FilesAndMalformedText) {
   EXPECT_EQ(load_file(d.file("g.yaml"), "config")["a"].as<int>(), 1);
   std::ofstream(d.file("b.yaml")) << "a: 1\n  b: [\n";
   EXPECT_ERROR_HAS(load_file(d.file("b.yaml"), "config"), d.file("b.yaml") + ":2:4: malformed YAML");
+  EXPECT_ERROR_HAS(load_file(d.path().string(), "config"), "cannot open the file");  // a folder
 }
 
 }  // namespace

@@ -39,10 +39,12 @@ TEST(NetworkProfile, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\ndiscovery: smoke\n", "x.yaml"),
                    "x.yaml:3:12: field 'discovery': expected multicast, peers or server, got 'smoke'");
   EXPECT_ERROR_HAS(parse_profile("kind: wan\n", "x.yaml"), "x.yaml:1:7: field 'kind': expected loopback or lan");
-  EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterfase: eth0\n", "x.yaml"), "x.yaml:2:1: unknown field 'interfase'");
+  EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterfase: eth0\n", "x.yaml"), "x.yaml:2:1: field 'interfase': unknown field (known: discovery, interface, kind, max_participants_per_host, name, peers, server, server_port)");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\npeers: [10.0.0.1, 10.0.0.300]\n", "x.yaml"),
-                   "x.yaml:3:19: field 'peers': '10.0.0.300' is not an IPv4 address");
+                   "x.yaml:3:19: field 'peers[1]': '10.0.0.300' is not an IPv4 address");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\n", "x.yaml"), "x.yaml: a lan profile needs field 'interface'");
+  EXPECT_ERROR_HAS(parse_profile("name: x\n", "x.yaml"), "x.yaml:1:1: field 'kind': missing (loopback or lan)");
+  EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: [eth0]\n", "x.yaml"), "x.yaml:2:12: field 'interface': must be a single value");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\n", "x.yaml"), "needs 'discovery: multicast', a 'peers' list or 'discovery: server'");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\ndiscovery: server\n", "x.yaml"),
                    "x.yaml:3:12: field 'discovery': 'server' needs field 'server'");
@@ -51,9 +53,10 @@ TEST(NetworkProfile, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\ndiscovery: peers\npeers: [10.0.0.1]\nserver: 10.0.0.2\n", "x.yaml"),
                    "x.yaml:5:9: field 'server': only with 'discovery: server'");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\ndiscovery: server\nserver: 10.0.0.2\nserver_port: 80\n", "x.yaml"),
-                   "x.yaml:5:14: field 'server_port' must be in 1024..65535");
+                   "x.yaml:5:14: field 'server_port': 80 is out of range [1024, 65535]");
   EXPECT_ERROR_HAS(parse_profile("kind: [lan\n", "x.yaml"), "x.yaml:2:1: malformed YAML");
-  EXPECT_ERROR_HAS(parse_profile("kind: loopback\nmax_participants_per_host: 0\n", "x.yaml"), "must be in 1..1000");
+  EXPECT_ERROR_HAS(parse_profile("kind: loopback\nmax_participants_per_host: 0\n", "x.yaml"),
+                   "x.yaml:2:28: field 'max_participants_per_host': 0 is out of range [1, 1000]");
   EXPECT_ERROR_HAS(parse_profile("kind: loopback\ninterface: eth0\n", "x.yaml"), "a loopback profile takes no interface");
 }
 

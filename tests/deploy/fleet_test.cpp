@@ -39,8 +39,8 @@ TEST(Fleet, ShippedFleetParses) {
 }
 
 TEST(Fleet, ErrorsNameFileLineAndField) {
-  EXPECT_ERROR_HAS(parse_fleet(kHead + "domian: 3\n", "f.yaml"), "f.yaml:4:1: unknown field 'domian'");
-  EXPECT_ERROR_HAS(parse_fleet(kHead + "domain: 300\n", "f.yaml"), "f.yaml:4:9: field 'domain': 300 is not in 0..230");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "domian: 3\n", "f.yaml"), "f.yaml:4:1: field 'domian': unknown field (known: backend, domain, ");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "domain: 300\n", "f.yaml"), "f.yaml:4:9: field 'domain': 300 is out of range [0, 230]");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "backend: opendds\n", "f.yaml"), "f.yaml:4:10: field 'backend': expected fast or cyclone");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "network: {discovery: smoke}\n", "f.yaml"),
                    "f.yaml:4:22: field 'network.discovery': expected multicast, peers or server, got 'smoke'");
@@ -62,7 +62,7 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: s2, address: 10.0.0.3, run: [bridge]}\n", "f.yaml"),
                    "a fleet runs exactly one bridge; this one has 2");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");
-  EXPECT_ERROR_HAS(parse_fleet("name: f\n", "f.yaml"), "f.yaml: field 'hosts' must be a non-empty list");
+  EXPECT_ERROR_HAS(parse_fleet("name: f\n", "f.yaml"), "f.yaml:1:1: field 'hosts': missing");
   EXPECT_ERROR_HAS(load_fleet("/nonexistent.yaml"), "fleet /nonexistent.yaml: cannot open the file");
 }
 

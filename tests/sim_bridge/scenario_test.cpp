@@ -49,8 +49,7 @@ TEST(Scenario, ShippedScenariosLoadWithThePapersValues) {
 
 TEST(Scenario, MissingFieldIsNamed) {
   auto t = std::regex_replace(paper_text(), std::regex("  missiles: 2\n"), "");
-  EXPECT_NE(error_of(t).find("field 'weapon.missiles'"), std::string::npos) << error_of(t);
-  EXPECT_NE(error_of(t).find("missing field 'missiles'"), std::string::npos);
+  EXPECT_NE(error_of(t).find("field 'weapon.missiles': missing"), std::string::npos) << error_of(t);
 }
 
 TEST(Scenario, NegativeRadiusIsRefusedWithItsLine) {
@@ -74,7 +73,7 @@ TEST(Scenario, ObstacleOutsideTheArenaIsRefused) {
 
 TEST(Scenario, UnknownFieldsAndBadYamlAreRefused) {
   auto t = std::regex_replace(paper_text(), std::regex("  missiles: 2"), "  missiles: 2\n  misiles: 3");
-  EXPECT_NE(error_of(t).find("unknown field 'misiles'"), std::string::npos) << error_of(t);
+  EXPECT_NE(error_of(t).find("field 'weapon.misiles': unknown field (known: "), std::string::npos) << error_of(t);
   EXPECT_NE(error_of("name: [x\n").find("malformed YAML"), std::string::npos);
   auto b = std::regex_replace(paper_text(), std::regex("missiles: 2"), "missiles: two");
   EXPECT_NE(error_of(b).find("field 'weapon.missiles': must be an integer"), std::string::npos) << error_of(b);
@@ -97,9 +96,9 @@ TEST(Scenario, CameraIsOffByDefaultAndReadFromItsSection) {
   auto bad = paper_text() + "camera: {config: x.yaml, rate_hz: 0}\n";
   EXPECT_NE(error_of(bad).find("field 'camera.rate_hz': 0 is out of range"), std::string::npos) << error_of(bad);
   auto unknown = paper_text() + "camera: {config: x.yaml, fps: 3}\n";
-  EXPECT_NE(error_of(unknown).find("unknown field 'fps'"), std::string::npos) << error_of(unknown);
+  EXPECT_NE(error_of(unknown).find("field 'camera.fps': unknown field"), std::string::npos) << error_of(unknown);
   auto missing = paper_text() + "camera: {rate_hz: 3}\n";
-  EXPECT_NE(error_of(missing).find("missing field 'config'"), std::string::npos) << error_of(missing);
+  EXPECT_NE(error_of(missing).find("field 'camera.config': missing"), std::string::npos) << error_of(missing);
 }
 
 }  // namespace

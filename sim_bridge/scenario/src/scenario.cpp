@@ -1,11 +1,6 @@
 #include "swarm/sim/scenario.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
-#include <fstream>
-#include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -23,18 +18,10 @@ Box read_box(Fields& f) {
   return b;
 }
 
-}  // namespace
-
-Scenario parse_scenario(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
+Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   Scenario s;
   {
-    Fields f(root, source, "");
+    Fields f(root, source);
     s.name = f.text("name");
     {
       auto a = f.sub("arena");
@@ -42,23 +29,19 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
       s.height_m = a.number("height_m", 1, 1e4);
     }
     s.obstacles.clear();
-    auto obs = f.get("obstacles");
-    if (!obs.IsSequence()) f.fail(obs, "must be a list of boxes or polygons", "obstacles");
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      Fields o(obs[i], source, fmt::format("obstacles[{}]", i));
-      if (o.has("polygon")) {
-        auto pts = o.get("polygon");
+    for (const auto& item : f.get("obstacles").items("a list of boxes or polygons")) {
+      auto o = item.fields();
+      if (auto pts = o.find("polygon")) {
         std::vector<Vec2> v;
-        for (const auto& p : pts) {
-          if (!p.IsSequence() || p.size() != 2) o.fail(p, "each vertex is [x_m, y_m]", "polygon");
-          v.push_back({p[0].as<double>(), p[1].as<double>()});
+        for (const auto& p : pts->items("a list of vertices [x_m, y_m]")) {
+          auto xy = p.numbers(2, -1e6, 1e6);
+          v.push_back({xy[0], xy[1]});
         }
-        if (v.size() < 3) o.fail(pts, "a polygon needs at least 3 vertices", "polygon");
+        if (v.size() < 3) pts->fail("a polygon needs at least 3 vertices");
         s.obstacles.emplace_back(std::move(v));
       } else {
         auto b = read_box(o);
-        if (!(b.min.x < b.max.x && b.min.y < b.max.y))
-          throw Error(fmt::format("{}: field 'obstacles[{}]': the box is empty (min must be below max)", source, i));
+        if (!(b.min.x < b.max.x && b.min.y < b.max.y)) o.fail("the box is empty (min must be below max)");
         s.obstacles.push_back(Polygon::box(b));
       }
     }
@@ -112,15 +95,21 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
       std::filesystem::path config = c.text("config");
       if (config.is_relative()) config = std::filesystem::path(source).parent_path() / config;
       s.camera.config = config.lexically_normal().string();
-      if (c.has("rate_hz")) s.camera.rate_hz = c.number("rate_hz", 0.01, 1e3);
-      if (c.has("camera_id")) s.camera.camera_id = c.integer("camera_id", 0, 65535);
-      if (c.has("exposure")) s.camera.exposure = c.number("exposure", 0.01, 100);
-      if (c.has("blur_sigma_px")) s.camera.blur_sigma_px = c.number("blur_sigma_px", 0, 100);
-      if (c.has("noise_sigma")) s.camera.noise_sigma = c.number("noise_sigma", 0, 255);
+      s.camera.rate_hz = c.number_or("rate_hz", s.camera.rate_hz, 0.01, 1e3);
+      s.camera.camera_id = c.integer_or("camera_id", s.camera.camera_id, 0, 65535);
+      s.camera.exposure = c.number_or("exposure", s.camera.exposure, 0.01, 100);
+      s.camera.blur_sigma_px = c.number_or("blur_sigma_px", s.camera.blur_sigma_px, 0, 100);
+      s.camera.noise_sigma = c.number_or("noise_sigma", s.camera.noise_sigma, 0, 255);
     }
   }
   validate(s, source);
   return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  return read_scenario(yaml::parse(text, source), source);
 }
 
 void validate(const Scenario& s, const std::string& source) {
@@ -149,12 +138,6 @@ void validate(const Scenario& s, const std::string& source) {
     fail("time.dt_s", "too long for the speed limit (a vehicle would cross 10 radii in one step)");
 }
 
-Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("scenario {}: cannot open the file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
-}
+Scenario load_scenario(const std::string& path) { return read_scenario(yaml::load_file(path, "scenario"), path); }
 
 }  // namespace swarm::sim

@@ -78,6 +78,9 @@ class Fields {
 
   // One of `names` ("field 'kind': expected loopback or lan, got 'wan'"): its index.
   std::size_t choice(const std::string& key, const std::vector<std::string>& names);
+  std::string choice_or(const std::string& key, const std::string& fallback, const std::vector<std::string>& names) {
+    return has(key) ? names[choice(key, names)] : fallback;
+  }
   template <class T>
   T choice(const std::string& key, std::initializer_list<std::pair<std::string, T>> options) {
     std::vector<std::string> names;
@@ -88,6 +91,9 @@ class Fields {
   T choice_or(const std::string& key, T fallback, std::initializer_list<std::pair<std::string, T>> options) {
     return has(key) ? choice(key, options) : fallback;
   }
+
+  // For files other tools write, which carry keys we do not read (OpenCV's calibration).
+  void allow_unknown() { check_unknown_ = false; }
 
   // The mapping itself, for errors about it as a whole.
   Value self() const { return Value(node_, source_, path_); }
@@ -100,6 +106,7 @@ class Fields {
   std::string source_, path_;
   std::set<std::string> known_;
   int unwinding_at_start_;
+  bool check_unknown_ = true;
 };
 
 }  // namespace swarm::yaml

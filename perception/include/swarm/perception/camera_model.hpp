@@ -29,9 +29,9 @@ struct CameraPose {
 // straight down with the image's top towards +y.
 cv::Matx33d rotation_from_rpy_deg(double roll_deg, double pitch_deg, double yaw_deg);
 
-// Reads a calibration in OpenCV's format (cv::FileStorage YAML or XML: image_width,
-// image_height, camera_matrix, distortion_coefficients). Throws swarm::Error naming the
-// file and the missing or malformed field.
+// Reads a calibration in OpenCV's format (image_width, image_height, camera_matrix,
+// distortion_coefficients): .yaml/.yml with swarm::yaml (errors with file:line:col), other
+// files (XML, JSON) with cv::FileStorage. Throws swarm::Error naming the file and the field.
 Intrinsics load_calibration(const std::string& path);
 
 struct CameraModel {
