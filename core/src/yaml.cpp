@@ -114,7 +114,8 @@ Fields::Fields(const YAML::Node& node, std::string source, std::string path, std
 Fields::~Fields() noexcept(false) {
   if (!check_unknown_ || std::uncaught_exceptions() > unwinding_at_start_) return;
   for (const auto& kv : node_) {
-    auto key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) Value(kv.first, source_, path_).fail("a key must be a single value");
+    auto key = kv.first.Scalar();
     if (known_.count(key)) continue;
     std::string list;
     for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;

@@ -89,6 +89,7 @@ TEST(Yaml, UnknownKeysAreRefused) {
                    }),
                    "f.yaml:3:3: field 'ppo.gama': unknown field (known: clip, gamma)");
   EXPECT_ERROR_HAS(read("a: 1\nb: 2\n", [](Fields& f) { f.number("a", 0, 10); }), "f.yaml:2:1: field 'b': unknown field (known: a)");
+  EXPECT_ERROR_HAS(read("[a, b]: 1\n", [](Fields&) {}), "f.yaml:1:1: a key must be a single value");
   // An error already on its way is the one reported, not the unknown key.
   EXPECT_ERROR_HAS(read("a: 1\nb: 2\n", [](Fields& f) { f.number("a", 5, 10); }), "field 'a': 1 is out of range");
 }
