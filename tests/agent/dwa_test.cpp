@@ -11,7 +11,9 @@
 #include <new>
 #include <vector>
 
+#include "swarm/msg/world.hpp"
 #include "swarm/sim/rng.hpp"
+#include "swarm/sim/world.hpp"
 
 // Counts heap allocations, to check that dwa() makes none.
 static long g_allocations = 0;
