@@ -2,10 +2,11 @@
 # `swarm security` (security/), and the data they use (profiles, scenarios, manifests,
 # fleets, systemd units, models, training and perception configs), setup and packages.
 
-# Manifests and fleet files (swarm::launch): read by launch and security.
-swarm_library(launch SOURCES launch/manifest.cpp launch/fleet.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/launch/include)
+# Manifests, fleet files and the launch plan made of them (swarm::launch): read by launch and
+# security. The command adds the supervisor and the result table.
+swarm_library(launch SOURCES launch/manifest.cpp launch/fleet.cpp launch/plan.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/launch/include)
 target_link_libraries(swarm_launch PUBLIC swarm::dds PRIVATE swarm::core yaml-cpp fmt::fmt)
-swarm_command(launch SOURCES launch/launch_main.cpp LIBS swarm::launch swarm::cli spdlog::spdlog fmt::fmt yaml-cpp)
+swarm_command(launch SOURCES launch/launch_main.cpp launch/supervisor.cpp launch/results.cpp LIBS swarm::launch swarm::cli spdlog::spdlog fmt::fmt yaml-cpp)
 
 # A fleet's DDS Security documents (swarm::security) and `swarm security` (OpenSSL command line).
 swarm_library(security SOURCES security/access.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/security/include)

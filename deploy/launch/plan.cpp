@@ -1,0 +1,204 @@
+#include "swarm/launch/plan.hpp"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "swarm/core/error.hpp"
+
+namespace swarm::launch {
+namespace {
+
+namespace fs = std::filesystem;
+using Kind = FleetProcess::Kind;
+using Args = std::vector<std::string>;
+
+const char* team_name(const Manifest& m, const TeamEntry* t) { return t == &m.red ? "red" : "blue"; }
+
+// What a fleet host asks of the manifest: agents it has, a process a fleet can place, a
+// command center exactly for each team with a model. `manifest_path` names it in messages.
+void check_fleet(const Manifest& m, const Fleet& f, const FleetHost& h) {
+  for (const auto& p : h.processes)
+    if (p.kind == Kind::agent && p.id > 2 * m.team_size)
+      throw Error(fmt::format("{}: host {} runs agent {}, but manifest {} has {} vehicles", f.source, h.name, p.id,
+                              f.manifest, 2 * m.team_size));
+  // Not yet in a fleet file: no host, partition or security identity for it.
+  if (m.perception)
+    throw Error(fmt::format("{}: manifest {} runs the perception process, which a fleet file cannot place yet",
+                            f.source, f.manifest));
+  // A fleet places each command center on a host ('center red' in its run list): one for
+  // every team the manifest gives a model, and none for a team without one.
+  for (const auto* t : {&m.red, &m.blue}) {
+    std::string team = team_name(m, t);
+    const auto* where = center_host(f, team);
+    if (!t->model.empty() && !where)
+      throw Error(fmt::format("{}: manifest {} gives team {} a model (P from a command center), but no host "
+                              "runs 'center {}'", f.source, f.manifest, team, team));
+    if (t->model.empty() && where)
+      throw Error(fmt::format("{}: host {} runs 'center {}', but manifest {} gives team {} no model (decider {})",
+                              f.source, where->name, team, f.manifest, team, t->decider));
+  }
+}
+
+// Builds the plan's processes, one function per kind, in start order.
+class Builder {
+ public:
+  Builder(Plan& plan, const Fleet* fleet, const FleetHost* host, const PlanOptions& o)
+      : plan_(plan), m_(plan.manifest), fleet_(fleet), host_(host), o_(o) {
+    common_ = {"--backend", m_.backend, "--domain", domain(), "--scenario", m_.scenario,
+               "--team-size", std::to_string(m_.team_size), "--log-level", o.log_level};
+    if (o.max_steps > 0) common_.insert(common_.end(), {"--max-steps", std::to_string(o.max_steps)});
+    if (fleet_) {
+      auto profile = (fs::path(o.run_dir) / "network.yaml").string();
+      plan_.files.push_back({profile, profile_yaml(host_profile(*fleet_, *host_))});
+      net_ = {"--network", profile};
+      common_.insert(common_.end(), net_.begin(), net_.end());
+    }
+  }
+
+  // A fleet with a discovery server: its host starts it before anything else.
+  void discovery_server() {
+    if (!fleet_ || fleet_->discovery != Fleet::Discovery::server || fleet_->server_host != host_->name) return;
+    Args args{"discovery-server", "--backend", m_.backend, "--domain", domain(), "--log-level", o_.log_level};
+    add("discovery-server", with(args, net_), false);  // never secure: the fleet reader refuses that
+  }
+
+  // Each pfsm-drl team with a model gets its command center, before its agents.
+  void centers() {
+    for (const auto* t : {&m_.red, &m_.blue}) {
+      std::string team = team_name(m_, t);
+      if (t->model.empty() || !runs_here(Kind::center, 0, team)) continue;
+      Args args{"center", "--team", team, "--model", t->model, "--backend", m_.backend, "--domain", domain(),
+                "--log-level", o_.log_level};
+      if (fleet_) args = with(with(args, {"--partition", partition(team == "red")}), net_);
+      add("center-" + team, secure(args, "center-" + team), false);
+    }
+  }
+
+  void agents() {
+    for (int i = 1; i <= 2 * m_.team_size; ++i) {
+      if (!runs_here(Kind::agent, i)) continue;
+      bool red = i <= m_.team_size;
+      const auto& t = red ? m_.red : m_.blue;
+      Args args{"agent", "--id", std::to_string(i), "--team", red ? "red" : "blue", "--decider", t.decider,
+                "--decision-period", fmt::format("{}", m_.decision_period_s)};
+      if (!t.policy.empty()) args = with(args, {"--policy", t.policy});
+      if (fleet_) args = with(args, {"--partition", partition(red)});
+      if (!t.model.empty()) args = with(args, {"--wait-center", "20"});
+      add(fmt::format("agent-{:02d}", i), secure(with(args, common_), fmt::format("agent-{}", i)), false);
+    }
+  }
+
+  void recorder() {
+    if (!(fleet_ ? runs_here(Kind::record) : m_.record)) return;  // a fleet names its recorder's host
+    Args args{"record", "-a", "-o", (fs::path(o_.run_dir) / "match.mcap").string(), "--backend", m_.backend,
+              "--domain", domain()};
+    add("record", secure(with(args, net_), "record"), false);
+  }
+
+  void monitor() {
+    if (!fleet_ || !runs_here(Kind::monitor)) return;
+    Args args{"alive", "--period", "1", "--red-partition", fleet_->red_partition, "--blue-partition",
+              fleet_->blue_partition, "--backend", m_.backend, "--domain", domain()};
+    add("alive", secure(with(args, net_), "monitor"), false);
+  }
+
+  void perception() {
+    if (m_.perception) add("perception", with({"perception", "--camera", "topic"}, common_), false);
+  }
+
+  // Last: in lockstep it waits for every agent's first command, in real time it starts them together.
+  void bridge() {
+    plan_.has_bridge = runs_here(Kind::bridge);
+    if (!plan_.has_bridge) return;
+    Args args{"bridge", "--matches", std::to_string(m_.matches), "--seed", std::to_string(m_.seed),
+              "--decision-period", fmt::format("{}", m_.decision_period_s)};
+    if (m_.lockstep) args.push_back("--lockstep");
+    else args = with(args, {"--speed", fmt::format("{}", m_.speed), "--start-together"});
+    // On a LAN the hosts boot when they boot: the first tick waits longer for them.
+    if (fleet_)
+      args = with(args, {"--red-partition", fleet_->red_partition, "--blue-partition", fleet_->blue_partition,
+                         "--start-timeout", "30"});
+    add("bridge", secure(with(args, common_), "bridge"), true);
+  }
+
+ private:
+  static Args with(Args args, const Args& more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  }
+  std::string domain() const { return std::to_string(plan_.domain); }
+  const std::string& partition(bool red) const { return red ? fleet_->red_partition : fleet_->blue_partition; }
+
+  // What runs here: everything (a manifest), or the host's share of the fleet.
+  bool runs_here(Kind k, int id = 0, const std::string& team = "") const {
+    if (!fleet_) return true;
+    for (const auto& p : host_->processes)
+      if (p.kind == k && (k != Kind::agent || p.id == id) && (k != Kind::center || p.team == team)) return true;
+    return false;
+  }
+  // A secure fleet: each process gets its own participant folder of `swarm security init`.
+  Args secure(Args args, const std::string& participant) const {
+    if (fleet_ && !fleet_->security.empty())
+      args = with(args, {"--security", (fs::path(fleet_->security) / participant).string()});
+    return args;
+  }
+  // args[0] names the command: "agent" runs BIN/swarm-agent.
+  void add(const std::string& name, Args args, bool essential) {
+    args[0] = (fs::path(o_.bin_dir) / ("swarm-" + args[0])).string();
+    plan_.processes.push_back({name, std::move(args), {}, (fs::path(o_.run_dir) / (name + ".log")).string(), essential});
+  }
+
+  Plan& plan_;
+  const Manifest& m_;
+  const Fleet* fleet_;
+  const FleetHost* host_;
+  const PlanOptions& o_;
+  Args common_;  // the flags of every process that runs a match: DDS, scenario, teams, log level
+  Args net_;     // the DDS flags of every child (record takes no scenario)
+};
+
+}  // namespace
+
+void apply_overrides(Manifest& m, const Overrides& o) {
+  if (o.matches > 0) m.matches = o.matches;
+  if (o.team_size > 0) m.team_size = o.team_size;
+  if (!o.scenario.empty()) m.scenario = o.scenario;
+  if (o.decision_period_s > 0) m.decision_period_s = o.decision_period_s;
+  if (o.seed >= 0) m.seed = static_cast<std::uint64_t>(o.seed);
+  if (o.record) m.record = true;
+  if (o.realtime) m.lockstep = false;
+  if (o.speed > 0) m.speed = o.speed;
+}
+
+std::string run_name(const Manifest& m, const Fleet* fleet, const FleetHost* host) {
+  return fleet ? fleet->name + "-" + host->name : m.name;
+}
+
+Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, const PlanOptions& o) {
+  if (fleet && !host) throw Error("make_plan: a fleet needs the host to plan for");
+  if (fleet) check_fleet(m, *fleet, *host);
+  Plan plan;
+  plan.manifest = m;
+  plan.manifest.name = run_name(m, fleet, host);
+  if (fleet) plan.manifest.backend = fleet->backend;
+  plan.domain = o.domain ? *o.domain : fleet ? fleet->domain_id : 0;
+  Builder b(plan, fleet, host, o);
+  b.discovery_server();
+  b.centers();
+  b.agents();
+  b.recorder();
+  b.monitor();
+  b.perception();
+  b.bridge();
+  return plan;
+}
+
+std::string command_line(const Process& p) {
+  std::string line;
+  for (const auto& [k, v] : p.env) line += (line.empty() ? "" : " ") + k + "=" + v;
+  for (const auto& a : p.argv) line += (line.empty() ? "" : " ") + a;
+  return line;
+}
+
+}  // namespace swarm::launch

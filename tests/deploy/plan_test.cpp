@@ -1,0 +1,289 @@
+// The launch plan (swarm/launch/plan.hpp) of the shipped manifests and of each host of the
+// shipped fleet, and the flag overrides: what `swarm launch` would start, without starting it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iterator>
+#include <stdexcept>
+
+#include "support/errors.hpp"
+#include "swarm/launch/plan.hpp"
+
+namespace swarm::launch {
+namespace {
+
+using Args = std::vector<std::string>;
+
+const std::string kSource = SWARM_SOURCE_DIR;
+const std::string kBin = "/opt/swarm/bin";
+const std::string kRun = "runs/r";
+
+Manifest manifest(const std::string& relative) { return load_manifest(kSource + "/" + relative); }
+
+PlanOptions options() {
+  PlanOptions o;
+  o.run_dir = kRun;
+  o.bin_dir = kBin;
+  return o;
+}
+
+Plan plan_of(const Manifest& m, PlanOptions o = options()) { return make_plan(m, nullptr, nullptr, o); }
+
+std::vector<std::string> names(const Plan& p) {
+  std::vector<std::string> out;
+  for (const auto& q : p.processes) out.push_back(q.name);
+  return out;
+}
+
+const Process& find(const Plan& p, const std::string& name) {
+  for (const auto& q : p.processes)
+    if (q.name == name) return q;
+  throw std::runtime_error("no process " + name);
+}
+
+// The value after `flag` in `args`, or "(none)".
+std::string flag(const Process& p, const std::string& name) {
+  auto it = std::find(p.argv.begin(), p.argv.end(), name);
+  return it == p.argv.end() ? "(none)" : std::next(it) == p.argv.end() ? "" : *std::next(it);
+}
+bool has(const Process& p, const std::string& name) {
+  return std::find(p.argv.begin(), p.argv.end(), name) != p.argv.end();
+}
+
+TEST(Plan, Manifest3v3RunsOneAgentPerVehicleThenTheBridge) {
+  auto p = plan_of(manifest("deploy/manifests/3v3.yaml"));
+  EXPECT_EQ(names(p), (Args{"agent-01", "agent-02", "agent-03", "agent-04", "agent-05", "agent-06", "bridge"}));
+  EXPECT_TRUE(p.has_bridge);
+  EXPECT_TRUE(p.files.empty());  // loopback: no profile to write
+  EXPECT_EQ(p.domain, 0);
+  EXPECT_EQ(p.manifest.name, "3v3");
+  for (const auto& q : p.processes) {
+    EXPECT_EQ(q.essential, q.name == "bridge") << q.name;
+    EXPECT_EQ(q.log, kRun + "/" + q.name + ".log");
+    EXPECT_TRUE(q.env.empty()) << q.name;
+  }
+  EXPECT_EQ(find(p, "agent-01").argv,
+            (Args{kBin + "/swarm-agent", "--id", "1", "--team", "red", "--decider", "fsm", "--decision-period", "0.2",
+                  "--backend", "cyclone", "--domain", "0", "--scenario", "deploy/scenarios/paper-3v3.yaml",
+                  "--team-size", "3", "--log-level", "info"}));
+  for (int i = 1; i <= 6; ++i) {
+    const auto& a = find(p, "agent-0" + std::to_string(i));
+    EXPECT_EQ(flag(a, "--id"), std::to_string(i));
+    EXPECT_EQ(flag(a, "--team"), i <= 3 ? "red" : "blue");
+    EXPECT_EQ(flag(a, "--decider"), i <= 3 ? "fsm" : "ifelse");
+    EXPECT_FALSE(has(a, "--wait-center"));
+    EXPECT_FALSE(has(a, "--network"));
+  }
+  EXPECT_EQ(find(p, "bridge").argv,
+            (Args{kBin + "/swarm-bridge", "--matches", "3", "--seed", "1", "--decision-period", "0.2", "--lockstep",
+                  "--backend", "cyclone", "--domain", "0", "--scenario", "deploy/scenarios/paper-3v3.yaml",
+                  "--team-size", "3", "--log-level", "info"}));
+}
+
+TEST(Plan, PfsmManifestStartsTheRedCommandCenterFirst) {
+  auto p = plan_of(manifest("deploy/manifests/3v3-pfsm.yaml"));
+  ASSERT_EQ(p.processes.size(), 8u);
+  EXPECT_EQ(p.processes.front().name, "center-red");
+  EXPECT_EQ(p.processes.back().name, "bridge");
+  EXPECT_EQ(p.processes.front().argv,
+            (Args{kBin + "/swarm-center", "--team", "red", "--model", "deploy/models/pfsm-drl.pt", "--backend",
+                  "cyclone", "--domain", "0", "--log-level", "info"}));
+  EXPECT_FALSE(p.processes.front().essential);
+  for (int i = 1; i <= 6; ++i) {
+    const auto& a = find(p, "agent-0" + std::to_string(i));
+    EXPECT_EQ(flag(a, "--decider"), i <= 3 ? "pfsm-drl" : "fsm");
+    EXPECT_EQ(flag(a, "--wait-center"), i <= 3 ? "20" : "(none)");  // P comes from the red center
+  }
+}
+
+TEST(Plan, RecordRunsTheRecorderIntoTheRunFolderBeforeTheBridge) {
+  auto m = manifest("deploy/manifests/3v3-pfsm.yaml");
+  EXPECT_EQ(names(plan_of(m)).size(), 8u);  // the manifest says record: false
+  Overrides o;
+  o.record = true;
+  apply_overrides(m, o);
+  auto p = plan_of(m);
+  ASSERT_EQ(p.processes.size(), 9u);
+  EXPECT_EQ(p.processes[7].name, "record");
+  EXPECT_EQ(p.processes[7].argv,
+            (Args{kBin + "/swarm-record", "-a", "-o", kRun + "/match.mcap", "--backend", "cyclone", "--domain", "0"}));
+  EXPECT_EQ(p.processes[8].name, "bridge");
+}
+
+TEST(Plan, OverridesChangeOnlyWhatTheyName) {
+  auto m = manifest("deploy/manifests/3v3.yaml");
+  auto same = m;
+  apply_overrides(same, {});
+  EXPECT_EQ(same.matches, m.matches);
+  EXPECT_EQ(same.team_size, m.team_size);
+  EXPECT_EQ(same.seed, m.seed);
+  EXPECT_EQ(same.lockstep, m.lockstep);
+  EXPECT_EQ(same.record, m.record);
+
+  Overrides o;
+  o.matches = 5;
+  o.team_size = 2;
+  o.scenario = "s.yaml";
+  o.decision_period_s = 0.5;
+  o.seed = 7;
+  o.realtime = true;
+  o.speed = 3;
+  apply_overrides(m, o);
+  EXPECT_EQ(m.matches, 5);
+  EXPECT_EQ(m.team_size, 2);
+  EXPECT_EQ(m.scenario, "s.yaml");
+  EXPECT_EQ(m.decision_period_s, 0.5);
+  EXPECT_EQ(m.seed, 7u);
+  EXPECT_FALSE(m.lockstep);
+  EXPECT_EQ(m.speed, 3.0);
+  EXPECT_EQ(m.red.decider, "fsm");  // not a flag
+
+  auto opts = options();
+  opts.domain = 9;
+  opts.max_steps = 99;
+  opts.log_level = "warn";
+  auto p = plan_of(m, opts);
+  EXPECT_EQ(names(p), (Args{"agent-01", "agent-02", "agent-03", "agent-04", "bridge"}));
+  EXPECT_EQ(flag(find(p, "agent-03"), "--team"), "blue");
+  EXPECT_EQ(find(p, "bridge").argv,
+            (Args{kBin + "/swarm-bridge", "--matches", "5", "--seed", "7", "--decision-period", "0.5", "--speed", "3",
+                  "--start-together", "--backend", "cyclone", "--domain", "9", "--scenario", "s.yaml", "--team-size",
+                  "2", "--log-level", "warn", "--max-steps", "99"}));
+}
+
+TEST(Plan, PerceptionRunsOnTheCameraTopic) {
+  auto p = plan_of(manifest("deploy/manifests/3v3-dropout.yaml"));
+  ASSERT_GE(p.processes.size(), 2u);
+  const auto& q = p.processes[p.processes.size() - 2];
+  EXPECT_EQ(q.name, "perception");
+  EXPECT_EQ(Args(q.argv.begin(), q.argv.begin() + 3), (Args{kBin + "/swarm-perception", "--camera", "topic"}));
+}
+
+// The shipped fleet: red pfsm-drl with its center on the base station, one host per vehicle.
+class FleetPlan : public ::testing::Test {
+ protected:
+  Fleet fleet = load_fleet(kSource + "/deploy/fleets/lan-3v3.yaml");
+  Manifest m = manifest(fleet.manifest);
+
+  Plan host(const std::string& name, PlanOptions o = options()) {
+    const auto* h = fleet.host(name);
+    if (!h) throw std::runtime_error("no host " + name);
+    return make_plan(m, &fleet, h, o);
+  }
+};
+
+TEST_F(FleetPlan, EachHostRunsItsShare) {
+  EXPECT_EQ(names(host("sim")), (Args{"bridge"}));
+  EXPECT_EQ(names(host("base")), (Args{"center-red", "record", "alive"}));
+  EXPECT_EQ(names(host("red1")), (Args{"agent-01"}));
+  EXPECT_EQ(names(host("red3")), (Args{"agent-03"}));
+  EXPECT_EQ(names(host("blue1")), (Args{"agent-04"}));
+  EXPECT_EQ(names(host("blue3")), (Args{"agent-06"}));
+  EXPECT_TRUE(host("sim").has_bridge);
+  EXPECT_FALSE(host("base").has_bridge);
+  EXPECT_FALSE(host("red1").has_bridge);
+  auto p = host("red2");
+  EXPECT_EQ(p.manifest.name, "lan-3v3-red2");
+  EXPECT_EQ(p.domain, 42);
+}
+
+TEST_F(FleetPlan, EveryProcessGetsTheHostsProfile) {
+  for (const auto& h : fleet.hosts) {
+    auto p = host(h.name);
+    ASSERT_EQ(p.files.size(), 1u) << h.name;
+    EXPECT_EQ(p.files[0].path, kRun + "/network.yaml");
+    EXPECT_EQ(p.files[0].text, profile_yaml(host_profile(fleet, h)));
+    EXPECT_NE(p.files[0].text.find("discovery: multicast"), std::string::npos);
+    for (const auto& q : p.processes) {
+      EXPECT_EQ(flag(q, "--network"), kRun + "/network.yaml") << q.name;
+      EXPECT_EQ(flag(q, "--domain"), "42") << q.name;
+      EXPECT_FALSE(has(q, "--security")) << q.name;  // the shipped fleet says security: none
+    }
+  }
+}
+
+TEST_F(FleetPlan, ProcessesOnTheLanNameTheirPartitions) {
+  EXPECT_EQ(host("red1").processes[0].argv,
+            (Args{kBin + "/swarm-agent", "--id", "1", "--team", "red", "--decider", "pfsm-drl", "--decision-period",
+                  "0.2", "--partition", "red", "--wait-center", "20", "--backend", "cyclone", "--domain", "42",
+                  "--scenario", "deploy/scenarios/paper-3v3.yaml", "--team-size", "3", "--log-level", "info",
+                  "--network", kRun + "/network.yaml"}));
+  EXPECT_EQ(flag(host("blue2").processes[0], "--partition"), "blue");
+  auto base = host("base");
+  EXPECT_EQ(base.processes[0].argv,
+            (Args{kBin + "/swarm-center", "--team", "red", "--model", "deploy/models/pfsm-drl.pt", "--backend",
+                  "cyclone", "--domain", "42", "--log-level", "info", "--partition", "red", "--network",
+                  kRun + "/network.yaml"}));
+  EXPECT_EQ(base.processes[2].argv,
+            (Args{kBin + "/swarm-alive", "--period", "1", "--red-partition", "red", "--blue-partition", "blue",
+                  "--backend", "cyclone", "--domain", "42", "--network", kRun + "/network.yaml"}));
+  const auto& bridge = host("sim").processes[0];
+  EXPECT_TRUE(bridge.essential);
+  EXPECT_EQ(flag(bridge, "--red-partition"), "red");
+  EXPECT_EQ(flag(bridge, "--start-timeout"), "30");  // the hosts boot when they boot
+}
+
+TEST_F(FleetPlan, DomainFlagOverridesTheFleets) {
+  auto o = options();
+  o.domain = 0;
+  auto p = host("red1", o);
+  EXPECT_EQ(p.domain, 0);
+  EXPECT_EQ(flag(p.processes[0], "--domain"), "0");
+}
+
+TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
+  Overrides o;
+  o.team_size = 2;
+  auto small = m;
+  apply_overrides(small, o);
+  EXPECT_ERROR_HAS(make_plan(small, &fleet, fleet.host("blue3"), options()),
+                   "lan-3v3.yaml: host blue3 runs agent 6, but manifest deploy/manifests/3v3-pfsm.yaml has 4 vehicles");
+  auto no_model = manifest("deploy/manifests/3v3.yaml");
+  EXPECT_ERROR_HAS(make_plan(no_model, &fleet, fleet.host("red1"), options()),
+                   "host base runs 'center red', but manifest deploy/manifests/3v3-pfsm.yaml gives team red no model");
+  auto camera = manifest("deploy/manifests/3v3-dropout.yaml");
+  EXPECT_ERROR_HAS(make_plan(camera, &fleet, fleet.host("sim"), options()),
+                   "runs the perception process, which a fleet file cannot place yet");
+}
+
+TEST(FleetPlanText, DiscoveryServerFirstAndSecureParticipants) {
+  const std::string text =
+      "name: f\nmanifest: deploy/manifests/3v3.yaml\nbackend: fast\n"
+      "network: {discovery: server, server: base}\n"
+      "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
+      "  - {name: base, address: 10.0.0.3, run: [record, agent 1]}\n";
+  auto f = parse_fleet(text, "f.yaml");
+  auto m = manifest(f.manifest);
+  auto p = make_plan(m, &f, f.host("base"), options());
+  EXPECT_EQ(names(p), (Args{"discovery-server", "agent-01", "record"}));
+  EXPECT_EQ(p.processes[0].argv, (Args{kBin + "/swarm-discovery-server", "--backend", "fast", "--domain", "0",
+                                       "--log-level", "info", "--network", kRun + "/network.yaml"}));
+  EXPECT_EQ(p.manifest.backend, "fast");  // the fleet's vendor, not the manifest's
+  EXPECT_NE(p.files[0].text.find("server: 10.0.0.3"), std::string::npos);
+  EXPECT_EQ(names(make_plan(m, &f, f.host("sim"), options())), (Args{"bridge"}));
+
+  auto secure = parse_fleet(
+      "name: f\nmanifest: deploy/manifests/3v3.yaml\nsecurity: /sec\n"
+      "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge, agent 2, monitor]}\n",
+      "s.yaml");
+  auto s = make_plan(m, &secure, secure.host("sim"), options());
+  EXPECT_EQ(names(s), (Args{"agent-02", "alive", "bridge"}));
+  EXPECT_EQ(flag(s.processes[0], "--security"), "/sec/agent-2");
+  EXPECT_EQ(flag(s.processes[1], "--security"), "/sec/monitor");
+  EXPECT_EQ(s.processes[2].argv.back(), "/sec/bridge");
+}
+
+TEST(Plan, CommandLinePutsTheEnvironmentFirst) {
+  Process p{"x", {"/bin/swarm-x", "--a", "1"}, {{"K", "v"}, {"L", "w"}}, "x.log", false};
+  EXPECT_EQ(command_line(p), "K=v L=w /bin/swarm-x --a 1");
+  p.env.clear();
+  EXPECT_EQ(command_line(p), "/bin/swarm-x --a 1");
+}
+
+TEST(Plan, AFleetNeedsItsHost) {
+  Fleet f;
+  EXPECT_ERROR_HAS(make_plan(Manifest{}, &f, nullptr, options()), "a fleet needs the host");
+}
+
+}  // namespace
+}  // namespace swarm::launch
