@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
                                             "(deploy/fleets/*.yaml)")->required();
   app.add_option("--host", host_name, "run only what this host of the fleet file runs, on its interface, "
                                       "with the fleet's discovery, domain and security");
-  app.add_flag("--dry-run", dry_run, "print the network profile and the commands, start nothing");
+  app.add_flag("--dry-run", dry_run,
+               "print the plan: the network profile and each command line (with its environment); start nothing");
   app.add_option("--matches", overrides.matches, "matches to play (overrides the manifest)");
   app.add_option("--team-size", overrides.team_size, "vehicles per team (overrides the manifest)");
   app.add_option("--scenario", overrides.scenario, "scenario file (overrides the manifest)");

@@ -146,7 +146,8 @@ class Builder {
   // args[0] names the command: "agent" runs BIN/swarm-agent.
   void add(const std::string& name, Args args, bool essential) {
     args[0] = (fs::path(o_.bin_dir) / ("swarm-" + args[0])).string();
-    plan_.processes.push_back({name, std::move(args), {}, (fs::path(o_.run_dir) / (name + ".log")).string(), essential});
+    auto log = (fs::path(o_.run_dir) / (name + ".log")).string();
+    plan_.processes.push_back({name, std::move(args), {}, log, essential});
   }
 
   Plan& plan_;
