@@ -126,7 +126,9 @@ TEST_P(Contract, KeepLastKeepsTheNewestOfEachInstance) {
       p.stamp_ns = round;
       w.write(p);
     }
-  std::this_thread::sleep_for(400ms);
+  // Reliable: once every sample is acknowledged, the reader's history holds what it keeps.
+  ASSERT_TRUE(w.wait_acknowledged(5s));
+  ASSERT_TRUE(r.wait(5s));
   std::map<int, std::int64_t> latest;
   int n = 0;
   while (auto p = r.take()) {
@@ -161,6 +163,8 @@ TEST_P(Contract, PartitionsSeparateTeams) {
   ASSERT_TRUE(red_writer.wait_matched(1, 10s));
   red_writer.write(filled<AgentState>());
   EXPECT_TRUE(red_reader.take_wait(5s));
+  // That nothing comes can only be watched for a while: the red reader's sample (same
+  // participant) shows that it was sent, so a leak would show within this window.
   EXPECT_FALSE(blue_reader.take_wait(300ms));
   EXPECT_EQ(red_writer.matched(), 1);
   EXPECT_EQ(blue_reader.matched(), 0);
@@ -180,6 +184,7 @@ TEST_P(Contract, IncompatibleQosIsReportedWithThePolicy) {
 
 TEST_P(Contract, DeadlineMissIsReportedOnBothSides) {
   Qos q = qos::with_deadline(qos::telemetry(), 0.1);
+  const auto start = std::chrono::steady_clock::now();  // no miss can be counted before
   auto w = a_.writer<VehiclePose>("test/deadline", with(q));
   auto r = b_.reader<VehiclePose>("test/deadline", with(q));
   ASSERT_TRUE(w.wait_matched(1, 10s));
@@ -188,11 +193,14 @@ TEST_P(Contract, DeadlineMissIsReportedOnBothSides) {
   EXPECT_TRUE(r.take_wait(5s));
   EXPECT_TRUE(events_b_.wait_for(EventKind::requested_deadline_missed, 5s, "test/deadline"));
   EXPECT_TRUE(events_.wait_for(EventKind::offered_deadline_missed, 5s, "test/deadline"));
-  // Every miss is counted (the log shows only some): about one per 0.1 s without a sample.
-  std::this_thread::sleep_for(500ms);
-  EXPECT_GE(r.stats().deadline_missed, 2u);
-  EXPECT_GE(w.stats().deadline_missed, 2u);
-  EXPECT_LE(r.stats().deadline_missed, 60u);
+  // Every miss is counted (the log shows only some): about one per 0.1 s without a sample,
+  // so never more than the periods gone by since the endpoints were made (a few spare for
+  // the vendors' timer granularity).
+  EXPECT_TRUE(test::eventually([&] { return r.stats().deadline_missed >= 2 && w.stats().deadline_missed >= 2; }))
+      << r.stats().deadline_missed << " and " << w.stats().deadline_missed;
+  const auto counted = r.stats().deadline_missed;
+  const double periods = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 0.1;
+  EXPECT_LE(static_cast<double>(counted), periods + 3) << "over " << periods << " deadline periods";
 }
 
 TEST_P(Contract, MalformedSamplesAreCountedAndDropped) {

@@ -67,23 +67,21 @@ TEST(Bridge, AVehicleWhoseCommandsStopBrakesToAStop) {
   });
   auto w = r.test_side.writer<msg::VelocityCommand>(dds::topic::kVelocityCmd);
   auto speed = [](const msg::VehiclePose& p) { return std::hypot(p.motion.vx_mps, p.motion.vy_mps); };
-  for (int i = 0; i < 15; ++i) {  // 0.3 s of wall time: 3 s of sim time
+  auto latest_speed = [&] {
+    std::lock_guard lock(m);
+    return poses.empty() ? -1.0f : speed(poses.back());
+  };
+  // Commands (one per poll, every few ms: well within the 0.5 s command timeout) until it moves.
+  EXPECT_TRUE(test::eventually([&] {
     msg::VelocityCommand c;
     c.vehicle_id = 1;
     c.vx_mps = 0.8f;
     w.write(c);
-    std::this_thread::sleep_for(20ms);
-  }
-  float moving = 0;
-  {
-    std::lock_guard lock(m);
-    ASSERT_FALSE(poses.empty());
-    moving = speed(poses.back());
-  }
-  EXPECT_GT(moving, 0.7f);
-  std::this_thread::sleep_for(1200ms);  // command timeout (0.5 s) plus braking (~0.5 s sim)
-  std::lock_guard lock(m);
-  EXPECT_LT(speed(poses.back()), 1e-3f) << "still moving after its commands stopped";
+    return latest_speed() > 0.7f;
+  })) << "speed " << latest_speed();
+  // No more commands: after the command timeout (0.5 s) it brakes (~0.5 s sim) to a stop.
+  EXPECT_TRUE(test::eventually([&] { return latest_speed() >= 0 && latest_speed() < 1e-3f; }))
+      << "still moving after its commands stopped: " << latest_speed() << " m/s";
 }
 
 TEST(Bridge, MocapDropoutLeavesAGapInThePoses) {

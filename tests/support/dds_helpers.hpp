@@ -1,13 +1,13 @@
-// Test helpers for DDS: a fresh domain id per test, an event recorder, and polling.
+// Test helpers for DDS: a fresh domain id per test, an event recorder, and polling
+// (eventually.hpp).
 #pragma once
 
 #include <chrono>
 #include <condition_variable>
-#include <functional>
 #include <mutex>
-#include <thread>
 #include <vector>
 
+#include "support/eventually.hpp"
 #include "swarm/dds/participant.hpp"
 
 namespace swarm::test {
@@ -67,14 +67,5 @@ class EventLog {
   std::condition_variable cv_;
   std::vector<dds::Event> events_;
 };
-
-inline bool eventually(const std::function<bool()>& f, std::chrono::milliseconds timeout = 5s) {
-  auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (f()) return true;
-    std::this_thread::sleep_for(5ms);
-  }
-  return f();
-}
 
 }  // namespace swarm::test

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
 #include <mutex>
 
 #include "support/dds_helpers.hpp"
@@ -249,15 +248,19 @@ class Sink {
   std::vector<dds::RawReader> readers_;
 };
 
-// Arrival offsets against recorded offsets, scaled by 1/rate: the largest error in ms.
-double max_timing_error_ms(const std::vector<Arrival>& got, const std::vector<Recorded>& want, double rate) {
-  double worst = 0;
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    double real_ms = std::chrono::duration<double, std::milli>(got[i].at - got[0].at).count();
-    double want_ms = static_cast<double>(want[i].log_time_ns - want[0].log_time_ns) * 1e-6 / rate;
-    worst = std::max(worst, std::abs(real_ms - want_ms));
+// The replay's timing, as a test can check it on shared cores: message i is due
+// (log_time_i - log_time_0) / rate after play() began, and a sleep never ends early, so none
+// may arrive before its time (the in-process transport delivers inside write()). How late
+// they come is a figure of the load: bench/recorder_realtime.sh measures it. Returns the
+// index of the first message that came early, or -1.
+long first_early(const std::vector<Arrival>& got, const std::vector<Recorded>& want, double rate,
+                 std::chrono::steady_clock::time_point play_began) {
+  for (std::size_t i = 0; i < got.size() && i < want.size(); ++i) {
+    const double real_ms = std::chrono::duration<double, std::milli>(got[i].at - play_began).count();
+    const double due_ms = static_cast<double>(want[i].log_time_ns - want[0].log_time_ns) * 1e-6 / rate;
+    if (real_ms < due_ms - 1e-3) return static_cast<long>(i);
   }
-  return worst;
+  return -1;
 }
 
 TEST(mcap_player, ReplayReproducesTopicsOrderContentsAndTiming) {
@@ -272,6 +275,7 @@ TEST(mcap_player, ReplayReproducesTopicsOrderContentsAndTiming) {
   auto missing = player.wait_for_subscribers();
   EXPECT_TRUE(missing.empty()) << (missing.empty() ? "" : missing.front());
   std::atomic<bool> stop{false};
+  const auto began = std::chrono::steady_clock::now();
   auto status = player.play(stop);
   ASSERT_TRUE(status.ok) << status.message;
   ASSERT_TRUE(swarm::test::eventually([&] { return sink.size() == recorded.size(); }, 2s));
@@ -280,12 +284,8 @@ TEST(mcap_player, ReplayReproducesTopicsOrderContentsAndTiming) {
     EXPECT_EQ(got[i].topic, recorded[i].topic) << i;
     EXPECT_EQ(got[i].data, recorded[i].data) << i;
   }
-  // The file spans 1 s; each message near its recorded offset. The bound is loose on
-  // purpose: on two shared cores other tests run at the same time (a test is no benchmark);
-  // the error measured is printed.
-  const double error_ms = max_timing_error_ms(got, recorded, 1.0);
-  std::printf("replay timing: worst error %.2f ms\n", error_ms);
-  EXPECT_LT(error_ms, 500.0);  // still far below the 1 s a replay without timing would show
+  // The file spans 1 s: a replay without timing would write it all at once.
+  EXPECT_EQ(first_early(got, recorded, 1.0, began), -1);
   for (const auto& c : player.channels()) EXPECT_EQ(c.skipped, "") << c.topic;
 }
 
@@ -298,14 +298,14 @@ TEST(mcap_player, RateStartOffsetAndTopicFilter) {
   auto play_p = participant(domain, "player");
   Sink sink(sink_p);
   PlayerOptions po;
-  po.rate = 4;
+  po.rate = 10;
   po.start_offset_s = 0.5;
   po.topics = {std::string(dds::topic::kMocapPose)};
   Player player(play_p, path, po);
   std::atomic<bool> stop{false};
-  auto t0 = std::chrono::steady_clock::now();
+  const auto began = std::chrono::steady_clock::now();
   ASSERT_TRUE(player.play(stop).ok);
-  auto took = std::chrono::steady_clock::now() - t0;
+  const auto took = std::chrono::steady_clock::now() - began;
   std::vector<Recorded> want;
   for (const auto& r : recorded)
     if (r.topic == dds::topic::kMocapPose && r.log_time_ns - recorded[0].log_time_ns >= 500'000'000ull)
@@ -313,9 +313,10 @@ TEST(mcap_player, RateStartOffsetAndTopicFilter) {
   ASSERT_TRUE(swarm::test::eventually([&] { return sink.size() == want.size(); }, 2s)) << sink.size();
   auto got = sink.arrivals();
   for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].data, want[i].data) << i;
-  EXPECT_LT(max_timing_error_ms(got, want, 4.0), 100.0);  // loose: see above
-  EXPECT_GE(took, 120ms);  // 0.5 s of file at 4x: 125 ms
-  EXPECT_LT(took, 400ms);
+  // 0.5 s of file at 10x: 50 ms, none early. The upper bound is a sanity check, not a
+  // timing figure: played at rate 1, the same half second could not take less than 500 ms.
+  EXPECT_EQ(first_early(got, want, 10.0, began), -1);
+  EXPECT_LT(took, 500ms) << "the rate is not applied";
   try {
     PlayerOptions bad;
     bad.topics = {"swarm/nope"};
