@@ -99,7 +99,10 @@ TEST(Interop, TableTopicsWithTheirOwnQos) {
   // Fast DDS's writer of vehicle 2 (and Cyclone's, if its one vehicle is 2); never vehicle 1's
   const int want = 1 + (test::filled<msg::VehiclePose>().vehicle_id == 2 ? 1 : 0);
   EXPECT_TRUE(test::eventually([&] { return cr.matched() == want; }));
-  std::this_thread::sleep_for(200ms);
+  // Once Cyclone has discovered vehicle 1's writer (a reader of every vehicle matches it,
+  // with vehicle 2's and Cyclone's own), the filtered reader would have matched it too.
+  auto every = cyclone.reader<msg::VehiclePose>(topic::kMocapPose);
+  EXPECT_TRUE(every.wait_matched(3, 10s)) << every.matched();
   EXPECT_EQ(cr.matched(), want);
 }
 

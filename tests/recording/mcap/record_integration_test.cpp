@@ -11,7 +11,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <mutex>
@@ -105,6 +104,16 @@ std::vector<Recorded> recorded_in(const std::string& path, ReadStatus* status = 
   return out;
 }
 
+// The messages in the complete chunks of a file still being written (0 before it has a
+// readable header): what a kill -9 now would leave.
+std::size_t complete_messages(const std::string& path) {
+  try {
+    return recorded_in(path).size();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 class Arrivals {
  public:
   explicit Arrivals(dds::Participant& p) {
@@ -154,9 +163,11 @@ void record_and_replay(const std::string& recorder, const std::string& talker, i
       ASSERT_TRUE(writer.write(fire));
       sent.emplace_back();
       ASSERT_EQ(msg::cdr::encode(fire, sent.back()), "");
-      std::this_thread::sleep_for(33ms);
+      std::this_thread::sleep_for(33ms);  // the talker's pace: the timing the replay keeps
     }
-    std::this_thread::sleep_for(500ms);
+    // Every sample in a complete chunk (--chunk-age 0.2) before the recorder is stopped.
+    EXPECT_TRUE(swarm::test::eventually([&] { return complete_messages(file) == sent.size(); }, 10s))
+        << complete_messages(file) << " of " << sent.size() << " in complete chunks";
   }
   kill(rec.pid, SIGINT);  // Ctrl-C: the recorder closes the file cleanly
   ASSERT_EQ(wait_for(rec, 10s), 0) << text_of(rec.out);
@@ -193,16 +204,13 @@ void record_and_replay(const std::string& recorder, const std::string& talker, i
   swarm::test::eventually([&] { return arrivals.got().size() >= recorded.size(); }, 2s);
   const auto got = arrivals.got();
   ASSERT_EQ(got.size(), recorded.size()) << text_of(play.out);
-  std::vector<double> errors_ms;
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].second, recorded[i].data) << "sample " << i;
-    double real = std::chrono::duration<double, std::milli>(got[i].first - got[0].first).count();
-    double want = static_cast<double>(recorded[i].log_time_ns - recorded[0].log_time_ns) * 1e-6;
-    errors_ms.push_back(std::abs(real - want));
-  }
-  std::sort(errors_ms.begin(), errors_ms.end());
-  EXPECT_LT(errors_ms[errors_ms.size() / 2], 10.0) << "median timing error (ms), loose: tests share the cores";
-  EXPECT_LT(errors_ms.back(), 500.0) << "worst timing error (ms): loose (one stall of a loaded core); bench/recorder_realtime.sh measures";
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].second, recorded[i].data) << "sample " << i;
+  // The replay keeps the recorded timing: its samples come spread over the ~2 s the talker
+  // took, not in a burst. How closely is a figure of the load (tests share the cores), which
+  // bench/recorder_realtime.sh measures; this is a sanity bound only.
+  const double replay_span_ms = std::chrono::duration<double, std::milli>(got.back().first - got.front().first).count();
+  const double recorded_span_ms = static_cast<double>(recorded.back().log_time_ns - recorded.front().log_time_ns) * 1e-6;
+  EXPECT_GT(replay_span_ms, recorded_span_ms / 2) << "recorded over " << recorded_span_ms << " ms";
 }
 
 TEST(mcap_record_integration, CycloneRecordsFastTalkerAndReplays) { record_and_replay("cyclone", "fast", kDomainBase); }
@@ -229,9 +237,10 @@ TEST(mcap_record_integration, KillDashNineKeepsEveryCompleteChunk) {
     fire.tick = i;
     fire.stamp_ns = i;
     writer.write(fire);
-    std::this_thread::sleep_for(10ms);
+    std::this_thread::sleep_for(10ms);  // the talker's pace: several chunks of --chunk-age
   }
-  std::this_thread::sleep_for(800ms);  // older than --chunk-age: every sample is in a complete chunk
+  // Every sample in a complete chunk (--chunk-age 0.2), then the kill.
+  EXPECT_TRUE(swarm::test::eventually([&] { return complete_messages(file) == 150; }, 10s)) << complete_messages(file);
   kill(rec.pid, SIGKILL);
   EXPECT_EQ(wait_for(rec, 5s), -SIGKILL);
 

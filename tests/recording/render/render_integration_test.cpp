@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "child_process.hpp"
+#include "support/eventually.hpp"
 #include "render_test_files.hpp"
 #include "swarm/render/frame.hpp"
 #include "swarm/render/replay.hpp"
@@ -39,7 +40,9 @@ TEST(RenderIntegration, RecordedMatchBecomesFramesShowingTheVehicles) {
   test::Child scripted({test::bin("swarm-scripted"), "--backend", "cyclone", "--domain", kDomain, "--duration", "15",
                         "--scenario", scenario},
                        d.file("scripted.txt"));
-  std::this_thread::sleep_for(500ms);  // let the recorder's readers come up first
+  // The recorder's readers come up first: it says so once they are made.
+  ASSERT_TRUE(swarm::test::eventually([&] { return recorder.output().find("record: ") != std::string::npos; }, 10s))
+      << recorder.output();
   test::Child bridge({test::bin("swarm-bridge"), "--backend", "cyclone", "--domain", kDomain, "--seed", "4", "--speed",
                       "10", "--scenario", scenario, "--log-level", "warn"},
                      d.file("bridge.txt"));
