@@ -7,11 +7,8 @@
 #  - the match ends normally, perception saw no bad frame, no process is left behind.
 # Usage: dropout_test.sh BIN_DIR SOURCE_DIR
 set -u
-bin=$1
-cd "$2" || exit 1
-run=$(mktemp -d)
-trap 'rm -rf "$run"' EXIT
-source tests/support/checks.sh
+source "$2/tests/support/checks.sh"
+test_init "$@"
 d=147
 out=$(timeout 200 "$bin/swarm-launch" deploy/manifests/3v3-dropout.yaml --run-dir "$run/a" --domain $d --log-level info 2>&1)
 check "launch exits 0" $?

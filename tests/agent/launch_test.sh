@@ -7,11 +7,9 @@
 #     to a stop; Ctrl-C (SIGINT) then stops everything, with no orphans.
 # Usage: launch_test.sh BIN_DIR SOURCE_DIR
 set -u
-bin=$1
-cd "$2" || exit 1
-run=$(mktemp -d)
-trap 'rm -rf "$run"' EXIT
-source tests/support/checks.sh
+source "$2/tests/support/checks.sh"
+test_init "$@"
+at_exit() { [[ -n ${launch:-} ]] && kill -INT "$launch" 2>/dev/null; }
 
 d1=143
 out=$(timeout 150 "$bin/swarm-launch" tests/agent/pfsm-template.yaml --matches 3 --seed 1 --run-dir "$run/a" \
@@ -34,22 +32,32 @@ d2=144
 "$bin/swarm-launch" tests/agent/braking.yaml --realtime --speed 2 --keep-going --matches 1 --seed 1 \
   --run-dir "$run/b" --domain $d2 --log-level warn > "$run/b.out" 2>&1 &
 launch=$!
-sleep 2
-victim=$(awk '$1 == "agent-02" {print $2}' "$run/b/pids.txt")
-bridge=$(awk '$1 == "bridge" {print $2}' "$run/b/pids.txt")
+# speed_of_2: vehicle 2's speed (m/s) in the last of 60 poses read now (empty: none read)
+speed_of_2() {
+  speed=$(timeout 10 "$bin/swarm-echo" swarm/mocap/pose --domain $d2 --count 60 --timeout 5 2>/dev/null |
+    awk '/^vehicle_id:/ {id = $2} /^  vx_mps:/ {vx = $2} /^  vy_mps:/ {if (id == 2) s = sqrt(vx * vx + $2 * $2)} END {print s}')
+  [[ -n "$speed" ]]
+}
+moving() { speed_of_2 && awk -v s="$speed" 'BEGIN {exit !(s > 0.1)}'; }
+at_rest() { speed_of_2 && awk -v s="$speed" 'BEGIN {exit !(s < 0.01)}'; }
+# Mid-match: vehicle 2 moves on its agent's commands.
+victim=$(pid_of "$run/b" agent-02)
+bridge=$(pid_of "$run/b" bridge)
+wait_for 60 "vehicle 2 to move" -- moving
+check "vehicle 2 moves before its agent is killed (${speed:-no pose} m/s)" $?
 kill -9 "$victim"
-sleep 2.5
+wait_for 20 "launch to report the dead agent" -- log_has "$run/b.out" "agent-02 \(pid $victim\) died unexpectedly"
+wait_for 30 "vehicle 2 to come to rest" -- at_rest
+braked=$?
+echo "vehicle 2 speed after its agent died: ${speed:-no pose} m/s"
 kill -0 "$bridge" 2>/dev/null
 check "the bridge runs on after an agent's kill -9" $?
-timeout 10 "$bin/swarm-echo" swarm/mocap/pose --domain $d2 --count 60 --timeout 5 > "$run/poses.txt" 2>/dev/null
-speed=$(awk '/^vehicle_id:/ {id = $2} /^  vx_mps:/ {vx = $2} /^  vy_mps:/ {if (id == 2) s = sqrt(vx * vx + $2 * $2)} END {print s}' "$run/poses.txt")
-echo "vehicle 2 speed after its agent died: ${speed:-no pose} m/s"
-[[ -n "$speed" ]] && awk -v s="$speed" 'BEGIN {exit !(s < 0.01)}'
-check "the orphaned vehicle braked to a stop" $?
+check "the orphaned vehicle braked to a stop" $braked
 grep -q "agent-02 (pid $victim) died unexpectedly" "$run/b.out"
 check "launch reports the dead agent" $?
 kill -INT $launch
 wait $launch
+launch=""
 leftovers $d2
 check "Ctrl-C stops every process" $?
 

@@ -2,13 +2,8 @@
 # The `swarm` commands as a user runs them: help, exit codes, and clear errors for bad input.
 # Usage: cli_test.sh BIN_DIR SOURCE_DIR
 set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-cd "$src" || exit 1
-source tests/support/checks.sh
+source "$2/tests/support/checks.sh"
+test_init "$@"
 expect 0 "usage: swarm <command>" -- "$bin/swarm" --help
 expect 2 "usage: swarm <command>" -- "$bin/swarm"
 expect 2 "'launch-rockets' is not a swarm command" -- "$bin/swarm" launch-rockets
@@ -24,10 +19,10 @@ expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" echo swarm/nope
 expect 2 "unknown backend 'opendds'" -- "$bin/swarm" echo swarm/mocap/pose --backend opendds
 expect 2 "domain id 999 is out of range" -- "$bin/swarm" echo swarm/mocap/pose --domain 999
 expect 2 "refused: a vendor's default configuration" -- "$bin/swarm" echo swarm/mocap/pose --network vendor-default
-printf 'kind: lan\ninterface: eth0\ndiscovery: [multicast\n' > "$tmp/bad.yaml"
-expect 2 "$tmp/bad.yaml:4:1: malformed YAML" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/bad.yaml"
-printf 'kind: lan\ninterface: nope0\ndiscovery: multicast\n' > "$tmp/nope.yaml"
-expect 2 "interface 'nope0' does not exist" -- "$bin/swarm" echo swarm/mocap/pose --network "$tmp/nope.yaml"
+printf 'kind: lan\ninterface: eth0\ndiscovery: [multicast\n' > "$run/bad.yaml"
+expect 2 "$run/bad.yaml:4:1: malformed YAML" -- "$bin/swarm" echo swarm/mocap/pose --network "$run/bad.yaml"
+printf 'kind: lan\ninterface: nope0\ndiscovery: multicast\n' > "$run/nope.yaml"
+expect 2 "interface 'nope0' does not exist" -- "$bin/swarm" echo swarm/mocap/pose --network "$run/nope.yaml"
 expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/decision/transition --backend inproc --count 1 --timeout 0.2  # every team
 expect 2 "--log-level: unknown level 'loud'" -- "$bin/swarm" echo swarm/mocap/pose --log-level loud
 expect 1 "got 0 of 1 samples" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --count 1 --timeout 0.2
@@ -37,33 +32,33 @@ expect 2 "--id 9: team red has ids 1..3" -- "$bin/swarm" agent --id 9 --team red
 expect 2 "nope.pt: no such model file" -- "$bin/swarm" center --team red --model nope.pt
 expect 2 "--team: expected red or blue" -- "$bin/swarm" center --team green --model nope.pt
 expect 2 "nope.pt: no such model file" -- "$bin/swarm" eval --model nope.pt
-expect 2 "unknown decider 'chess'" -- "$bin/swarm" eval --deciders chess --no-plots -o "$tmp/ev"
-printf 'ppo:\n  clip: 0.2\n  gama: 0.9\n' > "$tmp/t.yaml"
-expect 2 "$tmp/t.yaml:3:3: field 'ppo.gama': unknown field" -- "$bin/swarm" train --config "$tmp/t.yaml" -o "$tmp/t.pt"
+expect 2 "unknown decider 'chess'" -- "$bin/swarm" eval --deciders chess --no-plots -o "$run/ev"
+printf 'ppo:\n  clip: 0.2\n  gama: 0.9\n' > "$run/t.yaml"
+expect 2 "$run/t.yaml:3:3: field 'ppo.gama': unknown field" -- "$bin/swarm" train --config "$run/t.yaml" -o "$run/t.pt"
 expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" launch nope.yaml
-printf 'name: x\nteam_size: 3\nred: {decider: chess}\n' > "$tmp/m.yaml"
-expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "$tmp/m.yaml"
+printf 'name: x\nteam_size: 3\nred: {decider: chess}\n' > "$run/m.yaml"
+expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "$run/m.yaml"
 # Fleets (LAN) and DDS Security: bad input is refused before anything runs.
 expect 2 "--host nope: no such host in deploy/fleets/lan-3v3.yaml (hosts: sim, base" -- "$bin/swarm" launch --host nope deploy/fleets/lan-3v3.yaml
 expect 0 "--network runs/" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
 expect 0 "discovery: multicast" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
 expect 0 "swarm-center --team red --model deploy/models/pfsm-drl.pt" -- "$bin/swarm" launch --host base deploy/fleets/lan-3v3.yaml --dry-run
-sed 's|^manifest: .*|manifest: deploy/manifests/3v3.yaml|' deploy/fleets/lan-3v3.yaml > "$tmp/f3.yaml"
+sed 's|^manifest: .*|manifest: deploy/manifests/3v3.yaml|' deploy/fleets/lan-3v3.yaml > "$run/f3.yaml"
 expect 2 "host base runs 'center red', but manifest deploy/manifests/3v3.yaml gives team red no model (decider fsm)" -- \
-  "$bin/swarm" launch --host red1 "$tmp/f3.yaml" --dry-run
-sed 's|, center red||' deploy/fleets/lan-3v3.yaml > "$tmp/f4.yaml"
+  "$bin/swarm" launch --host red1 "$run/f3.yaml" --dry-run
+sed 's|, center red||' deploy/fleets/lan-3v3.yaml > "$run/f4.yaml"
 expect 2 "gives team red a model (P from a command center), but no host runs 'center red'" -- \
-  "$bin/swarm" launch --host red1 "$tmp/f4.yaml" --dry-run
-printf 'name: x\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge, agent 0]}\n' > "$tmp/f.yaml"
-expect 2 "f.yaml:3:48: field 'hosts[0].run[1]': 'agent N' needs a vehicle id N >= 1" -- "$bin/swarm" launch --host a "$tmp/f.yaml"
+  "$bin/swarm" launch --host red1 "$run/f4.yaml" --dry-run
+printf 'name: x\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge, agent 0]}\n' > "$run/f.yaml"
+expect 2 "f.yaml:3:48: field 'hosts[0].run[1]': 'agent N' needs a vehicle id N >= 1" -- "$bin/swarm" launch --host a "$run/f.yaml"
 expect 2 "not a folder (make one with \`swarm security init\`)" -- "$bin/swarm" echo swarm/mocap/pose --security /nonexistent
-mkdir -p "$tmp/p" && touch "$tmp/p/"{identity_ca.pem,cert.pem,key.pem,permissions_ca.pem,governance.p7s,permissions.p7s}
-expect 2 "in-process backend has no DDS Security" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --security "$tmp/p"
-rm "$tmp/p/governance.p7s"
-expect 2 "governance.p7s is missing" -- "$bin/swarm" echo swarm/mocap/pose --security "$tmp/p"
+mkdir -p "$run/p" && touch "$run/p/"{identity_ca.pem,cert.pem,key.pem,permissions_ca.pem,governance.p7s,permissions.p7s}
+expect 2 "in-process backend has no DDS Security" -- "$bin/swarm" echo swarm/mocap/pose --backend inproc --security "$run/p"
+rm "$run/p/governance.p7s"
+expect 2 "governance.p7s is missing" -- "$bin/swarm" echo swarm/mocap/pose --security "$run/p"
 expect 2 "A subcommand is required" -- "$bin/swarm" security
-printf 'name: x\nmanifest: nope.yaml\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge]}\n' > "$tmp/f2.yaml"
-expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" security init "$tmp/f2.yaml" --out "$tmp/sec"
+printf 'name: x\nmanifest: nope.yaml\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge]}\n' > "$run/f2.yaml"
+expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" security init "$run/f2.yaml" --out "$run/sec"
 # Two processes, two vendors: echo on one prints what the demo talker on the other writes.
 expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone
 expect 0 "received 3 samples from the cyclone talker" -- "$bin/swarm" demo --count 3 --talker cyclone --listener fast

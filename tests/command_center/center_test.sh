@@ -8,12 +8,10 @@
 #     new center starts. No process is left behind.
 # Usage: center_test.sh BIN_DIR SOURCE_DIR
 set -u
-bin=$1
-cd "$2" || exit 1
-run=$(mktemp -d)
+source "$2/tests/support/checks.sh"
+test_init "$@"
 restarted=""
-trap '[[ -n "$restarted" ]] && kill "$restarted" 2>/dev/null; rm -rf "$run"' EXIT
-source tests/support/checks.sh
+at_exit() { [[ -n "$restarted" ]] && kill "$restarted" 2>/dev/null; }
 
 # A small model, one short episode of training (what it learned does not matter here).
 "$bin/swarm-train" --episodes 1 --matches 1 --sizes 3 -o "$run/model.pt" --log-level warn 2> "$run/train.err"
@@ -61,11 +59,13 @@ d2=146
 sed -i 's/^matches: 2/matches: 1/; s/^lockstep: true/lockstep: false/' "$run/m.yaml"
 "$bin/swarm-launch" "$run/m.yaml" --speed 1 --keep-going --run-dir "$run/b" --domain $d2 --log-level info > "$run/b.out" 2>&1 &
 launch=$!
-for _ in $(seq 100); do grep -q "P from model version" "$run/b/agent-01.log" 2>/dev/null && break; sleep 0.1; done
-sleep 2
-center=$(awk '$1 == "center-red" {print $2}' "$run/b/pids.txt")
+wait_for 30 "agent 1 to be served P" -- log_has "$run/b/agent-01.log" "P from model version"
+center=$(pid_of "$run/b" center-red)
+misses() { grep -c "no P from the command center" "$run/b/agent-01.log" 2>/dev/null; }
+misses_before=$(misses)
 kill -9 "$center"
-sleep 3
+# The center restarts only once agent 1 has decided on P^t without it (a new miss logged).
+wait_for 30 "agent 1 to miss the center's P" -- eval '[[ $(misses) -gt $misses_before ]]'
 "$bin/swarm-center" --team red --model "$run/model.pt" --backend cyclone --domain $d2 > "$run/center2.log" 2>&1 &
 restarted=$!
 wait $launch

@@ -5,30 +5,27 @@
 # reported and skipped; no frame within --timeout is exit 1.
 # Usage: perception_cli_test.sh BIN_DIR SOURCE_DIR
 set -u
-bin=$1
-cd "$2" || exit 1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$2/tests/support/checks.sh"
+test_init "$@"
 d=146
-source tests/support/checks.sh
 
 expect 0 "--camera" -- "$bin/swarm" perception --help
 expect 2 "camera /dev/video-none: no such device or file" -- "$bin/swarm-perception" --camera /dev/video-none --domain $d
-expect 2 "calibration $tmp/none.yaml: cannot open the file" -- "$bin/swarm-perception" --calibration "$tmp/none.yaml" --domain $d
-printf '%%YAML:1.0\n---\nimage_width: 1280\nimage_height: 720\n' > "$tmp/nok.yaml"
-expect 2 "field 'camera_matrix': missing" -- "$bin/swarm-perception" --calibration "$tmp/nok.yaml" --domain $d
-printf 'calibration: nope.yaml\ncamera_to_arena: {position_m: [0, 0, 5], rpy_deg: [180, 0, 0]}\n' > "$tmp/cfg.yaml"
-expect 2 "cfg.yaml:1:14: field 'calibration'" -- "$bin/swarm-perception" --config "$tmp/cfg.yaml" --domain $d
+expect 2 "calibration $run/none.yaml: cannot open the file" -- "$bin/swarm-perception" --calibration "$run/none.yaml" --domain $d
+printf '%%YAML:1.0\n---\nimage_width: 1280\nimage_height: 720\n' > "$run/nok.yaml"
+expect 2 "field 'camera_matrix': missing" -- "$bin/swarm-perception" --calibration "$run/nok.yaml" --domain $d
+printf 'calibration: nope.yaml\ncamera_to_arena: {position_m: [0, 0, 5], rpy_deg: [180, 0, 0]}\n' > "$run/cfg.yaml"
+expect 2 "cfg.yaml:1:14: field 'calibration'" -- "$bin/swarm-perception" --config "$run/cfg.yaml" --domain $d
 expect 2 "--method: expected plane or pnp" -- "$bin/swarm-perception" --method magic --domain $d
 expect 2 "--threads" -- "$bin/swarm-perception" --threads 0 --domain $d
 expect 1 "no frame from topic" -- "$bin/swarm-perception" --camera topic --timeout 1 --domain $d
 
 # A folder: 5 synthetic frames (the accuracy test's renderer) and one 640x480 image.
-mkdir -p "$tmp/frames"
-SWARM_FRAME_DIR="$tmp/frames" "$bin/accuracy_test" --gtest_filter=*WritesAFolderOfFrames* > "$tmp/gen.txt" 2>&1
-ls "$tmp/frames" | grep -q png
+mkdir -p "$run/frames"
+SWARM_FRAME_DIR="$run/frames" "$bin/accuracy_test" --gtest_filter=*WritesAFolderOfFrames* > "$run/gen.txt" 2>&1
+ls "$run/frames" | grep -q png
 check "the frames are written" $?
-out=$(timeout 60 "$bin/swarm-perception" --camera "folder:$tmp/frames" --domain $d 2>&1)
+out=$(timeout 60 "$bin/swarm-perception" --camera "folder:$run/frames" --domain $d 2>&1)
 rc=$?
 echo "$out" | grep -E "skipped|^perception frames"
 [[ $rc -eq 0 ]] && grep -q "frame 2 skipped: frame is 640x480" <<<"$out" && grep -qE "^perception frames 6 bad 1 poses 50 " <<<"$out"

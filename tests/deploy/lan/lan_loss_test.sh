@@ -10,13 +10,12 @@
 # the baseline of the same figures.
 # Usage: lan_loss_test.sh BIN_DIR SOURCE_DIR [LOSS_PERCENT]   (exit 77: skipped)
 set -u
-LAN_BIN=$1
-cd "$2" || exit 1
-loss=${3:-10}
+source "$2/tests/support/checks.sh"
+test_init "$@"
+LAN_BIN=$bin
 source tests/deploy/lan/netns.sh
-run=$(mktemp -d)
-trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
-source tests/support/checks.sh
+at_exit() { lan_down; }
+loss=${3:-10}
 command -v iptables > /dev/null || lan_skip "iptables is not installed (deploy/packages.txt; apt-get install iptables)"
 fleet=deploy/fleets/lan-3v3.yaml
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }

@@ -11,17 +11,23 @@
 # opened in the machine's own namespace.
 # Usage: lan_test.sh BIN_DIR SOURCE_DIR        (exit 77: skipped, no root or no netns)
 set -u
-LAN_BIN=$1
-cd "$2" || exit 1
+source "$2/tests/support/checks.sh"
+test_init "$@"
+LAN_BIN=$bin
 source tests/deploy/lan/netns.sh
-run=$(mktemp -d)
-trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
-source tests/support/checks.sh
+at_exit() { lan_down; }
 
 fleet=deploy/fleets/lan-3v3.yaml
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
 echo "LAN: ${#LAN_HOSTS[@]} hosts in namespaces ${LAN_PREFIX}*, bridge br0 in ${LAN_PREFIX}sw"
 local_outcome=$(lan_in_process "$run/eval")  # red PFSM-DRL (the shipped model) vs blue FSM
+# sockets_in_every_host: each host's namespace has a UDP socket of one of our processes.
+sockets_in_every_host() {
+  local h
+  for h in "${LAN_HOSTS[@]}"; do
+    ip netns exec "$(lan_ns "$h")" ss -uanp 2> /dev/null | grep -qE '"swarm-(agent|bridge|record|center|alive)"' || return 1
+  done
+}
 
 # The third run: multicast, with DDS Security (swarm security init; every participant its
 # own certificate and permissions, discovery and payloads encrypted).
@@ -48,8 +54,9 @@ for vm in $modes; do
   lan_start sim "$f" --run-dir "$run/$mode/sim" --matches 1 --seed 1 --log-level info --timeout 120 \
     > "$run/$mode.out" 2>&1
   sim=${LAN_PID[sim]}
-  sleep 3
-  # Our processes' sockets live in the namespaces: none in the machine's own.
+  # Our processes' sockets live in the namespaces: none in the machine's own (counted once
+  # every host's processes have their sockets).
+  wait_for 60 "every host's DDS sockets" -- sockets_in_every_host
   ours=$(ss -uanp 2> /dev/null | grep -cE '"swarm-(agent|bridge|record|center|alive)"')
   wait "$sim"
   check "$mode: the sim host's launch exits 0" $?

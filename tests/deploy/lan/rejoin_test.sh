@@ -11,27 +11,30 @@
 # and plays to the end of the match.
 # Usage: rejoin_test.sh BIN_DIR SOURCE_DIR [BACKEND]   (exit 77: skipped)
 set -u
-LAN_BIN=$1
-cd "$2" || exit 1
-backend=${3:-cyclone}
+source "$2/tests/support/checks.sh"
+test_init "$@"
+LAN_BIN=$bin
 source tests/deploy/lan/netns.sh
-run=$(mktemp -d)
-trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
-passes=0
-failures=0
-check() {
-  if [[ $2 -eq 0 ]]; then passes=$((passes + 1)); echo "ok: $1"; else failures=$((failures + 1)); echo "FAIL: $1"; fi
-}
+at_exit() { lan_down; }
+backend=${3:-cyclone}
+CHECK_VERBOSE=1
 fleet=$run/fleet.yaml
 sed "s|^manifest: .*|manifest: tests/agent/braking.yaml|; s|, center red||; s/^backend: cyclone/backend: $backend/" \
   deploy/fleets/lan-3v3.yaml > "$fleet"
 lan_up "$fleet" || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
 printf 'kind: lan\ninterface: eth0\ndiscovery: multicast\nmax_participants_per_host: 16\n' > "$run/net.yaml"
-# states BEFORE_TICK: the highest tick of vehicle 2's agent states the base station reads in 3 s
+# states: the highest tick of vehicle 2's agent states the base station reads in 3 s, and of
+# vehicle 1's (what shows that the read saw states at all): "TICK2 TICK1"
 states() {
   ip netns exec "$(lan_ns base)" timeout 10 "$LAN_BIN/swarm-echo" swarm/agent/state --partition red --timeout 3 \
     --network "$run/net.yaml" --domain 42 --backend "$backend" 2> /dev/null |
-    awk '/^vehicle_id:/ {id = $2} /^tick:/ {if (id == 2 && $2 > m) m = $2} END {print m + 0}'
+    awk '/^vehicle_id:/ {id = $2} /^tick:/ {if (id == 2 && $2 > m) m = $2; if (id == 1 && $2 > o) o = $2}
+         END {print m + 0, o + 0}'
+}
+# states_after TICK: vehicle 2's states go past TICK (its highest in $t2)
+states_after() {
+  read -r t2 _ < <(states)
+  [[ $t2 -gt $1 ]]
 }
 
 for h in base red1 red2 red3 blue1 blue2 blue3; do  # base: the recorder and `swarm alive`
@@ -40,36 +43,36 @@ done
 lan_start sim "$fleet" --run-dir "$run/sim" --realtime --speed 2 --matches 1 --seed 1 --log-level info --timeout 90 \
   > "$run/sim.out" 2>&1
 sim=${LAN_PID[sim]}
-sleep 5
-t_before=$(states)
-echo "vehicle 2's last state before the kill: tick $t_before"
-[[ $t_before -gt 0 ]]
+wait_for 60 "vehicle 2's states at the base station" -- states_after 0
 check "the base station sees vehicle 2's states" $?
-victim=$(awk '$1 == "agent-02" {print $2}' "$run/red2/pids.txt")
+t_before=$t2
+echo "vehicle 2's last state before the kill: tick $t_before"
+victim=$(pid_of "$run/red2" agent-02)
 kill -9 "$victim"
 wait "${LAN_PID[red2]}"
 rc=$?
 LAN_PID[red2]=
 [[ $rc -eq 1 ]]
 check "red2's launch exits 1 when its agent dies (systemd restarts it)" $?
-t_dead=$(states)
-t_dead2=$(states)
-echo "while dead: last state tick $t_dead, then $t_dead2"
-[[ $t_dead2 -eq $t_dead ]]
-check "vehicle 2's states stop while its agent is dead" $?
+# That no state comes can only be watched for a while: two reads of 3 s, in which vehicle 1's
+# states go on (the positive control: the reads did see states).
+read -r t_dead t1_dead < <(states)
+read -r t_dead2 t1_dead2 < <(states)
+echo "while dead: last state tick $t_dead, then $t_dead2 (vehicle 1: $t1_dead, then $t1_dead2)"
+[[ $t_dead2 -eq $t_dead && $t1_dead2 -gt $t1_dead ]]
+check "vehicle 2's states stop while its agent is dead (vehicle 1's go on)" $?
 kill -0 "$sim" 2> /dev/null
 check "the match runs on without vehicle 2's agent" $?
-grep -q "^vehicle 2 team TEAM_RED status down" "$run/base/alive.log"
+wait_for 30 "swarm alive to report vehicle 2 down" -- log_has "$run/base/alive.log" "^vehicle 2 team TEAM_RED status down"
 check "the base station's swarm alive reports vehicle 2 down" $?
 down_lines=$(wc -l < "$run/base/alive.log")
 
 lan_start red2 "$fleet" --run-dir "$run/red2-again" --log-level info --timeout 100
-sleep 3
-t_after=$(states)
-echo "after the restart: vehicle 2's states up to tick $t_after"
-[[ $t_after -gt $t_before ]]
+wait_for 60 "vehicle 2's states after tick $t_before" -- states_after "$t_before"
 check "the restarted agent decides again (states after tick $t_before, the last before the kill)" $?
-tail -n +"$down_lines" "$run/base/alive.log" | grep -q "^vehicle 2 team TEAM_RED status up"
+echo "after the restart: vehicle 2's states up to tick $t2"
+up_again() { tail -n +"$down_lines" "$run/base/alive.log" | grep -q "^vehicle 2 team TEAM_RED status up"; }
+wait_for 30 "swarm alive to report vehicle 2 up" -- up_again
 check "the base station's swarm alive reports vehicle 2 up again" $?
 grep -q "joined match 1 at tick" "$run/red2-again/agent-02.log"
 check "the restarted agent joined the running match ($(grep -o 'joined match.*' "$run/red2-again/agent-02.log" | head -1))" $?

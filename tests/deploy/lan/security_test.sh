@@ -12,13 +12,12 @@
 #  - a tampered permissions file is refused (participant not created; verify fails).
 # Usage: security_test.sh BIN_DIR SOURCE_DIR [VENDORS]   (exit 77: skipped)
 set -u
-LAN_BIN=$1
-cd "$2" || exit 1
-vendors=${3:-cyclone fast}
+source "$2/tests/support/checks.sh"
+test_init "$@"
+LAN_BIN=$bin
 source tests/deploy/lan/netns.sh
-run=$(mktemp -d)
-trap 'lan_down; [[ -n ${SWL_KEEP:-} ]] && echo "kept $run" || rm -rf "$run"' EXIT
-source tests/support/checks.sh
+at_exit() { lan_down; }
+vendors=${3:-cyclone fast}
 command -v openssl > /dev/null || lan_skip "openssl is not installed"
 fleet=deploy/fleets/lan-3v3.yaml
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
@@ -51,12 +50,12 @@ for vendor in $vendors; do
   ip netns exec "$(lan_ns sim)" timeout 120 "$LAN_BIN/swarm-bridge" --speed 1 --matches 1 "${dds[@]}" \
     --security "$sec/bridge" > "$run/bridge-$vendor.log" 2>&1 &
   bridge=$!
-  sleep 1
+  # The recorder's certificate reading the match status (bounded: 10 s) shows the bridge up.
+  echo_on base "$sec/record" swarm/world/status "" 10
+  status_read=$?
   kill -0 $bridge 2>/dev/null
   check "$vendor: the secure bridge starts" $?
-
-  echo_on base "$sec/record" swarm/world/status "" 10
-  check "$vendor: the recorder's certificate reads the match status" $?
+  check "$vendor: the recorder's certificate reads the match status" $status_read
   echo_on base "" swarm/world/status "" 5
   [[ $? -eq 1 ]]
   check "$vendor: no certificate: the match status is not read" $?
