@@ -64,7 +64,9 @@ center=$(pid_of "$run/b" center-red)
 misses() { grep -c "no P from the command center" "$run/b/agent-01.log" 2>/dev/null; }
 misses_before=$(misses)
 kill -9 "$center"
-# The center restarts only once agent 1 has decided on P^t without it (a new miss logged).
+# The center restarts once launch saw it die and agent 1 decided on P^t without it (a new
+# miss logged).
+wait_for 30 "launch to report the dead center" -- log_has "$run/b.out" "center-red \(pid $center\) died unexpectedly"
 wait_for 30 "agent 1 to miss the center's P" -- eval '[[ $(misses) -gt $misses_before ]]'
 "$bin/swarm-center" --team red --model "$run/model.pt" --backend cyclone --domain $d2 > "$run/center2.log" 2>&1 &
 restarted=$!
