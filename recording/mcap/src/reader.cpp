@@ -68,14 +68,20 @@ struct Reader::Impl {
     status.message = std::move(why);
   }
 
-  std::string remember_schema(const Schema& s, std::uint64_t at) {
+  // Parses a Schema (Channel) record and adds it to the table; "" or why it is bad. A second
+  // definition of an id must repeat the first.
+  std::string learn_schema(std::span<const std::uint8_t> content, std::uint64_t at) {
+    Schema s;
+    if (auto why = detail::parse_schema(content, at, s); !why.empty()) return why;
     if (s.id == 0) return "";  // invalid by the spec: ignored
     auto [it, inserted] = schemas.emplace(s.id, s);
     if (!inserted && !(it->second == s))
       return fmt::format("Schema record at byte {}: id {} redefined differently", at, s.id);
     return "";
   }
-  std::string remember_channel(const Channel& c, std::uint64_t at) {
+  std::string learn_channel(std::span<const std::uint8_t> content, std::uint64_t at) {
+    Channel c;
+    if (auto why = detail::parse_channel(content, at, c); !why.empty()) return why;
     auto [it, inserted] = channels.emplace(c.id, c);
     if (!inserted && !(it->second == c))
       return fmt::format("Channel record at byte {}: id {} redefined differently", at, c.id);
@@ -84,6 +90,7 @@ struct Reader::Impl {
 
   bool read_summary();
   void scan();
+  class MessagePass;
 };
 
 bool Reader::Impl::read_summary() {
@@ -127,13 +134,9 @@ bool Reader::Impl::read_summary() {
     std::span<const std::uint8_t> content(summary.data() + pos + kRecordPrefixBytes, static_cast<std::size_t>(len));
     std::string why;
     if (op == static_cast<std::uint8_t>(Opcode::schema)) {
-      Schema s;
-      why = detail::parse_schema(content, at, s);
-      if (why.empty()) why = remember_schema(s, at);
+      why = learn_schema(content, at);
     } else if (op == static_cast<std::uint8_t>(Opcode::channel)) {
-      Channel c;
-      why = detail::parse_channel(content, at, c);
-      if (why.empty()) why = remember_channel(c, at);
+      why = learn_channel(content, at);
     } else if (op == static_cast<std::uint8_t>(Opcode::chunk_index)) {
       ChunkIndex ci;
       why = detail::parse_chunk_index(content, at, ci);
@@ -195,20 +198,12 @@ void Reader::Impl::scan() {
     const std::uint64_t content_at = pos + kRecordPrefixBytes;
     std::string why;
     switch (static_cast<Opcode>(op)) {
-      case Opcode::schema: {
-        Schema s;
-        if (why = read_at(content_at, static_cast<std::size_t>(len), buf); why.empty())
-          why = detail::parse_schema(buf, pos, s);
-        if (why.empty()) why = remember_schema(s, pos);
+      case Opcode::schema:
+        if (why = read_at(content_at, static_cast<std::size_t>(len), buf); why.empty()) why = learn_schema(buf, pos);
         break;
-      }
-      case Opcode::channel: {
-        Channel c;
-        if (why = read_at(content_at, static_cast<std::size_t>(len), buf); why.empty())
-          why = detail::parse_channel(buf, pos, c);
-        if (why.empty()) why = remember_channel(c, pos);
+      case Opcode::channel:
+        if (why = read_at(content_at, static_cast<std::size_t>(len), buf); why.empty()) why = learn_channel(buf, pos);
         break;
-      }
       case Opcode::message: {
         Message m;
         if (why = read_at(content_at, static_cast<std::size_t>(std::min<std::uint64_t>(len, 22)), buf); why.empty())
@@ -317,161 +312,184 @@ const std::vector<ChunkIndex>& Reader::chunk_indexes() const { return impl_->chu
 const std::optional<Statistics>& Reader::statistics() const { return impl_->statistics; }
 const ReadStatus& Reader::index_status() const { return impl_->status; }
 
-ReadStatus Reader::read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message) {
-  auto& d = *impl_;
-  std::vector<Entry> entries = d.entries;
-  if (order == ReadOrder::log_time)
-    std::stable_sort(entries.begin(), entries.end(),
-                     [](const Entry& a, const Entry& b) { return a.start_ns < b.start_ns; });
-  ReadStatus result;
-  bool stopped = false;
+// One read_messages() call: reads the entries (chunks, messages outside chunks) in turn and
+// yields their messages. In log-time order, messages of chunks whose time ranges overlap are
+// merged before they are yielded: `pending_` holds them, `kept_` the decompressed bytes they
+// point into (a deque: its elements do not move as it grows).
+class Reader::Impl::MessagePass {
+ public:
+  MessagePass(Impl& d, ReadOrder order, const std::function<bool(const MessageView&)>& on_message)
+      : d_(d), order_(order), on_message_(on_message) {}
 
-  // Log-time order: messages of chunks whose time ranges overlap are merged before they
-  // are yielded; `pending` holds them, `kept` the decompressed bytes they point into.
+  ReadStatus run(const std::vector<Entry>& entries) {
+    for (const auto& e : entries) {
+      if (stopped_) break;
+      if (order_ == ReadOrder::log_time && !pending_.empty() && e.start_ns > group_end_ns_) flush_pending();
+      if (stopped_ || !read_entry(e)) break;
+    }
+    if (!pending_.empty()) flush_pending();
+    if (result_.ok && !stopped_ && !d_.status.ok) {
+      result_.ok = false;
+      result_.truncated = d_.status.truncated;
+      result_.stop_offset = d_.status.stop_offset;
+      result_.message = d_.status.message;
+    } else if (result_.ok && !d_.status.message.empty()) {
+      result_.message = d_.status.message;  // a note (e.g. an unusable summary), not an error
+    }
+    return result_;
+  }
+
+ private:
   struct Pending {
     const Channel* channel;
     Message message;
   };
-  std::vector<Pending> pending;
-  std::deque<Bytes> kept;
-  std::uint64_t group_end_ns = 0;
-  auto view = [&](const Channel& c, const Message& m) {
-    auto s = d.schemas.find(c.schema_id);
-    return MessageView{c, s == d.schemas.end() ? nullptr : &s->second, m};
-  };
-  auto flush_pending = [&] {
-    std::stable_sort(pending.begin(), pending.end(),
+
+  void yield(const Channel& c, const Message& m) {
+    auto s = d_.schemas.find(c.schema_id);
+    ++result_.messages;
+    if (!on_message_(MessageView{c, s == d_.schemas.end() ? nullptr : &s->second, m})) stopped_ = true;
+  }
+
+  void flush_pending() {
+    std::stable_sort(pending_.begin(), pending_.end(),
                      [](const Pending& a, const Pending& b) { return a.message.log_time_ns < b.message.log_time_ns; });
-    for (const auto& p : pending) {
-      if (stopped) break;
-      ++result.messages;
-      if (!on_message(view(*p.channel, p.message))) stopped = true;
+    for (const auto& p : pending_) {
+      if (stopped_) break;
+      yield(*p.channel, p.message);
     }
-    pending.clear();
-    kept.clear();
-  };
-  auto fail = [&](std::uint64_t at, std::string why) {
-    result.ok = false;
-    result.stop_offset = at;
-    result.message = fmt::format("{}: {}", d.path, why);
-  };
+    pending_.clear();
+    kept_.clear();
+  }
+
+  void fail(std::uint64_t at, const std::string& why) {
+    result_.ok = false;
+    result_.stop_offset = at;
+    result_.message = fmt::format("{}: {}", d_.path, why);
+  }
+
   // One record (a Message, or a Schema/Channel inside a chunk); false on error.
-  auto handle = [&](std::uint8_t op, std::span<const std::uint8_t> content, std::uint64_t at,
-                    const std::string& where) -> bool {
+  bool handle(std::uint8_t op, std::span<const std::uint8_t> content, std::uint64_t at, const std::string& where) {
     std::string why;
     if (op == static_cast<std::uint8_t>(Opcode::message)) {
       Message m;
       why = detail::parse_message(content, at, m);
       if (why.empty()) {
-        auto c = d.channels.find(m.channel_id);
-        if (c == d.channels.end()) {
+        auto c = d_.channels.find(m.channel_id);
+        if (c == d_.channels.end())
           why = fmt::format("Message{} refers to channel {}, which no Channel record defines", where, m.channel_id);
-        } else if (order == ReadOrder::file) {
-          ++result.messages;
-          if (!on_message(view(c->second, m))) stopped = true;
-        } else {
-          pending.push_back({&c->second, m});
-        }
+        else if (order_ == ReadOrder::file)
+          yield(c->second, m);
+        else
+          pending_.push_back({&c->second, m});
       }
     } else if (op == static_cast<std::uint8_t>(Opcode::schema)) {
-      Schema s;
-      why = detail::parse_schema(content, at, s);
-      if (why.empty()) why = d.remember_schema(s, at);
+      why = d_.learn_schema(content, at);
     } else if (op == static_cast<std::uint8_t>(Opcode::channel)) {
-      Channel c;
-      why = detail::parse_channel(content, at, c);
-      if (why.empty()) why = d.remember_channel(c, at);
+      why = d_.learn_channel(content, at);
     }
     if (!why.empty()) {
       fail(at, why);
       return false;
     }
     return true;
-  };
+  }
 
-  Bytes record, records;
-  for (const auto& e : entries) {
-    if (stopped) break;
-    if (order == ReadOrder::log_time && !pending.empty() && e.start_ns > group_end_ns) flush_pending();
-    if (stopped) break;
-    if (auto why = d.read_at(e.offset, static_cast<std::size_t>(e.length), record); !why.empty()) {
+  // Reads entry `e` and handles what it holds; false ends the pass (the error is recorded).
+  bool read_entry(const Entry& e) {
+    if (auto why = d_.read_at(e.offset, static_cast<std::size_t>(e.length), record_); !why.empty()) {
       fail(e.offset, why);
-      break;
+      return false;
     }
-    if (record[0] != static_cast<std::uint8_t>(e.chunk ? Opcode::chunk : Opcode::message) ||
-        detail::get_u64(&record[1]) != e.length - kRecordPrefixBytes) {
+    if (record_[0] != static_cast<std::uint8_t>(e.chunk ? Opcode::chunk : Opcode::message) ||
+        detail::get_u64(&record_[1]) != e.length - kRecordPrefixBytes) {
       fail(e.offset, fmt::format("byte {}: expected a {} record of {} bytes (as the index says), found {}", e.offset,
-                                 e.chunk ? "Chunk" : "Message", e.length, opcode_name(record[0])));
-      break;
+                                 e.chunk ? "Chunk" : "Message", e.length, opcode_name(record_[0])));
+      return false;
     }
-    std::span<const std::uint8_t> content(record.data() + kRecordPrefixBytes, record.size() - kRecordPrefixBytes);
-    if (!e.chunk) {
-      if (order == ReadOrder::log_time) {
-        kept.push_back(record);
-        content = {kept.back().data() + kRecordPrefixBytes, content.size()};
+    std::span<const std::uint8_t> content(record_.data() + kRecordPrefixBytes, record_.size() - kRecordPrefixBytes);
+    if (e.chunk) {
+      if (!read_chunk(e.offset, content)) return false;
+      ++result_.chunks;
+    } else {
+      if (order_ == ReadOrder::log_time) {
+        kept_.push_back(record_);
+        content = {kept_.back().data() + kRecordPrefixBytes, content.size()};
       }
-      if (!handle(record[0], content, e.offset, "")) break;
-      group_end_ns = std::max(group_end_ns, e.end_ns);
-      continue;
+      if (!handle(record_[0], content, e.offset, "")) return false;
     }
+    group_end_ns_ = std::max(group_end_ns_, e.end_ns);
+    return true;
+  }
+
+  // The Chunk record at byte `at` (its content): decompressed, checked, its records handled.
+  bool read_chunk(std::uint64_t at, std::span<const std::uint8_t> content) {
     detail::ChunkHeader h;
-    if (auto why = detail::parse_chunk_header(content, content.size(), e.offset, h); !why.empty()) {
-      fail(e.offset, why);
-      break;
+    if (auto why = detail::parse_chunk_header(content, content.size(), at, h); !why.empty()) {
+      fail(at, why);
+      return false;
     }
     auto compressed = content.subspan(static_cast<std::size_t>(h.records_offset_in_content));
-    if (auto why = detail::decompress(h.compression, compressed, h.uncompressed_size, records); !why.empty()) {
-      fail(e.offset, fmt::format("Chunk at byte {}: {}", e.offset, why));
-      break;
+    if (auto why = detail::decompress(h.compression, compressed, h.uncompressed_size, records_); !why.empty()) {
+      fail(at, fmt::format("Chunk at byte {}: {}", at, why));
+      return false;
     }
     if (h.uncompressed_crc != 0) {
-      auto crc = detail::crc32_of(records);
+      auto crc = detail::crc32_of(records_);
       if (crc != h.uncompressed_crc) {
-        fail(e.offset, fmt::format("Chunk at byte {}: uncompressed_crc is 0x{:08x} but the records' CRC32 is 0x{:08x} "
-                                   "(the chunk is corrupt)", e.offset, h.uncompressed_crc, crc));
-        break;
+        fail(at, fmt::format("Chunk at byte {}: uncompressed_crc is 0x{:08x} but the records' CRC32 is 0x{:08x} "
+                             "(the chunk is corrupt)", at, h.uncompressed_crc, crc));
+        return false;
       }
     }
-    const Bytes* inner = &records;
-    if (order == ReadOrder::log_time) {
-      kept.push_back(std::move(records));
-      inner = &kept.back();
-      records = {};
+    const Bytes* inner = &records_;
+    if (order_ == ReadOrder::log_time) {
+      kept_.push_back(std::move(records_));
+      inner = &kept_.back();
+      records_ = {};
     }
-    const std::string where = fmt::format(" in the Chunk at byte {}", e.offset);
-    const std::size_t pending_before = pending.size();
+    const std::size_t pending_before = pending_.size();
+    if (read_chunk_records(at, *inner)) return true;
+    pending_.resize(pending_before);  // nothing of a chunk that does not decode
+    return false;
+  }
+
+  // The uncompressed records of the Chunk at byte `at`; false on the first bad one.
+  bool read_chunk_records(std::uint64_t at, const Bytes& inner) {
+    const std::string where = fmt::format(" in the Chunk at byte {}", at);
     std::uint64_t pos = 0;
-    bool good = true;
-    while (pos < inner->size() && good && !stopped) {
-      if (inner->size() - pos < kRecordPrefixBytes ||
-          detail::get_u64(inner->data() + pos + 1) > inner->size() - pos - kRecordPrefixBytes) {
-        fail(e.offset, fmt::format("Chunk at byte {}: the record at byte {} of its uncompressed records runs past "
-                                   "their end ({} bytes)", e.offset, pos, inner->size()));
-        good = false;
-        break;
+    while (pos < inner.size() && !stopped_) {
+      if (inner.size() - pos < kRecordPrefixBytes ||
+          detail::get_u64(inner.data() + pos + 1) > inner.size() - pos - kRecordPrefixBytes) {
+        fail(at, fmt::format("Chunk at byte {}: the record at byte {} of its uncompressed records runs past "
+                             "their end ({} bytes)", at, pos, inner.size()));
+        return false;
       }
-      const auto op = (*inner)[pos];
-      const auto len = detail::get_u64(inner->data() + pos + 1);
-      good = handle(op, {inner->data() + pos + kRecordPrefixBytes, static_cast<std::size_t>(len)}, e.offset, where);
+      const auto op = inner[pos];
+      const auto len = detail::get_u64(inner.data() + pos + 1);
+      if (!handle(op, {inner.data() + pos + kRecordPrefixBytes, static_cast<std::size_t>(len)}, at, where)) return false;
       pos += kRecordPrefixBytes + len;
     }
-    if (!good) {
-      pending.resize(pending_before);  // nothing of a chunk that does not decode
-      break;
-    }
-    ++result.chunks;
-    group_end_ns = std::max(group_end_ns, e.end_ns);
+    return true;
   }
-  if (!pending.empty()) flush_pending();
-  if (result.ok && !stopped && !d.status.ok) {
-    result.ok = false;
-    result.truncated = d.status.truncated;
-    result.stop_offset = d.status.stop_offset;
-    result.message = d.status.message;
-  } else if (result.ok && !d.status.message.empty()) {
-    result.message = d.status.message;  // a note (e.g. an unusable summary), not an error
-  }
-  return result;
+
+  Impl& d_;
+  const ReadOrder order_;
+  const std::function<bool(const MessageView&)>& on_message_;
+  ReadStatus result_;
+  bool stopped_ = false;
+  std::vector<Pending> pending_;
+  std::deque<Bytes> kept_;
+  std::uint64_t group_end_ns_ = 0;
+  Bytes record_, records_;  // reused between entries
+};
+
+ReadStatus Reader::read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message) {
+  std::vector<Entry> entries = impl_->entries;
+  if (order == ReadOrder::log_time)
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const Entry& a, const Entry& b) { return a.start_ns < b.start_ns; });
+  return Impl::MessagePass(*impl_, order, on_message).run(entries);
 }
 
 }  // namespace swarm::mcap
