@@ -34,6 +34,117 @@ std::string scenario_path(const std::string& flag, const std::string& recorded) 
                           SWARM_SOURCE_DIR, relative));
 }
 
+struct Options {
+  std::string file, out, scenario_file, timeline, log_level = "info";
+  double fps = 10, start_s = 0, duration_s = 0;
+  bool start_given = false;  // --start (else frames begin when every vehicle has a pose)
+  int width_px = 1280;
+  swarm::render::LoadOptions load;
+
+  void add(CLI::App& app) {
+    app.add_option("file", file, "the .mcap recording")->required();
+    app.add_option("-o,--output", out, "OUT.mp4 (codec mp4v), OUT.avi (MJPG) or a folder for frame_000000.png ...");
+    app.add_option("--scenario", scenario_file,
+                   "scenario YAML (default: deploy/scenarios/NAME.yaml for the scenario the match status names, "
+                   "else paper-3v3)");
+    app.add_option("--fps", fps, "frames per second of recording time")->capture_default_str()->check(CLI::Range(0.1, 240.0));
+    app.add_option("--width", width_px, "frame width in pixels (height follows the arena)")
+        ->capture_default_str()
+        ->check(CLI::Range(320, 7680));
+    app.add_option("--start", start_s, "seconds into the recording of the first frame (default: when every vehicle has a pose)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--duration", duration_s, "seconds of recording to draw (0: to the end)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--timeline", timeline, "also draw the PFSM state timeline per agent into this .png");
+    app.add_option("--pose-topic", load.pose_topic, "the VehiclePose topic to draw")->capture_default_str();
+    app.add_flag("--allow-truncated", load.allow_truncated,
+                 "draw what a cut-off or corrupt file holds instead of refusing it");
+    swarm::cli::add_log_flag(app, log_level);
+  }
+};
+
+// Refuses a bad -o or --timeline before anything is read.
+void check_outputs(const Options& o) {
+  if (o.out.empty() && o.timeline.empty()) throw Error("nothing to draw: give -o OUT and/or --timeline PNG");
+  if (!o.out.empty()) swarm::render::output_kind(o.out);
+  if (o.timeline.empty()) return;
+  auto ext = fs::path(o.timeline).extension().string();
+  if (ext != ".png" && ext != ".PNG") throw Error(fmt::format("--timeline {}: must end in .png", o.timeline));
+  auto parent = fs::path(o.timeline).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent))
+    throw Error(fmt::format("--timeline {}: the folder {} does not exist", o.timeline, parent.string()));
+}
+
+// The recording, with warnings for what could not be read; refused where it lacks what the
+// flags ask to draw.
+swarm::render::Replay load_checked_replay(const Options& o) {
+  auto replay = swarm::render::load_replay(o.file, o.load);
+  if (!replay.read_status.ok) spdlog::warn("{} (drawing what was read)", replay.read_status.message);
+  if (replay.undecodable)
+    spdlog::warn("{}: {} messages did not decode and are skipped; the first: {}", o.file, replay.undecodable,
+                 replay.first_decode_error);
+  if (!o.timeline.empty() && replay.states.empty())
+    throw Error(fmt::format("--timeline {}: {} has no AgentState (swarm/agent/state): no PFSM states to plot",
+                            o.timeline, o.file));
+  const double span_s = replay.duration_s();
+  if (!o.out.empty() && o.start_s > span_s)
+    throw Error(fmt::format("--start {}: past the end of {} ({:.3f} s of recording)", o.start_s, o.file, span_s));
+  return replay;
+}
+
+void write_timeline(const Options& o, const swarm::render::Replay& replay) {
+  swarm::render::TimelineStyle ts;
+  ts.width_px = o.width_px;
+  auto img = swarm::render::draw_timeline(replay, ts);
+  if (!cv::imwrite(o.timeline, img)) throw Error(fmt::format("--timeline {}: cannot write the PNG", o.timeline));
+  std::printf("render: timeline of %zu agents (%dx%d) -> %s\n", swarm::render::timeline_agents(replay).size(), img.cols,
+              img.rows, o.timeline.c_str());
+}
+
+// Draws the frames into -o: exit 1 when Ctrl-C cut it short.
+int write_frames(const Options& o, const swarm::render::Replay& replay, const swarm::sim::Scenario& scenario) {
+  swarm::render::FrameStyle style;
+  style.width_px = o.width_px;
+  const swarm::render::ArenaView view(scenario.width_m, scenario.height_m, style);
+  swarm::render::FrameSink sink(o.out, o.fps, view.frame_size());
+  // Without --start, frames begin once every vehicle has a pose: before, there is little to draw.
+  const auto first_ns = o.start_given ? replay.start_ns + static_cast<std::uint64_t>(std::llround(o.start_s * 1e9))
+                                      : replay.first_poses_ns();
+  const auto last_ns = o.duration_s > 0
+                           ? std::min(replay.end_ns, first_ns + static_cast<std::uint64_t>(std::llround(o.duration_s * 1e9)))
+                           : replay.end_ns;
+  const auto t0 = std::chrono::steady_clock::now();
+  cv::Mat frame;
+  for (std::uint64_t k = 0;; ++k) {
+    const auto t = first_ns + static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * 1e9 / o.fps));
+    if (t > last_ns || swarm::cli::g_stop) break;
+    swarm::render::draw_frame(scenario, swarm::render::snapshot_at(replay, t, style.shot_fade_s), style, frame);
+    sink.write(frame);
+  }
+  sink.close();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("render: %zu frames %dx%d at %g fps (%.2f s of recording from %.2f s) -> %s in %.2f s\n", sink.frames(),
+              view.frame_size().width, view.frame_size().height, o.fps,
+              static_cast<double>(last_ns - std::min(last_ns, first_ns)) * 1e-9,
+              static_cast<double>(first_ns - replay.start_ns) * 1e-9, sink.describe().c_str(), wall_s);
+  return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
+}
+
+int run(const Options& o) {
+  swarm::cli::setup_logging(o.log_level);
+  check_outputs(o);
+  const auto replay = load_checked_replay(o);
+  const auto recorded = replay.scenario_name();
+  const auto spath = scenario_path(o.scenario_file, recorded);
+  const auto scenario = swarm::sim::load_scenario(spath);
+  if (!recorded.empty() && recorded != scenario.name)
+    spdlog::warn("{} was recorded on scenario '{}', drawing it on '{}' ({})", o.file, recorded, scenario.name, spath);
+  if (!o.timeline.empty()) write_timeline(o, replay);
+  if (o.out.empty()) return swarm::cli::kExitOk;
+  return write_frames(o, replay, scenario);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,93 +154,10 @@ int main(int argc, char** argv) {
                "time; each shows every vehicle's latest pose at or before it. --timeline draws the agents' PFSM "
                "states over time as a PNG.",
                "swarm render"};
-  std::string file, out, scenario_file, timeline, log_level = "info";
-  double fps = 10, start_s = 0, duration_s = 0;
-  int width_px = 1280;
-  swarm::render::LoadOptions load;
-  app.add_option("file", file, "the .mcap recording")->required();
-  app.add_option("-o,--output", out, "OUT.mp4 (codec mp4v), OUT.avi (MJPG) or a folder for frame_000000.png ...");
-  app.add_option("--scenario", scenario_file,
-                 "scenario YAML (default: deploy/scenarios/NAME.yaml for the scenario the match status names, "
-                 "else paper-3v3)");
-  app.add_option("--fps", fps, "frames per second of recording time")->capture_default_str()->check(CLI::Range(0.1, 240.0));
-  app.add_option("--width", width_px, "frame width in pixels (height follows the arena)")
-      ->capture_default_str()
-      ->check(CLI::Range(320, 7680));
-  app.add_option("--start", start_s, "seconds into the recording of the first frame (default: when every vehicle has a pose)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--duration", duration_s, "seconds of recording to draw (0: to the end)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--timeline", timeline, "also draw the PFSM state timeline per agent into this .png");
-  app.add_option("--pose-topic", load.pose_topic, "the VehiclePose topic to draw")->capture_default_str();
-  app.add_flag("--allow-truncated", load.allow_truncated,
-               "draw what a cut-off or corrupt file holds instead of refusing it");
-  swarm::cli::add_log_flag(app, log_level);
+  Options o;
+  o.add(app);
   return swarm::cli::run(app, argc, argv, [&] {
-    swarm::cli::setup_logging(log_level);
-    if (out.empty() && timeline.empty()) throw Error("nothing to draw: give -o OUT and/or --timeline PNG");
-    if (!out.empty()) swarm::render::output_kind(out);  // refuse a bad -o before reading anything
-    if (!timeline.empty()) {
-      auto ext = fs::path(timeline).extension().string();
-      if (ext != ".png" && ext != ".PNG") throw Error(fmt::format("--timeline {}: must end in .png", timeline));
-      auto parent = fs::path(timeline).parent_path();
-      if (!parent.empty() && !fs::is_directory(parent))
-        throw Error(fmt::format("--timeline {}: the folder {} does not exist", timeline, parent.string()));
-    }
-
-    auto replay = swarm::render::load_replay(file, load);
-    if (!replay.read_status.ok) spdlog::warn("{} (drawing what was read)", replay.read_status.message);
-    if (replay.undecodable)
-      spdlog::warn("{}: {} messages did not decode and are skipped; the first: {}", file, replay.undecodable,
-                   replay.first_decode_error);
-    if (!timeline.empty() && replay.states.empty())
-      throw Error(fmt::format("--timeline {}: {} has no AgentState (swarm/agent/state): no PFSM states to plot",
-                              timeline, file));
-    const double span_s = replay.duration_s();
-    if (!out.empty() && start_s > span_s)
-      throw Error(fmt::format("--start {}: past the end of {} ({:.3f} s of recording)", start_s, file, span_s));
-
-    const auto recorded = replay.scenario_name();
-    const auto spath = scenario_path(scenario_file, recorded);
-    const auto scenario = swarm::sim::load_scenario(spath);
-    if (!recorded.empty() && recorded != scenario.name)
-      spdlog::warn("{} was recorded on scenario '{}', drawing it on '{}' ({})", file, recorded, scenario.name, spath);
-
-    if (!timeline.empty()) {
-      swarm::render::TimelineStyle ts;
-      ts.width_px = width_px;
-      auto img = swarm::render::draw_timeline(replay, ts);
-      if (!cv::imwrite(timeline, img)) throw Error(fmt::format("--timeline {}: cannot write the PNG", timeline));
-      std::printf("render: timeline of %zu agents (%dx%d) -> %s\n", swarm::render::timeline_agents(replay).size(),
-                  img.cols, img.rows, timeline.c_str());
-    }
-    if (out.empty()) return swarm::cli::kExitOk;
-
-    swarm::render::FrameStyle style;
-    style.width_px = width_px;
-    const swarm::render::ArenaView view(scenario.width_m, scenario.height_m, style);
-    swarm::render::FrameSink sink(out, fps, view.frame_size());
-    // Without --start, frames begin once every vehicle has a pose: before, there is little to draw.
-    const auto first_ns = app.count("--start") ? replay.start_ns + static_cast<std::uint64_t>(std::llround(start_s * 1e9))
-                                               : replay.first_poses_ns();
-    const auto last_ns = duration_s > 0 ? std::min(replay.end_ns, first_ns + static_cast<std::uint64_t>(std::llround(duration_s * 1e9)))
-                                        : replay.end_ns;
-    const auto t0 = std::chrono::steady_clock::now();
-    cv::Mat frame;
-    for (std::uint64_t k = 0;; ++k) {
-      const auto t = first_ns + static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * 1e9 / fps));
-      if (t > last_ns || swarm::cli::g_stop) break;
-      swarm::render::draw_frame(scenario, swarm::render::snapshot_at(replay, t, style.shot_fade_s), style, frame);
-      sink.write(frame);
-    }
-    sink.close();
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("render: %zu frames %dx%d at %g fps (%.2f s of recording from %.2f s) -> %s in %.2f s\n", sink.frames(),
-                view.frame_size().width, view.frame_size().height, fps,
-                static_cast<double>(last_ns - std::min(last_ns, first_ns)) * 1e-9,
-                static_cast<double>(first_ns - replay.start_ns) * 1e-9, sink.describe().c_str(),
-                wall_s);
-    return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
+    o.start_given = app.count("--start") > 0;
+    return run(o);
   });
 }
