@@ -41,118 +41,106 @@ bool worth_logging(std::uint64_t n) {
   return n == 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"AprilTag localisation of one camera: vehicle poses on swarm/perception/pose.", "swarm perception"};
+struct Options {
   swarm::cli::DdsFlags dds;
   swarm::cli::ScenarioFlags scenario;
   std::string log_level = "info", camera = "topic", config_file, calibration, method;
   int threads = 0, count = 0;
   double decimate = 0, folder_rate_hz = 10, timeout_s = 0, run_s = 0;
-  app.add_option("--camera", camera,
-                 "topic[:ID] (the camera topic), a V4L2 device (/dev/video0, device:PATH or an index), a video file, "
-                 "or a folder of images (folder:DIR)")
-      ->capture_default_str();
-  app.add_option("--config", config_file,
-                 "perception config (default: the --scenario's camera config if it has one, else "
-                 "deploy/perception/sim-overhead.yaml)");
-  app.add_option("--calibration", calibration, "camera calibration in OpenCV's format (overrides the config's)");
-  app.add_option("--threads", threads, "detector threads (overrides the config)")->check(CLI::Range(1, 64));
-  app.add_option("--decimate", decimate, "detector quad decimation (overrides the config)")->check(CLI::Range(1.0, 8.0));
-  app.add_option("--method", method, "pose method: plane or pnp (overrides the config)");
-  app.add_option("--folder-rate", folder_rate_hz, "a folder's frames: their time stamps' rate in Hz")->capture_default_str();
-  app.add_option("--count", count, "stop after this many frames (0: no limit)");
-  app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C or the end of the source)");
-  app.add_option("--timeout", timeout_s, "exit 1 when no frame comes for this many seconds (0: wait)");
-  scenario.add(app);
-  swarm::cli::add_dds_flags(app, dds);
-  swarm::cli::add_log_flag(app, log_level);
-  return swarm::cli::run(app, argc, argv, [&]() -> int {
-    swarm::cli::setup_logging(log_level);
-    auto s = scenario.load();  // the teams: ids 1..red are red
-    if (config_file.empty() && s.camera.enabled) {
-      config_file = s.camera.config;  // the scenario's synthetic camera: the file it renders from
-      if (camera == "topic") camera = fmt::format("topic:{}", s.camera.camera_id);
-    }
-    if (config_file.empty()) {
-      config_file = "deploy/perception/sim-overhead.yaml";
-#ifdef SWARM_SOURCE_DIR
-      if (!std::ifstream(config_file)) config_file = std::string(SWARM_SOURCE_DIR) + "/" + config_file;
-#endif
-    }
-    auto config = sp::load_perception_config(config_file);
-    if (!calibration.empty()) {
-      config.calibration = calibration;
-      config.camera.intrinsics = sp::load_calibration(calibration);
-    }
-    if (threads > 0) config.detector.threads = threads;
-    if (decimate > 0) config.detector.decimate = decimate;
-    if (!method.empty()) {
-      if (method != "plane" && method != "pnp") throw swarm::Error("--method: expected plane or pnp, got '" + method + "'");
-      config.method = method == "pnp" ? sp::PoseMethod::pnp : sp::PoseMethod::plane;
-    }
-    auto p = swarm::dds::Participant::create(dds.options("swarm-perception"));
-    auto source = sp::open_source(camera, &p, folder_rate_hz);
-    auto writer = p.writer<msg::VehiclePose>(swarm::dds::topic::kPerceptionPose);
-    sp::Localiser localiser(config);
-    spdlog::info("perception: {}, {}x{} ({}), {} threads, decimate {}, {} pose; {}", source->describe(),
-                 config.camera.intrinsics.width_px, config.camera.intrinsics.height_px, config.calibration,
-                 config.detector.threads, config.detector.decimate, config.method == sp::PoseMethod::plane ? "plane" : "pnp",
-                 p.describe());
 
-    std::map<int, msg::VehiclePose> last;  // by vehicle id: for the velocity
-    std::vector<double> frame_ms, latency_ms;
-    std::uint64_t frames = 0, bad = 0, poses = 0, tags = 0;
-    const auto started = Clock::now();
-    auto last_frame = Clock::now();
-    int rc = swarm::cli::kExitOk;
-    while (!swarm::cli::g_stop && (count <= 0 || frames < static_cast<std::uint64_t>(count)) &&
-           (run_s <= 0 || Clock::now() - started < std::chrono::duration<double>(run_s))) {
-      auto f = source->next(std::chrono::milliseconds(100));
-      if (!f) {
-        if (source->finished()) break;
-        if (timeout_s > 0 && Clock::now() - last_frame > std::chrono::duration<double>(timeout_s)) {
-          spdlog::error("perception: no frame from {} for {} s", source->describe(), timeout_s);
-          rc = swarm::cli::kExitFailed;
-          break;
+  void add(CLI::App& app) {
+    app.add_option("--camera", camera,
+                   "topic[:ID] (the camera topic), a V4L2 device (/dev/video0, device:PATH or an index), a video file, "
+                   "or a folder of images (folder:DIR)")
+        ->capture_default_str();
+    app.add_option("--config", config_file,
+                   "perception config (default: the --scenario's camera config if it has one, else "
+                   "deploy/perception/sim-overhead.yaml)");
+    app.add_option("--calibration", calibration, "camera calibration in OpenCV's format (overrides the config's)");
+    app.add_option("--threads", threads, "detector threads (overrides the config)")->check(CLI::Range(1, 64));
+    app.add_option("--decimate", decimate, "detector quad decimation (overrides the config)")->check(CLI::Range(1.0, 8.0));
+    app.add_option("--method", method, "pose method: plane or pnp (overrides the config)");
+    app.add_option("--folder-rate", folder_rate_hz, "a folder's frames: their time stamps' rate in Hz")->capture_default_str();
+    app.add_option("--count", count, "stop after this many frames (0: no limit)");
+    app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C or the end of the source)");
+    app.add_option("--timeout", timeout_s, "exit 1 when no frame comes for this many seconds (0: wait)");
+    scenario.add(app);
+    swarm::cli::add_dds_flags(app, dds);
+    swarm::cli::add_log_flag(app, log_level);
+  }
+};
+
+// The config the flags name (--config, else the scenario's synthetic camera's, else the
+// default) with the flags' overrides; the scenario's camera also becomes the default source.
+sp::PerceptionConfig resolve_config(Options& o, const swarm::sim::Scenario& s) {
+  if (o.config_file.empty() && s.camera.enabled) {
+    o.config_file = s.camera.config;  // the scenario's synthetic camera: the file it renders from
+    if (o.camera == "topic") o.camera = fmt::format("topic:{}", s.camera.camera_id);
+  }
+  if (o.config_file.empty()) {
+    o.config_file = "deploy/perception/sim-overhead.yaml";
+#ifdef SWARM_SOURCE_DIR
+    if (!std::ifstream(o.config_file)) o.config_file = std::string(SWARM_SOURCE_DIR) + "/" + o.config_file;
+#endif
+  }
+  auto config = sp::load_perception_config(o.config_file);
+  if (!o.calibration.empty()) {
+    config.calibration = o.calibration;
+    config.camera.intrinsics = sp::load_calibration(o.calibration);
+  }
+  if (o.threads > 0) config.detector.threads = o.threads;
+  if (o.decimate > 0) config.detector.decimate = o.decimate;
+  if (!o.method.empty()) {
+    if (o.method != "plane" && o.method != "pnp") throw swarm::Error("--method: expected plane or pnp, got '" + o.method + "'");
+    config.method = o.method == "pnp" ? sp::PoseMethod::pnp : sp::PoseMethod::plane;
+  }
+  return config;
+}
+
+// Publishes a frame's vehicle fixes as poses; the velocity is the difference to the same
+// vehicle's previous pose when that is under 1 s old.
+class PosePublisher {
+ public:
+  PosePublisher(swarm::dds::Participant& p, int red_count)
+      : writer_(p.writer<msg::VehiclePose>(swarm::dds::topic::kPerceptionPose)), red_count_(red_count) {}
+
+  // Returns the number of poses written.
+  std::uint64_t publish(const std::vector<sp::VehicleFix>& fixes, std::int64_t stamp_ns) {
+    for (const auto& fix : fixes) {
+      msg::VehiclePose pose;
+      pose.vehicle_id = static_cast<std::uint16_t>(fix.vehicle_id);
+      pose.team = fix.vehicle_id <= red_count_ ? msg::Team::red : msg::Team::blue;
+      pose.source = msg::PoseSource::camera;
+      pose.motion.x_m = static_cast<float>(fix.estimate.x_m);
+      pose.motion.y_m = static_cast<float>(fix.estimate.y_m);
+      pose.yaw_rad = static_cast<float>(fix.estimate.yaw_rad);
+      pose.quality = static_cast<float>(fix.estimate.quality);
+      pose.stamp_ns = stamp_ns;
+      if (auto it = last_.find(fix.vehicle_id); it != last_.end()) {
+        const double dt = static_cast<double>(stamp_ns - it->second.stamp_ns) * 1e-9;
+        if (dt > 1e-6 && dt < 1.0) {
+          pose.motion.vx_mps = static_cast<float>((pose.motion.x_m - it->second.motion.x_m) / dt);
+          pose.motion.vy_mps = static_cast<float>((pose.motion.y_m - it->second.motion.y_m) / dt);
         }
-        continue;
       }
-      last_frame = Clock::now();
-      ++frames;
-      auto r = f->error.empty() ? localiser.process(f->image) : sp::FrameResult{{}, 0, 0, 0, f->error};
-      if (!r.error.empty()) {
-        if (worth_logging(++bad)) spdlog::warn("perception: frame {} skipped: {} ({} bad frames)", f->sequence, r.error, bad);
-        continue;
-      }
-      tags += static_cast<std::uint64_t>(r.tags);
-      frame_ms.push_back(r.detect_ms + r.pose_ms);
-      for (const auto& fix : r.vehicles) {
-        msg::VehiclePose pose;
-        pose.vehicle_id = static_cast<std::uint16_t>(fix.vehicle_id);
-        pose.team = fix.vehicle_id <= s.red.count ? msg::Team::red : msg::Team::blue;
-        pose.source = msg::PoseSource::camera;
-        pose.motion.x_m = static_cast<float>(fix.estimate.x_m);
-        pose.motion.y_m = static_cast<float>(fix.estimate.y_m);
-        pose.yaw_rad = static_cast<float>(fix.estimate.yaw_rad);
-        pose.quality = static_cast<float>(fix.estimate.quality);
-        pose.stamp_ns = f->stamp_ns;
-        if (auto it = last.find(fix.vehicle_id); it != last.end()) {
-          const double dt = static_cast<double>(f->stamp_ns - it->second.stamp_ns) * 1e-9;
-          if (dt > 1e-6 && dt < 1.0) {
-            pose.motion.vx_mps = static_cast<float>((pose.motion.x_m - it->second.motion.x_m) / dt);
-            pose.motion.vy_mps = static_cast<float>((pose.motion.y_m - it->second.motion.y_m) / dt);
-          }
-        }
-        last[fix.vehicle_id] = pose;
-        writer.write(pose);
-        ++poses;
-      }
-      if (f->sent_ns > 0) latency_ms.push_back(static_cast<double>(wall_ns() - f->sent_ns) * 1e-6);
-      spdlog::debug("perception: frame {}: {} tags, {} poses, {:.2f} ms", f->sequence, r.tags, r.vehicles.size(),
-                    r.detect_ms + r.pose_ms);
+      last_[fix.vehicle_id] = pose;
+      writer_.write(pose);
     }
+    return fixes.size();
+  }
+
+ private:
+  swarm::dds::Writer<msg::VehiclePose> writer_;
+  int red_count_;
+  std::map<int, msg::VehiclePose> last_;  // by vehicle id: for the velocity
+};
+
+// What the run counted and measured, and its closing log line and machine-readable line.
+struct Figures {
+  std::vector<double> frame_ms, latency_ms;
+  std::uint64_t frames = 0, bad = 0, poses = 0, tags = 0;
+
+  void report() const {
     const double good = static_cast<double>(frame_ms.size());
     spdlog::info("perception: {} frames ({} bad), {:.2f} tags and {:.2f} poses a frame; detect+pose median {:.2f} ms, p99 "
                  "{:.2f} ms; frame publication to pose publication median {:.2f} ms, p99 {:.2f} ms",
@@ -165,6 +153,66 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(poses), quantile(frame_ms, 0.5), quantile(frame_ms, 0.99),
                 quantile(latency_ms, 0.5), quantile(latency_ms, 0.99));
     std::fflush(stdout);
-    return rc;
-  });
+  }
+};
+
+// Localises frames from `source` until Ctrl-C, --count, --duration, the end of the source or
+// --timeout without a frame (exit 1).
+int localise(const Options& o, sp::FrameSource& source, sp::Localiser& localiser, PosePublisher& poses, Figures& fig) {
+  const auto started = Clock::now();
+  auto last_frame = Clock::now();
+  while (!swarm::cli::g_stop && (o.count <= 0 || fig.frames < static_cast<std::uint64_t>(o.count)) &&
+         (o.run_s <= 0 || Clock::now() - started < std::chrono::duration<double>(o.run_s))) {
+    auto f = source.next(std::chrono::milliseconds(100));
+    if (!f) {
+      if (source.finished()) break;
+      if (o.timeout_s > 0 && Clock::now() - last_frame > std::chrono::duration<double>(o.timeout_s)) {
+        spdlog::error("perception: no frame from {} for {} s", source.describe(), o.timeout_s);
+        return swarm::cli::kExitFailed;
+      }
+      continue;
+    }
+    last_frame = Clock::now();
+    ++fig.frames;
+    auto r = f->error.empty() ? localiser.process(f->image) : sp::FrameResult{{}, 0, 0, 0, f->error};
+    if (!r.error.empty()) {
+      if (worth_logging(++fig.bad))
+        spdlog::warn("perception: frame {} skipped: {} ({} bad frames)", f->sequence, r.error, fig.bad);
+      continue;
+    }
+    fig.tags += static_cast<std::uint64_t>(r.tags);
+    fig.frame_ms.push_back(r.detect_ms + r.pose_ms);
+    fig.poses += poses.publish(r.vehicles, f->stamp_ns);
+    if (f->sent_ns > 0) fig.latency_ms.push_back(static_cast<double>(wall_ns() - f->sent_ns) * 1e-6);
+    spdlog::debug("perception: frame {}: {} tags, {} poses, {:.2f} ms", f->sequence, r.tags, r.vehicles.size(),
+                  r.detect_ms + r.pose_ms);
+  }
+  return swarm::cli::kExitOk;
+}
+
+int run(Options& o) {
+  swarm::cli::setup_logging(o.log_level);
+  auto s = o.scenario.load();  // the teams: ids 1..red are red
+  const auto config = resolve_config(o, s);
+  auto p = swarm::dds::Participant::create(o.dds.options("swarm-perception"));
+  auto source = sp::open_source(o.camera, &p, o.folder_rate_hz);
+  PosePublisher poses(p, s.red.count);
+  sp::Localiser localiser(config);
+  spdlog::info("perception: {}, {}x{} ({}), {} threads, decimate {}, {} pose; {}", source->describe(),
+               config.camera.intrinsics.width_px, config.camera.intrinsics.height_px, config.calibration,
+               config.detector.threads, config.detector.decimate, config.method == sp::PoseMethod::plane ? "plane" : "pnp",
+               p.describe());
+  Figures fig;
+  const int rc = localise(o, *source, localiser, poses, fig);
+  fig.report();
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"AprilTag localisation of one camera: vehicle poses on swarm/perception/pose.", "swarm perception"};
+  Options o;
+  o.add(app);
+  return swarm::cli::run(app, argc, argv, [&] { return run(o); });
 }
