@@ -365,126 +365,41 @@ void stop(pid_t pid) {
   waitpid(pid, &status, 0);
 }
 
-struct Row {
-  std::string name;
-  Stats stats;
-};
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Benchmarks of the DDS layer.", "swarm bench"};
-  std::string log_level = "warn";
-  swarm::cli::add_log_flag(app, log_level);
-  auto* latency = app.add_subcommand("latency", "round trip of a 16-byte sample for each vendor pair, with UDP and vendor baselines");
-  int samples = 10000, warmup = 500, domain = 200;
-  latency->add_option("--samples", samples, "round trips measured per pair")->capture_default_str();
-  latency->add_option("--warmup", warmup, "round trips discarded first")->capture_default_str();
-  latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
-  auto* sim = app.add_subcommand("sim", "simulation core steps/s (3v3, 10v10, 50v50) and lockstep ticks/s over DDS");
-  std::string scenario_file = SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml";
-  int sim_steps = 20000, lockstep_ticks = 2000;
-  sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
-  sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
-  sim->add_option("--ticks", lockstep_ticks, "lockstep ticks per match")->capture_default_str();
-  auto* perception = app.add_subcommand("perception", "AprilTag detection + pose ms per frame (640x480, 1280x720; 1 and 2 threads) and end-to-end latency through swarm perception");
-  std::string perception_config = SWARM_SOURCE_DIR "/deploy/perception/sim-overhead.yaml";
-  int perception_frames = 100, perception_domain = 210;
-  perception->add_option("--config", perception_config, "perception config")->capture_default_str();
-  perception->add_option("--frames", perception_frames, "frames per measurement")->capture_default_str();
-  perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")->capture_default_str();
-  auto* compare = app.add_subcommand("replay-compare",
-                                     "a recording vs a recording of its replay: same sample stream? timing errors");
-  std::string recorded, replayed;
-  compare->add_option("recorded", recorded, "the original recording")->required();
-  compare->add_option("replayed", replayed, "a recording of `swarm replay` of it")->required();
-  auto* pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
-  pong->group("");
-  std::string kind;
-  int arg = 0;
-  std::string backend;
-  pong->add_option("kind", kind)->required();
-  pong->add_option("arg", arg)->required();
-  pong->add_option("--backend", backend);
-  app.require_subcommand(1);
-  return swarm::cli::run(app, argc, argv, [&]() -> int {
-    swarm::cli::setup_logging(log_level);
-    if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
-    if (*perception) return swarm::bench::run_perception_bench(perception_config, perception_frames, perception_domain);
-    if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
-    if (*pong) {
-      if (kind == "udp") udp_pong(arg);
-      else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);
-      else if (kind == "fast-raw") raw_pong<FastRaw, swarm_idl::FireCommand>(arg);
-      else if (kind == "cyclone-raw") raw_pong<CycloneRaw, swarm_idl_FireCommand>(arg);
-      return 0;
-    }
+// Runs each pair (a pinger here, its pong in a child process) and prints its row as it ends.
+class LatencyTable {
+ public:
+  LatencyTable(int samples, int warmup) : samples_(samples), warmup_(warmup) {
     std::printf("swarm bench latency: round trip of a 16-byte sample (swarm_idl::FireCommand), reliable keep-all,\n"
                 "loopback UDP; ping and pong in separate processes, pong answers from its data callback;\n"
                 "%d round trips per pair after %d warm-up. Figures in microseconds.\n\n",
                 samples, warmup);
     std::printf("%-36s %10s %10s %10s %6s\n", "pair (ping -> pong)", "median", "p99", "mean", "lost");
-    std::vector<Row> rows;
-    auto run_pair = [&](const std::string& name, Pinger& p, const std::vector<std::string>& pong_args) {
-      pid_t child = spawn_pong(pong_args);
-      Stats s;
-      // Matched on this side does not mean matched on the other: ping until one answer.
-      auto primed = [&] {
-        auto end = Clock::now() + 15s;
-        for (std::uint32_t i = 0; Clock::now() < end; ++i)
-          if (p.ping(i)) return true;
-        return false;
-      };
-      if (p.ready(15s) && primed()) {
-        s = measure(p, samples, warmup);
-      } else {
-        s.lost = -1;
-      }
-      stop(child);
-      if (s.lost < 0) std::printf("%-36s %s\n", name.c_str(), "did not match within 15 s");
-      else std::printf("%-36s %10.1f %10.1f %10.1f %6d\n", name.c_str(), s.median, s.p99, s.mean, s.lost);
-      std::fflush(stdout);
-      rows.push_back({name, s});
+  }
+
+  void run_pair(const std::string& name, Pinger& p, const std::vector<std::string>& pong_args) {
+    pid_t child = spawn_pong(pong_args);
+    Stats s;
+    // Matched on this side does not mean matched on the other: ping until one answer.
+    auto primed = [&] {
+      auto end = Clock::now() + 15s;
+      for (std::uint32_t i = 0; Clock::now() < end; ++i)
+        if (p.ping(i)) return true;
+      return false;
     };
-    int d = domain;
-    {
-      UdpPinger p;
-      run_pair("udp (floor)", p, {"udp", std::to_string(p.port())});
+    if (p.ready(15s) && primed()) {
+      s = measure(p, samples_, warmup_);
+    } else {
+      s.lost = -1;
     }
-    {
-      FastRawPinger p(d);
-      run_pair("fast -> fast (Fast DDS API)", p, {"fast-raw", std::to_string(d)});
-    }
-    ++d;
-    {
-      LayerPinger p(sd::Backend::fastdds, d);
-      run_pair("fast -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
-    }
-    ++d;
-    {
-      CycloneRawPinger p(d);
-      run_pair("cyclone -> cyclone (Cyclone C API)", p, {"cyclone-raw", std::to_string(d)});
-    }
-    ++d;
-    {
-      LayerPinger p(sd::Backend::cyclonedds, d);
-      run_pair("cyclone -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
-    }
-    ++d;
-    {
-      LayerPinger p(sd::Backend::fastdds, d);
-      run_pair("fast -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
-    }
-    ++d;
-    {
-      LayerPinger p(sd::Backend::cyclonedds, d);
-      run_pair("cyclone -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
-    }
-    auto median = [&](const std::string& n) {
-      for (auto& r : rows)
-        if (r.name == n) return r.stats.median;
-      return 0.0;
-    };
+    stop(child);
+    if (s.lost < 0) std::printf("%-36s %s\n", name.c_str(), "did not match within 15 s");
+    else std::printf("%-36s %10.1f %10.1f %10.1f %6d\n", name.c_str(), s.median, s.p99, s.mean, s.lost);
+    std::fflush(stdout);
+    rows_.push_back({name, s});
+  }
+
+  // The layer's overhead over each vendor's own API, and Cyclone against the UDP floor.
+  void print_targets() const {
     auto overhead = [&](const char* layer, const char* raw) {
       double l = median(layer), r = median(raw);
       return r > 0 ? 100.0 * (l - r) / r : 0.0;
@@ -495,6 +410,127 @@ int main(int argc, char** argv) {
     std::printf("\nlayer overhead on the median: Fast DDS %+.1f%%, Cyclone DDS %+.1f%% (target: at most +10%%)\n",
                 fast_over, cyc_over);
     std::printf("Cyclone through the layer: %.2fx the UDP floor (target: within 2x)\n", floor_ratio);
-    return 0;
-  });
+  }
+
+ private:
+  struct Row {
+    std::string name;
+    Stats stats;
+  };
+  double median(const std::string& n) const {
+    for (auto& r : rows_)
+      if (r.name == n) return r.stats.median;
+    return 0.0;
+  }
+
+  int samples_, warmup_;
+  std::vector<Row> rows_;
+};
+
+// Every pair in turn, one DDS domain each from `domain` on.
+int run_latency(int samples, int warmup, int domain) {
+  LatencyTable table(samples, warmup);
+  int d = domain;
+  {
+    UdpPinger p;
+    table.run_pair("udp (floor)", p, {"udp", std::to_string(p.port())});
+  }
+  {
+    FastRawPinger p(d);
+    table.run_pair("fast -> fast (Fast DDS API)", p, {"fast-raw", std::to_string(d)});
+  }
+  ++d;
+  {
+    LayerPinger p(sd::Backend::fastdds, d);
+    table.run_pair("fast -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
+  }
+  ++d;
+  {
+    CycloneRawPinger p(d);
+    table.run_pair("cyclone -> cyclone (Cyclone C API)", p, {"cyclone-raw", std::to_string(d)});
+  }
+  ++d;
+  {
+    LayerPinger p(sd::Backend::cyclonedds, d);
+    table.run_pair("cyclone -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
+  }
+  ++d;
+  {
+    LayerPinger p(sd::Backend::fastdds, d);
+    table.run_pair("fast -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
+  }
+  ++d;
+  {
+    LayerPinger p(sd::Backend::cyclonedds, d);
+    table.run_pair("cyclone -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
+  }
+  table.print_targets();
+  return 0;
+}
+
+// The answering side of one pair, until SIGTERM.
+int run_pong(const std::string& kind, int arg, const std::string& backend) {
+  if (kind == "udp") udp_pong(arg);
+  else if (kind == "layer") layer_pong(sd::parse_backend(backend), arg);
+  else if (kind == "fast-raw") raw_pong<FastRaw, swarm_idl::FireCommand>(arg);
+  else if (kind == "cyclone-raw") raw_pong<CycloneRaw, swarm_idl_FireCommand>(arg);
+  return 0;
+}
+
+// The subcommands and their flags.
+struct Commands {
+  std::string log_level = "warn";
+  CLI::App *latency = nullptr, *sim = nullptr, *perception = nullptr, *compare = nullptr, *pong = nullptr;
+  int samples = 10000, warmup = 500, domain = 200;
+  std::string scenario_file = SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml";
+  int sim_steps = 20000, lockstep_ticks = 2000;
+  std::string perception_config = SWARM_SOURCE_DIR "/deploy/perception/sim-overhead.yaml";
+  int perception_frames = 100, perception_domain = 210;
+  std::string recorded, replayed;
+  std::string kind, backend;
+  int arg = 0;
+
+  void add(CLI::App& app) {
+    swarm::cli::add_log_flag(app, log_level);
+    latency = app.add_subcommand("latency", "round trip of a 16-byte sample for each vendor pair, with UDP and vendor baselines");
+    latency->add_option("--samples", samples, "round trips measured per pair")->capture_default_str();
+    latency->add_option("--warmup", warmup, "round trips discarded first")->capture_default_str();
+    latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
+    sim = app.add_subcommand("sim", "simulation core steps/s (3v3, 10v10, 50v50) and lockstep ticks/s over DDS");
+    sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
+    sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
+    sim->add_option("--ticks", lockstep_ticks, "lockstep ticks per match")->capture_default_str();
+    perception = app.add_subcommand("perception", "AprilTag detection + pose ms per frame (640x480, 1280x720; 1 and 2 threads) and end-to-end latency through swarm perception");
+    perception->add_option("--config", perception_config, "perception config")->capture_default_str();
+    perception->add_option("--frames", perception_frames, "frames per measurement")->capture_default_str();
+    perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")->capture_default_str();
+    compare = app.add_subcommand("replay-compare",
+                                 "a recording vs a recording of its replay: same sample stream? timing errors");
+    compare->add_option("recorded", recorded, "the original recording")->required();
+    compare->add_option("replayed", replayed, "a recording of `swarm replay` of it")->required();
+    pong = app.add_subcommand("pong", "(internal) the answering side of one pair");
+    pong->group("");
+    pong->add_option("kind", kind)->required();
+    pong->add_option("arg", arg)->required();
+    pong->add_option("--backend", backend);
+    app.require_subcommand(1);
+  }
+
+  int run() const {
+    swarm::cli::setup_logging(log_level);
+    if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
+    if (*perception) return swarm::bench::run_perception_bench(perception_config, perception_frames, perception_domain);
+    if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
+    if (*pong) return run_pong(kind, arg, backend);
+    return run_latency(samples, warmup, domain);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmarks of the DDS layer.", "swarm bench"};
+  Commands c;
+  c.add(app);
+  return swarm::cli::run(app, argc, argv, [&] { return c.run(); });
 }
