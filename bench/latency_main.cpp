@@ -431,6 +431,10 @@ class LatencyTable {
 int run_latency(int samples, int warmup, int domain) {
   LatencyTable table(samples, warmup);
   int d = domain;
+  auto layer_pair = [&](const std::string& name, sd::Backend ping, const char* pong) {
+    LayerPinger p(ping, d);
+    table.run_pair(name, p, {"layer", std::to_string(d), "--backend", pong});
+  };
   {
     UdpPinger p;
     table.run_pair("udp (floor)", p, {"udp", std::to_string(p.port())});
@@ -440,30 +444,18 @@ int run_latency(int samples, int warmup, int domain) {
     table.run_pair("fast -> fast (Fast DDS API)", p, {"fast-raw", std::to_string(d)});
   }
   ++d;
-  {
-    LayerPinger p(sd::Backend::fastdds, d);
-    table.run_pair("fast -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
-  }
+  layer_pair("fast -> fast (swarm layer)", sd::Backend::fastdds, "fast");
   ++d;
   {
     CycloneRawPinger p(d);
     table.run_pair("cyclone -> cyclone (Cyclone C API)", p, {"cyclone-raw", std::to_string(d)});
   }
   ++d;
-  {
-    LayerPinger p(sd::Backend::cyclonedds, d);
-    table.run_pair("cyclone -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
-  }
+  layer_pair("cyclone -> cyclone (swarm layer)", sd::Backend::cyclonedds, "cyclone");
   ++d;
-  {
-    LayerPinger p(sd::Backend::fastdds, d);
-    table.run_pair("fast -> cyclone (swarm layer)", p, {"layer", std::to_string(d), "--backend", "cyclone"});
-  }
+  layer_pair("fast -> cyclone (swarm layer)", sd::Backend::fastdds, "cyclone");
   ++d;
-  {
-    LayerPinger p(sd::Backend::cyclonedds, d);
-    table.run_pair("cyclone -> fast (swarm layer)", p, {"layer", std::to_string(d), "--backend", "fast"});
-  }
+  layer_pair("cyclone -> fast (swarm layer)", sd::Backend::cyclonedds, "fast");
   table.print_targets();
   return 0;
 }
