@@ -1,5 +1,7 @@
 #include "swarm/cli/cli.hpp"
 
+#include <sstream>
+
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -8,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -94,6 +97,22 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
     std::cerr << app.get_name() << ": error: " << e.what() << "\n";
     return kExitUsage;
   }
+}
+
+std::vector<std::map<std::string, std::string>> read_tagged_lines(const std::string& file, const std::string& tag) {
+  std::vector<std::map<std::string, std::string>> out;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    std::string first, k, v;
+    if (!(ss >> first) || first != tag) continue;
+    std::map<std::string, std::string> kv;
+    kv[tag] = (ss >> v, v);
+    while (ss >> k >> v) kv[k] = v;
+    out.push_back(std::move(kv));
+  }
+  return out;
 }
 
 }  // namespace swarm::cli

@@ -30,24 +30,6 @@ std::string outcome_name(swarm::msg::MatchOutcome o) {
   }
 }
 
-// Key-value pairs of the lines of `file` that start with `head` ("match 1 seed 1 outcome ...").
-std::vector<std::map<std::string, std::string>> lines_of(const std::string& file, const std::string& head) {
-  std::vector<std::map<std::string, std::string>> v;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    std::string k, val;
-    if (!(ss >> k) || k != head) continue;
-    std::map<std::string, std::string> m;
-    ss >> val;
-    m[head] = val;
-    while (ss >> k >> val) m[k] = val;
-    v.push_back(std::move(m));
-  }
-  return v;
-}
-
 struct Options {
   std::string model_file, linear_file, out_dir = "runs/report", enemy = "fsm", log_level = "info", config_file;
   std::vector<std::string> deciders{"pfsm-drl", "pfsm-rl", "fsm", "ifelse"}, train_logs, linear_logs;
@@ -131,8 +113,8 @@ cc::EvalRow dds_row(const Options& o, const std::string& decider, int size) {
   row.team_size = size;
   std::map<std::string, std::vector<std::map<std::string, std::string>>> figures;
   for (int i = 1; i <= size; ++i)
-    for (auto& f : lines_of(fmt::format("{}/run/agent-{:02d}.log", dir, i), "figures")) figures[f["figures"]].push_back(f);
-  for (auto& x : lines_of(dir + "/run/bridge.log", "match")) row.games.push_back(game_of(x, figures[x["match"]]));
+    for (auto& f : swarm::cli::read_tagged_lines(fmt::format("{}/run/agent-{:02d}.log", dir, i), "figures")) figures[f["figures"]].push_back(f);
+  for (auto& x : swarm::cli::read_tagged_lines(dir + "/run/bridge.log", "match")) row.games.push_back(game_of(x, figures[x["match"]]));
   if (static_cast<int>(row.games.size()) != o.games)
     throw swarm::Error(fmt::format("--dds: {} of {} matches reported (see {}/run/bridge.log)", row.games.size(), o.games, dir));
   return row;

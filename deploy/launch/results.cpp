@@ -2,37 +2,19 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
-namespace swarm::launch {
+#include "swarm/cli/cli.hpp"
 
-std::vector<std::map<std::string, std::string>> read_lines(const std::string& log, const std::string& tag) {
-  std::vector<std::map<std::string, std::string>> out;
-  std::ifstream in(log);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    std::string first;
-    ss >> first;
-    if (first != tag) continue;
-    std::map<std::string, std::string> kv;
-    std::string k, v;
-    kv[tag] = (ss >> v, v);
-    while (ss >> k >> v) kv[k] = v;
-    out.push_back(kv);
-  }
-  return out;
-}
+namespace swarm::launch {
 
 bool print_results(const Plan& plan, const std::vector<Child>& children, const std::string& run_dir) {
   const auto& m = plan.manifest;
-  auto results = read_lines((std::filesystem::path(run_dir) / "bridge.log").string(), "match");
+  auto results = cli::read_tagged_lines((std::filesystem::path(run_dir) / "bridge.log").string(), "match");
   std::map<std::pair<std::string, std::string>, std::vector<std::map<std::string, std::string>>> figures;
   for (const auto& c : children)
-    for (auto& f : read_lines(c.log, "figures")) figures[{f["figures"], f["team"]}].push_back(f);
+    for (auto& f : cli::read_tagged_lines(c.log, "figures")) figures[{f["figures"], f["team"]}].push_back(f);
   // "-" where no agent of that team ran here (a fleet host without agents).
   auto mean = [&](const std::string& match, const std::string& team, const std::string& key, double scale = 1) {
     const auto& v = figures[{match, team}];

@@ -13,9 +13,6 @@
 
 namespace swarm::launch {
 
-// The "TAG VALUE KEY VALUE KEY VALUE ..." lines of a log, as maps (TAG -> VALUE, KEY -> VALUE).
-std::vector<std::map<std::string, std::string>> read_lines(const std::string& log, const std::string& tag);
-
 // The result table of `plan`'s matches; false when no match finished (it says so).
 bool print_results(const Plan& plan, const std::vector<Child>& children, const std::string& run_dir);
 

@@ -6,7 +6,9 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "swarm/dds/participant.hpp"
 
@@ -40,6 +42,11 @@ std::vector<std::string> profile_dirs();
 // working directory when it is there, else from the source tree this build came from, else
 // `relative` as given (opening it then fails with that name).
 std::string project_file(const std::string& relative);
+
+// The machine-readable lines a command prints for scripts and for `swarm launch` ("match 1
+// seed 1 outcome ...", "figures 1 id 3 ..."): each line of `file` that starts with `tag`, as
+// a map (tag -> its value, then each key -> value). A file that cannot be read gives none.
+std::vector<std::map<std::string, std::string>> read_tagged_lines(const std::string& file, const std::string& tag);
 
 // SIGINT/SIGTERM set this; long-running commands poll it.
 extern std::atomic<bool> g_stop;
