@@ -10,9 +10,11 @@ if(SWARM_BUILD_BENCH)
 endif()
 
 # The decision core: PFSM, mask, rule template, the four deciders, state actions, metrics,
-# pose fusion, observations and the agent core. Pure: no DDS, no clock, no world stepper.
+# pose fusion, observations, the agent core, teammates' reports and the per-tick step that the
+# node and the in-process runner share. Pure: no DDS, no clock, no world stepper.
 swarm_library(agent SOURCES src/pfsm.cpp src/conditions.cpp src/decider.cpp src/actions.cpp src/metrics.cpp
-                            src/pose_fusion.cpp src/agent.cpp src/observation.cpp)
+                            src/pose_fusion.cpp src/agent.cpp src/observation.cpp src/teammate_reports.cpp
+                            src/agent_step.cpp)
 target_link_libraries(swarm_agent PUBLIC swarm::dwa swarm::scenario swarm::msg PRIVATE fmt::fmt)
 
 # A whole match in process: the world stepper and one agent core per vehicle.

@@ -1,10 +1,9 @@
 #include "swarm/agent/match.hpp"
 
-#include "swarm/agent/observation.hpp"
+#include "swarm/agent/agent_step.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <map>
 
 namespace swarm::agent {
 namespace {
@@ -24,56 +23,30 @@ void add(BehaviourFigures& sum, const BehaviourFigures& f) {
 MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
   sim::Rng rng(o.seed);
   auto w = sim::initial_world(s, rng);
-  std::vector<AgentCore> agents;
-  std::vector<ObservationWindow> windows(w.vehicles.size());
-  std::vector<std::shared_ptr<ExternalMatrix>> external(w.vehicles.size());
+  const std::size_t count = w.vehicles.size();
+  std::vector<AgentStep> agents;
+  // What each agent has heard from its teammates, as a DDS agent's inbox has it.
+  std::vector<TeammateReports> heard(count);
   auto server_of = [&](msg::Team t) { return t == msg::Team::red ? o.red_server : o.blue_server; };
-  for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
-    const auto& v = w.vehicles[i];
+  for (const auto& v : w.vehicles) {
     bool red = v.team == msg::Team::red;
     int rank = red ? v.id - 1 : v.id - 1 - s.red.count;
-    auto config = red ? o.red : o.blue;
-    if (config.decider == DeciderKind::pfsm_drl && server_of(v.team)) {
-      // Its own source of P, valid for the decision it was served for only.
-      external[i] = std::make_shared<ExternalMatrix>(0.5 * config.decision_period_s);
-      config.decider_config.external = external[i];
-    }
-    agents.emplace_back(v.id, v.team, rank, red ? s.red.count : s.blue.count, std::move(config));
+    agents.emplace_back(v.id, v.team, rank, red ? s.red.count : s.blue.count, red ? o.red : o.blue);
   }
-  std::vector<Perception> percepts(w.vehicles.size());
   std::vector<msg::Observation> asks;
   std::vector<std::size_t> asking;
   std::vector<std::optional<Matrix>> served;
-  // What the DDS agents have from each other: the state each reported at its last decision,
-  // used from the tick after it was sent.
-  std::map<std::uint16_t, std::vector<TeammateReport>> reports;  // by vehicle: the last two
   MatchResult r;
   std::vector<msg::CombatEvent> events;
-  std::vector<sim::Command> cmds(w.vehicles.size());
+  std::vector<sim::Command> cmds(count);
   std::vector<sim::FireRequest> fires;
   while (!w.finished()) {
     auto seen = sim::detect_all(s, w);
     fires.clear();
-    std::vector<std::vector<TeammateReport>> mates_of(w.vehicles.size());
-    std::vector<std::pair<std::uint16_t, TeammateReport>> new_reports;
-    for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       const auto& v = w.vehicles[i];
       cmds[i] = {};
-      if (!v.alive) continue;
-      std::vector<TeammateReport> mates;
-      for (const auto& [mid, list] : reports) {
-        const auto* mate = w.find(mid);
-        if (mid == v.id || mate->team != v.team || !mate->alive) continue;
-        for (auto it = list.rbegin(); it != list.rend(); ++it)
-          if (it->tick < w.tick) {
-            mates.push_back(*it);
-            break;
-          }
-      }
-      auto own = sim::pose_of(v, w.time_s);
-      percepts[i] = perceive(own, v.missiles, &seen[i], mates);
-      windows[i].push(w.time_s, own.motion, agents[i].state(), mates, &seen[i], v.team);
-      mates_of[i] = std::move(mates);
+      if (v.alive) agents[i].sense(sim::pose_of(v, w.time_s), v.missiles, &seen[i], heard[i], w.tick, w.time_s);
     }
     // The network's turn: each team's deciding agents, batched, before they decide.
     for (auto team : {msg::Team::red, msg::Team::blue}) {
@@ -81,48 +54,44 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
       if (!server) continue;
       asks.clear();
       asking.clear();
-      for (std::size_t i = 0; i < w.vehicles.size(); ++i)
-        if (external[i] && w.vehicles[i].alive && w.vehicles[i].team == team && agents[i].decision_due(w.time_s)) {
-          asks.push_back(observe(s, agents[i], percepts[i], windows[i], w.tick));
+      for (std::size_t i = 0; i < count; ++i)
+        if (agents[i].takes_matrix() && w.vehicles[i].alive && w.vehicles[i].team == team && agents[i].decision_due()) {
+          asks.push_back(agents[i].observation(s));
           asking.push_back(i);
         }
       if (asks.empty()) continue;
       served.assign(asks.size(), std::nullopt);
       server->serve(asks, served);
-      for (std::size_t k = 0; k < asking.size(); ++k) {
-        auto& ext = *external[asking[k]];
-        ext.now(w.time_s);
-        if (served[k]) ext.set(*served[k], w.time_s);
-        else ext.clear();  // nothing served: P^t
-      }
+      for (std::size_t k = 0; k < asking.size(); ++k)
+        if (served[k]) agents[asking[k]].serve(*served[k]);  // else P^t
     }
-    for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       const auto& v = w.vehicles[i];
       if (!v.alive) continue;
-      const auto& p = percepts[i];
-      auto own = sim::pose_of(v, w.time_s);
       auto t0 = std::chrono::steady_clock::now();
-      auto out = agents[i].tick(s, p, w.time_s);
+      auto out = agents[i].act(s);
       if (o.tick_us)
         o.tick_us->push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
       cmds[i] = out.command;
       if (o.states) o.states->push_back({w.time_s, v.id, out.state});
       if (out.fire_at) fires.push_back({v.id, *out.fire_at});
-      if (out.decided)
-        new_reports.push_back({v.id, {v.id, own.motion, out.state, out.help ? out.help->threat : std::uint16_t{0}, w.tick}});
-    }
-    for (auto& [id, rep] : new_reports) {
-      auto& list = reports[id];
-      list.push_back(rep);
-      if (list.size() > 2) list.erase(list.begin());
+      if (!out.decided) continue;
+      // Heard from the next tick on (every teammate has picked this tick's reports already).
+      auto report = report_of(agents[i].report(out));
+      for (std::size_t j = 0; j < count; ++j)
+        if (j != i && w.vehicles[j].team == v.team) heard[j].add(report);
     }
     events.clear();
     sim::step(s, w, cmds, fires, rng, events);
+    if (o.world_hashes) o.world_hashes->push_back(sim::world_hash(w));
     for (auto team : {msg::Team::red, msg::Team::blue})
       if (auto* server = server_of(team)) server->step_done(w, events);
     for (const auto& e : events) {
       if (e.kind == msg::CombatEventKind::kill)
-        for (auto& win : windows) win.forget(e.target_id);
+        for (std::size_t j = 0; j < count; ++j) {
+          heard[j].kill(e.target_id);
+          agents[j].forget(e.target_id);
+        }
       auto* shooter = w.find(e.shooter_id);
       if (!shooter) continue;
       auto& team = shooter->team == msg::Team::red ? r.red : r.blue;
@@ -139,8 +108,8 @@ MatchResult play_match(const sim::Scenario& s, const MatchOptions& o) {
       if (v.alive && v.team == team) out->missiles += v.missiles;
     int n = 0;
     for (const auto& a : agents) {
-      if (w.find(a.id())->team != team) continue;
-      add(out->mean, a.figures());
+      if (a.core().team() != team) continue;
+      add(out->mean, a.core().figures());
       ++n;
     }
     if (n == 0) continue;

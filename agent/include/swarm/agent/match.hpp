@@ -38,6 +38,8 @@ struct MatchOptions {
     State state;
   };
   std::vector<StateSample>* states = nullptr;
+  // If set, the world hash after every step (what the bridge's on_step sees over DDS).
+  std::vector<std::uint64_t>* world_hashes = nullptr;
 };
 
 struct TeamResult {
