@@ -1,5 +1,6 @@
 #include "swarm/agent/agent_node.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -387,11 +388,12 @@ struct AgentNode::Impl {
 
   void finish() {
     if (step) print_figures(in.match_id);
-    // What it wrote, per topic (compare with a recorder's counts).
-    std::printf("published agent-%d", uid);
+    // What it wrote, per topic (compare with a recorder's counts); one write, so that nodes
+    // sharing a process (tests) do not interleave their lines.
+    auto line = fmt::format("published agent-{}", uid);
     for (const dds::Endpoint* w : std::initializer_list<const dds::Endpoint*>{&vel_w, &fire_w, &state_w, &obs_w, &signal_w})
-      std::printf(" %s %llu", w->topic().c_str(), static_cast<unsigned long long>(w->stats().samples));
-    std::printf("\n");
+      line += fmt::format(" {} {}", w->topic(), w->stats().samples);
+    std::printf("%s\n", line.c_str());
     std::fflush(stdout);
     auto f = step ? step->core().figures() : BehaviourFigures{};
     spdlog::info("agent {}: {:.1f} switches/min, {} oscillations, deadlock {:.1f}%, {} bad P rejected, {} pose source switches, "

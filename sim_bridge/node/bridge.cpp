@@ -378,6 +378,7 @@ struct Bridge::Impl {
       }
       events.clear();
       step(scenario, w, cmds, fires, rng, events);
+      if (options.on_step) options.on_step(match_id, w);
       events_total += static_cast<std::uint32_t>(events.size());
       for (auto& e : events) {
         e.match_id = match_id;

@@ -15,6 +15,7 @@
 #include "swarm/dds/participant.hpp"
 #include "swarm/msg/world.hpp"
 #include "swarm/sim/scenario.hpp"
+#include "swarm/sim/world.hpp"
 
 namespace swarm::sim {
 
@@ -32,6 +33,9 @@ struct BridgeOptions {
   // The agents' decision period in sim seconds (0: unknown): the round trip of the ticks an
   // agent decides on (observation, a command center's P) is also given per team.
   double decision_period_s = 0;
+  // If set, called on the stepping thread after every step (tests compare the world hashes
+  // tick by tick with the in-process runner's).
+  std::function<void(std::uint32_t match_id, const WorldState&)> on_step;
 };
 
 struct MatchSummary {
