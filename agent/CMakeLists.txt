@@ -1,6 +1,6 @@
 # agent/: one vehicle's decision making (agent/README.md). The decision core and the DWA
 # are pure and see the scenario description, not the world stepper; swarm::match is the
-# in-process match runner (it steps the world); node/ holds the commands.
+# in-process match runner (it steps the world); node/ holds the DDS agent node and the commands.
 
 # The Dynamic Window Approach motion planner: pure, allocation-free.
 swarm_library(dwa SOURCES src/dwa.cpp)

@@ -1,5 +1,5 @@
-// A whole match in process: the sim core and one AgentCore per vehicle, no DDS. This is the
-// path the trainer and the experiments take; the DDS agent node runs the same AgentCore.
+// A whole match in process: the sim core and one AgentStep per vehicle, no DDS. This is the
+// path the trainer and the experiments take; the DDS agent node runs the same AgentStep.
 // (Library swarm_match: the only part of agent/ that steps the world.)
 #pragma once
 
