@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     auto s = scenario.load();
     if (team_name != "red" && team_name != "blue") throw swarm::Error("--team: expected red or blue, got '" + team_name + "'");
     o.team = team_name == "red" ? swarm::msg::Team::red : swarm::msg::Team::blue;
+    ag::check_id(s, o);
     o.config.decider = ag::parse_decider(decider_name);
     if (!policy_file.empty()) o.config.decider_config.policy = ag::load_linear_policy(policy_file);
     auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", o.id)));

@@ -11,6 +11,8 @@
 #include <deque>
 #include <mutex>
 #include <optional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "swarm/agent/agent_step.hpp"
@@ -27,6 +29,14 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 std::chrono::milliseconds ms(double x) { return std::chrono::milliseconds(static_cast<long>(x)); }
+
+// The team's name, as the --team flag and the partitions spell it.
+const char* team_label(msg::Team t) { return t == msg::Team::red ? "red" : "blue"; }
+
+// The team's vehicle ids: the first one and how many (red first, then blue).
+std::pair<int, int> team_ids(const sim::Scenario& s, msg::Team team) {
+  return team == msg::Team::red ? std::pair{1, s.red.count} : std::pair{s.red.count + 1, s.blue.count};
+}
 
 }  // namespace
 
@@ -83,12 +93,10 @@ struct AgentNode::Impl {
   bool said_destroyed = false;
 
   Impl(dds::Participant& p, sim::Scenario scenario, AgentNodeOptions options)
-      : s(std::move(scenario)), o(std::move(options)), uid(static_cast<std::uint16_t>(o.id)), team_name(o.team == msg::Team::red ? "red" : "blue"),
+      : s(std::move(scenario)), o(std::move(options)), uid(static_cast<std::uint16_t>(o.id)), team_name(team_label(o.team)),
         decider_name(to_string(o.config.decider)), fusion(o.fusion) {
-    first = o.team == msg::Team::red ? 1 : s.red.count + 1;
-    size = o.team == msg::Team::red ? s.red.count : s.blue.count;
-    if (o.id < first || o.id >= first + size)
-      throw Error(fmt::format("--id {}: team {} has ids {}..{} in scenario {}", o.id, team_name, first, first + size - 1, s.name));
+    check_id(s, o);
+    std::tie(first, size) = team_ids(s, o.team);
     last_cmd.tick = UINT32_MAX;
     dds::EndpointOptions mine;
     mine.partition = o.partition.empty() ? team_name : o.partition;
@@ -402,6 +410,12 @@ struct AgentNode::Impl {
                  step ? step->core().decider().rejected_matrices() : 0, fusion.switches(), served, missed);
   }
 };
+
+void check_id(const sim::Scenario& s, const AgentNodeOptions& o) {
+  auto [first, size] = team_ids(s, o.team);
+  if (o.id < first || o.id >= first + size)
+    throw Error(fmt::format("--id {}: team {} has ids {}..{} in scenario {}", o.id, team_label(o.team), first, first + size - 1, s.name));
+}
 
 AgentNode::AgentNode(dds::Participant& p, sim::Scenario s, AgentNodeOptions o)
     : impl_(std::make_unique<Impl>(p, std::move(s), std::move(o))) {}

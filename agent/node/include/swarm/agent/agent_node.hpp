@@ -34,10 +34,13 @@ struct AgentNodeOptions {
   PoseFusionConfig fusion;
 };
 
+// Throws swarm::Error (naming --id) when the id is not one of the team's in the scenario.
+void check_id(const sim::Scenario& s, const AgentNodeOptions& o);
+
 class AgentNode {
  public:
-  // Creates the readers and writers on `p` (which must outlive the node); throws
-  // swarm::Error when the id is not one of the team's in the scenario.
+  // Creates the readers and writers on `p` (which must outlive the node); throws as
+  // check_id() does.
   AgentNode(dds::Participant& p, sim::Scenario s, AgentNodeOptions o);
   ~AgentNode();
   // Finds the teammates (and the command center, see center_wait_s), then answers the
