@@ -1,5 +1,5 @@
-// A whole match in process: the sim core and one AgentCore per vehicle, no DDS. This is the
-// path the trainer and the experiments take; the DDS agent node runs the same AgentCore.
+// A whole match in process: the sim core and one AgentStep per vehicle, no DDS. This is the
+// path the trainer and the experiments take; the DDS agent node runs the same AgentStep.
 // (Library swarm_match: the only part of agent/ that steps the world.)
 #pragma once
 
@@ -38,6 +38,8 @@ struct MatchOptions {
     State state;
   };
   std::vector<StateSample>* states = nullptr;
+  // If set, the world hash after every step (what the bridge's on_step sees over DDS).
+  std::vector<std::uint64_t>* world_hashes = nullptr;
 };
 
 struct TeamResult {
