@@ -42,11 +42,6 @@ if(SWARM_SANITIZE)
   # Every target, generated vendor code included; the vendors' own libraries are not rebuilt.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # GCC 12 reports std::regex and std::function members as maybe-uninitialized under the
-  # sanitizers' instrumentation (false positives in libstdc++ headers).
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
-  endif()
 endif()
 set(SWARM_PERCEPTION OFF)
 if(SWARM_WITH_OPENCV AND SWARM_WITH_APRILTAG)

@@ -17,6 +17,9 @@ function(swarm_test name)
   target_compile_definitions(${name} PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   swarm_warnings(${name})
+  if(SWARM_SANITIZE)  # std::regex under the sanitizers: see recording/mcap/CMakeLists.txt
+    target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
+  endif()
   if(ARG_INTEGRATION)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 240)

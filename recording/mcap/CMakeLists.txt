@@ -20,6 +20,11 @@ swarm_library(recorder SOURCES
   src/topic_selection.cpp
   src/recorder.cpp
   src/player.cpp)
+# GCC 12 reports std::regex's std::function members as maybe-uninitialized under the
+# sanitizers' instrumentation (a false positive in libstdc++'s headers).
+if(SWARM_SANITIZE)
+  set_source_files_properties(src/topic_selection.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 target_link_libraries(swarm_recorder PUBLIC swarm::mcap swarm::dds PRIVATE spdlog::spdlog fmt::fmt Threads::Threads)
 
 swarm_command(record SOURCES record_main.cpp LIBS swarm_recorder swarm_cli spdlog::spdlog fmt::fmt)
