@@ -1,6 +1,11 @@
 # tests/agent/: the agent's pure libraries, driven through the real sim core, and the agent
 # node in matches over DDS.
 swarm_test(dwa_test SOURCES dwa_test.cpp LIBS swarm::dwa swarm::sim)
+if(SWARM_SANITIZE)
+  # Its counting operator new/delete, inlined into gtest under the sanitizers, looks
+  # mismatched to GCC 12 (malloc/free on both sides: a false positive).
+  target_compile_options(dwa_test PRIVATE -Wno-mismatched-new-delete)
+endif()
 swarm_test(decider_test SOURCES decider_test.cpp LIBS swarm::match)
 swarm_test(actions_test SOURCES actions_test.cpp LIBS swarm::match)
 swarm_test(pose_fusion_test SOURCES pose_fusion_test.cpp LIBS swarm::agent)
