@@ -217,7 +217,8 @@ TEST_F(FleetPlan, ProcessesOnTheLanNameTheirPartitions) {
   EXPECT_EQ(base.processes[2].argv,
             (Args{kBin + "/swarm-alive", "--period", "1", "--red-partition", "red", "--blue-partition", "blue",
                   "--backend", "cyclone", "--domain", "42", "--network", kRun + "/network.yaml"}));
-  const auto& bridge = host("sim").processes[0];
+  const Plan sim = host("sim");  // (a reference into a temporary plan dangled: found by the asan preset)
+  const auto& bridge = sim.processes[0];
   EXPECT_TRUE(bridge.essential);
   EXPECT_EQ(flag(bridge, "--red-partition"), "red");
   EXPECT_EQ(flag(bridge, "--start-timeout"), "30");  // the hosts boot when they boot
