@@ -61,7 +61,10 @@ std::uint32_t key_hash32(const msg::KeyHash& k) {
 Serdata* new_serdata(const ddsi_sertype* type, ddsi_serdata_kind kind, std::uint32_t size) {
   auto* sd = new Serdata;
   ddsi_serdata_init(&sd->c, type, kind);
-  sd->bytes = static_cast<unsigned char*>(std::malloc(size ? size : 1));
+  // Cyclone sends a payload padded to 4 bytes, reading the padding from our buffer: allocate
+  // it and make it zeros (it read past a 33-byte sample's end: found by the asan preset).
+  const std::size_t padded = (static_cast<std::size_t>(size) + 3) / 4 * 4;
+  sd->bytes = static_cast<unsigned char*>(std::calloc(padded ? padded : 4, 1));
   sd->size = size;
   sd->key = {};
   return sd;
