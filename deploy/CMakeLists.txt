@@ -6,9 +6,9 @@
 # security. The command adds the supervisor and the result table.
 swarm_library(launch SOURCES launch/manifest.cpp launch/fleet.cpp launch/plan.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/launch/include)
 target_link_libraries(swarm_launch PUBLIC swarm::dds PRIVATE swarm::core yaml-cpp fmt::fmt)
-swarm_command(launch SOURCES launch/launch_main.cpp launch/supervisor.cpp launch/results.cpp LIBS swarm::launch swarm::cli spdlog::spdlog fmt::fmt yaml-cpp)
+swarm_command(launch SOURCES launch/launch_main.cpp launch/supervisor.cpp launch/results.cpp LIBS swarm::launch swarm::cli spdlog::spdlog fmt::fmt)
 
 # A fleet's DDS Security documents (swarm::security) and `swarm security` (OpenSSL command line).
 swarm_library(security SOURCES security/access.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/security/include)
 target_link_libraries(swarm_security PUBLIC swarm::launch swarm::dds PRIVATE fmt::fmt)
-swarm_command(security SOURCES security/security_main.cpp LIBS swarm::security swarm::cli fmt::fmt yaml-cpp)
+swarm_command(security SOURCES security/security_main.cpp LIBS swarm::security swarm::cli fmt::fmt)

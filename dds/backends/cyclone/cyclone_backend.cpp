@@ -12,6 +12,7 @@
 #include <dds/ddsrt/mh3.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -62,9 +63,11 @@ Serdata* new_serdata(const ddsi_sertype* type, ddsi_serdata_kind kind, std::uint
   auto* sd = new Serdata;
   ddsi_serdata_init(&sd->c, type, kind);
   // Cyclone sends a payload padded to 4 bytes, reading the padding from our buffer: allocate
-  // it and make it zeros (it read past a 33-byte sample's end: found by the asan preset).
-  const std::size_t padded = (static_cast<std::size_t>(size) + 3) / 4 * 4;
-  sd->bytes = static_cast<unsigned char*>(std::calloc(padded ? padded : 4, 1));
+  // it and make it zeros (it read past a 33-byte sample's end: found by the asan preset). The
+  // callers fill the first `size` bytes, so only the padding is cleared (not a camera frame).
+  const std::size_t padded = std::max<std::size_t>(4, (static_cast<std::size_t>(size) + 3) / 4 * 4);
+  sd->bytes = static_cast<unsigned char*>(std::malloc(padded));
+  std::memset(sd->bytes + size, 0, padded - size);
   sd->size = size;
   sd->key = {};
   return sd;
