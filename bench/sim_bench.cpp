@@ -35,7 +35,8 @@ sim::Scenario scaled(sim::Scenario s, double k) {
     for (auto& p : v) p = p * k;
     o = sim::Polygon(v);
   }
-  for (auto* t : {&s.red, &s.blue}) t->start = {t->start.min * k, t->start.max * k};
+  for (auto* t : {&s.red, &s.blue})
+    for (auto& b : t->start) b.box = {b.box.min * k, b.box.max * k};
   return s;
 }
 

@@ -89,14 +89,15 @@ void SearchMap::layout(const sim::Scenario& s, msg::Team team) {
   const auto n = static_cast<std::size_t>(nx_ * ny_);
   mass_.assign(n, 0.0);
   open_.assign(n, false);
-  const auto& enemy = spec_of(s, team == msg::Team::red ? msg::Team::blue : msg::Team::red).start;
+  const auto& enemy = spec_of(s, team == msg::Team::red ? msg::Team::blue : msg::Team::red);
   bool any = false;
   for (std::size_t c = 0; c < n; ++c) {
     Vec2 q = centre(s, static_cast<int>(c));
     open_[c] = clear_spot(s, q, 0.3);
-    if (open_[c] && enemy.contains(q)) mass_[c] = 1, any = true;
+    if (open_[c] && enemy.starts_at(q)) mass_[c] = 1, any = true;
   }
-  if (!any) mass_[static_cast<std::size_t>(cell(s, (enemy.min + enemy.max) * 0.5))] = 1;
+  if (!any)
+    for (const auto& b : enemy.start) mass_[static_cast<std::size_t>(cell(s, (b.box.min + b.box.max) * 0.5))] = 1;
   target_ = -1;
 }
 

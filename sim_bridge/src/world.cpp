@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "swarm/core/error.hpp"
+
 namespace swarm::sim {
 
 int WorldState::alive(msg::Team t) const {
@@ -261,14 +263,17 @@ WorldState initial_world(const Scenario& s, const MatchSeeds& seeds) {
   w.blue_key = mix64(seeds.blue ^ 0x68697473ull);
   std::uint16_t id = 1;
   for (auto [team, spec, other] : {std::tuple{msg::Team::red, &s.red, &s.blue}, std::tuple{msg::Team::blue, &s.blue, &s.red}}) {
-    const Vec2 from = (spec->start.min + spec->start.max) * 0.5, to = (other->start.min + other->start.max) * 0.5;
+    const Vec2 to = other->start_centre();
     for (int n = 0; n < spec->count; ++n) {
       Vehicle v;
       v.id = id++;
       v.team = team;
       v.missiles = s.missiles;
       v.alive = false;  // placed below
-      v.yaw_rad = std::atan2(to.y - from.y, to.x - from.x);  // facing the other team's start
+      const auto& b = spec->start[static_cast<std::size_t>(n) % spec->start.size()];
+      const Vec2 from = (b.box.min + b.box.max) * 0.5;
+      v.yaw_rad = b.heading_deg ? *b.heading_deg * (std::numbers::pi / 180)
+                                : std::atan2(to.y - from.y, to.x - from.x);  // facing the other team's start
       w.vehicles.push_back(v);
     }
   }
@@ -277,10 +282,10 @@ WorldState initial_world(const Scenario& s, const MatchSeeds& seeds) {
   for (auto [spec, seed] : {std::pair{&s.red, seeds.red}, std::pair{&s.blue, seeds.blue}}) {
     Rng rng(seed);
     const auto frame = team_frame(s, *spec);
-    // The region's corner nearest the team's side, and the way into the region from it.
-    const Box& b = spec->start;
-    const Vec2 corner = on_grid(frame.turned ? b.max : b.min), size = b.max - b.min;
     for (int n = 0; n < spec->count; ++n, ++i) {
+      // The region's corner nearest the team's side, and the way into the region from it.
+      const Box& b = spec->start[static_cast<std::size_t>(n) % spec->start.size()].box;
+      const Vec2 corner = on_grid(frame.turned ? b.max : b.min), size = b.max - b.min;
       bool placed = false;
       g.build(w);  // the vehicles placed so far
       for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
@@ -292,7 +297,9 @@ WorldState initial_world(const Scenario& s, const MatchSeeds& seeds) {
           placed = true;
         }
       }
-      if (!placed) std::abort();  // validate() guarantees room; a broken invariant
+      if (!placed)
+        throw Error(fmt::format("scenario '{}': no free place for vehicle {} in its start region after 10000 tries "
+                                "(the region is crowded or blocked)", s.name, w.vehicles[i].id));
     }
   }
   return w;

@@ -32,7 +32,7 @@ TEST(SearchMap, TheEnemyIsFirstLookedForInItsStartRegion) {
   auto p = at(msg::Team::red, {3, 7});
   step(s, m, p, 0);
   auto g = m.goal(s, p);
-  EXPECT_TRUE(s.blue.start.contains(g)) << g.x << ", " << g.y;
+  EXPECT_TRUE(s.blue.starts_at(g)) << g.x << ", " << g.y;
   EXPECT_EQ(m.weight(s, {3, 7}), 0);  // nobody is where I look
 }
 

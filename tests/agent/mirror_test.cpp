@@ -46,10 +46,12 @@ TEST(Mirror, ThePaperArenaIsPointSymmetric) {
   for (const auto& o : s.obstacles) a.insert(vertex_set(o));
   for (const auto& o : m.obstacles) b.insert(vertex_set(o));
   EXPECT_EQ(a, b);
-  EXPECT_EQ(m.red.start.min, s.red.start.min);
-  EXPECT_EQ(m.red.start.max, s.red.start.max);
-  EXPECT_EQ(m.blue.start.min, s.blue.start.min);
-  EXPECT_EQ(m.blue.start.max, s.blue.start.max);
+  ASSERT_EQ(m.red.start.size(), 1u);
+  ASSERT_EQ(m.blue.start.size(), 1u);
+  EXPECT_EQ(m.red.start[0].box.min, s.red.start[0].box.min);
+  EXPECT_EQ(m.red.start[0].box.max, s.red.start[0].box.max);
+  EXPECT_EQ(m.blue.start[0].box.min, s.blue.start[0].box.min);
+  EXPECT_EQ(m.blue.start[0].box.max, s.blue.start[0].box.max);
 }
 
 // The world alone: mirrored commands and shots give the mirror image at every step, exactly.
@@ -131,24 +133,25 @@ std::string first_difference(const sim::Scenario& s, const std::vector<sim::Worl
 // Whole matches: every decider against itself, on the same seeds of a scenario and its
 // mirror (each team with its own random stream): the mirrored outcome after the same number
 // of steps.
-TEST(Mirror, MatchesOfEveryDeciderEndMirrored) {
+void expect_mirrored_matches(const sim::Scenario& base, std::initializer_list<int> sizes, std::uint64_t seeds) {
   for (auto d : {agent::DeciderKind::fsm, agent::DeciderKind::ifelse, agent::DeciderKind::pfsm_drl,
                  agent::DeciderKind::pfsm_rl}) {
     int decided = 0;
-    for (int size : {3, 5, 10}) {
-      auto s = paper(size);
+    for (int size : sizes) {
+      auto s = base;
+      s.red.count = s.blue.count = size;
       auto m = sim::mirrored(s);
       agent::MatchOptions o;
       o.red.decider = o.blue.decider = d;
-      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
         o.seed = seed;
         std::vector<sim::WorldState> wa, wb;
         auto a = agent::play_match(s, recording(o, wa));
         auto mo = o;
         mo.seeds = sim::MatchSeeds::of(seed).swapped();  // each team keeps its own stream
         auto b = agent::play_match(m, recording(mo, wb));
-        SCOPED_TRACE(::testing::Message() << agent::to_string(d) << " " << size << "v" << size << " seed " << seed
-                                          << ": " << first_difference(s, wa, wb));
+        SCOPED_TRACE(::testing::Message() << s.name << " " << agent::to_string(d) << " " << size << "v" << size
+                                          << " seed " << seed << ": " << first_difference(s, wa, wb));
         EXPECT_EQ(b.outcome, swapped(a.outcome));
         EXPECT_EQ(a.ticks, b.ticks);
         EXPECT_EQ(a.red.shots, b.blue.shots);
@@ -156,8 +159,17 @@ TEST(Mirror, MatchesOfEveryDeciderEndMirrored) {
         decided += a.outcome != msg::MatchOutcome::draw;
       }
     }
-    EXPECT_GT(decided, 0) << agent::to_string(d) << ": the test means more with decided matches";
+    EXPECT_GT(decided, 0) << base.name << " " << agent::to_string(d) << ": the test means more with decided matches";
   }
+}
+
+TEST(Mirror, MatchesOfEveryDeciderEndMirrored) { expect_mirrored_matches(paper(3), {3, 5, 10}, 10); }
+
+// Several start regions with headings, interleaving with the other team's (issue #21), and
+// a larger arena of another layout.
+TEST(Mirror, MatchesOnMixedStartsAndALargerArenaEndMirrored) {
+  for (const char* name : {"mixed-22x15", "arena-30x20"})
+    expect_mirrored_matches(sim::load_scenario(fmt::format(SWARM_SOURCE_DIR "/deploy/scenarios/{}.yaml", name)), {3, 5}, 4);
 }
 
 }  // namespace

@@ -30,6 +30,11 @@ std::string error_of(const std::string& text) {
   return "(accepted)";
 }
 
+std::string with_red_start(const std::string& start) {
+  return std::regex_replace(paper_text(), std::regex("  red: \\{count: 3, start: .*\\}\\}\n"),
+                            "  red:\n    count: 3\n    start:" + start + "\n");
+}
+
 TEST(Scenario, ShippedScenariosLoadWithThePapersValues) {
   for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/deploy/scenarios")) {
     SCOPED_TRACE(e.path().string());
@@ -63,6 +68,63 @@ TEST(Scenario, OverlappingStartRegionsAreRefused) {
   auto t = std::regex_replace(paper_text(), std::regex("x_min_m: 17.0"), "x_min_m: 4.0");
   EXPECT_NE(error_of(t).find("field 'teams.blue.start': overlaps the red start region"), std::string::npos)
       << error_of(t);
+}
+
+// Issue #21: several start regions per team, with headings, interleaving with the other's.
+TEST(Scenario, SeveralStartRegionsWithHeadingsLoadAndMirror) {
+  auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/mixed-22x15.yaml");
+  ASSERT_EQ(s.red.start.size(), 2u);
+  ASSERT_EQ(s.blue.start.size(), 2u);
+  EXPECT_EQ(s.red.start[0].heading_deg, 0.0);
+  EXPECT_EQ(s.red.start[1].heading_deg, -90.0);
+  EXPECT_EQ(s.blue.start[0].heading_deg, 180.0);
+  EXPECT_EQ(s.red.count_in(0), 2);
+  EXPECT_EQ(s.red.count_in(1), 1);
+  EXPECT_FALSE(team_frame(s, s.red).turned);
+  EXPECT_TRUE(team_frame(s, s.blue).turned);
+  // The layout is point-symmetric: its mirror (turned, colours swapped) is itself.
+  auto m = mirrored(s);
+  for (auto [a, b] : {std::pair{&s.red, &m.red}, std::pair{&s.blue, &m.blue}})
+    for (std::size_t j = 0; j < 2; ++j) {
+      EXPECT_EQ(a->start[j].box.min, b->start[j].box.min) << j;
+      EXPECT_EQ(a->start[j].box.max, b->start[j].box.max) << j;
+      EXPECT_EQ(a->start[j].heading_deg, b->start[j].heading_deg) << j;
+    }
+  // Regions centred on the arena's centre take their frame from the first region.
+  Scenario c;
+  c.red.start = {{{{1, 1}, {4, 6}}, {}}, {{{18, 9}, {21, 14}}, {}}};
+  c.blue.start = {{{{18, 1}, {21, 6}}, {}}, {{{1, 9}, {4, 14}}, {}}};
+  validate(c, "c");
+  EXPECT_FALSE(team_frame(c, c.red).turned);
+  EXPECT_TRUE(team_frame(c, c.blue).turned);
+  auto cm = mirrored(c);
+  EXPECT_FALSE(team_frame(cm, cm.red).turned);
+  EXPECT_TRUE(team_frame(cm, cm.blue).turned);
+}
+
+TEST(Scenario, StartRegionsTouchingObstaclesOrEachOtherAreRefused) {
+  // Inside the centre block (issue #17: this aborted every command that played the match).
+  auto inside = with_red_start(" {x_min_m: 10, y_min_m: 6.5, x_max_m: 12, y_max_m: 8.5}");
+  EXPECT_NE(error_of(inside).find("field 'teams.red.start': touches obstacles[0]"), std::string::npos) << error_of(inside);
+  auto across = with_red_start(" {x_min_m: 1, y_min_m: 1, x_max_m: 9, y_max_m: 5}");  // through the block at x 7-8
+  EXPECT_NE(error_of(across).find("field 'teams.red.start': touches obstacles[1]"), std::string::npos) << error_of(across);
+  auto triangle = with_red_start(" {x_min_m: 7.4, y_min_m: 11.2, x_max_m: 7.6, y_max_m: 11.4}");  // inside the triangle
+  EXPECT_NE(error_of(triangle).find("touches obstacles[3]"), std::string::npos) << error_of(triangle);
+  auto own = with_red_start("\n      - {x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 8}\n      - {x_min_m: 2, y_min_m: 7, x_max_m: 5, y_max_m: 14}");
+  EXPECT_NE(error_of(own).find("field 'teams.red.start[1]': overlaps the red start region teams.red.start[0]"), std::string::npos)
+      << error_of(own);
+  auto other = with_red_start("\n      - {x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 8}\n      - {x_min_m: 16, y_min_m: 2, x_max_m: 18, y_max_m: 4}");
+  EXPECT_NE(error_of(other).find("field 'teams.blue.start': overlaps the red start region teams.red.start[1]"), std::string::npos)
+      << error_of(other);
+  auto interleaved = with_red_start("\n      - {x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 8}\n      - {x_min_m: 17, y_min_m: 14.2, x_max_m: 21, y_max_m: 14.9}");
+  EXPECT_EQ(error_of(interleaved), "(accepted)");  // next to blue's region, not on it
+  auto empty = with_red_start(" []");
+  EXPECT_NE(error_of(empty).find("field 'teams.red.start'"), std::string::npos) << error_of(empty);
+  auto heading = with_red_start(" {x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 14, heading_deg: 400}");
+  EXPECT_NE(error_of(heading).find("field 'teams.red.start.heading_deg': 400 is out of range"), std::string::npos)
+      << error_of(heading);
+  auto crowded = with_red_start("\n      - {x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 14}\n      - {x_min_m: 1, y_min_m: 14.2, x_max_m: 1.5, y_max_m: 14.4}");
+  EXPECT_NE(error_of(crowded).find("field 'teams.red.start[1]': too small for 1 vehicles"), std::string::npos) << error_of(crowded);
 }
 
 TEST(Scenario, ObstacleOutsideTheArenaIsRefused) {

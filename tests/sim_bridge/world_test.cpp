@@ -218,6 +218,32 @@ std::uint64_t wander_run(std::uint64_t seed, int steps) {
   return trajectory;
 }
 
+// Several start regions per team (issue #21): vehicle k in region k mod n, with the region's
+// heading; a region without one faces the other team's start.
+TEST(Placement, VehiclesStartInTheirRegionsWithTheirHeadings) {
+  auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/mixed-22x15.yaml");
+  s.red.count = s.blue.count = 5;
+  s.blue.start[1].heading_deg.reset();
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    auto w = initial_world(s, MatchSeeds::of(seed));
+    for (const auto* team : {&s.red, &s.blue}) {
+      const std::size_t first = team == &s.red ? 0 : static_cast<std::size_t>(s.red.count);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(team->count); ++k) {
+        const auto& v = w.vehicles[first + k];
+        const auto& region = team->start[k % 2];
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " vehicle " << v.id);
+        EXPECT_TRUE(region.box.contains(v.p)) << v.p.x << ", " << v.p.y;
+        if (region.heading_deg) {
+          EXPECT_DOUBLE_EQ(v.yaw_rad, *region.heading_deg * std::numbers::pi / 180);
+        } else {
+          const Vec2 from = (region.box.min + region.box.max) * 0.5, to = s.red.start_centre();
+          EXPECT_DOUBLE_EQ(v.yaw_rad, std::atan2(to.y - from.y, to.x - from.x));
+        }
+      }
+    }
+  }
+}
+
 TEST(Determinism, SameSeedSameWorldDifferentSeedDifferentWorld) {
   EXPECT_EQ(wander_run(42, 1000), wander_run(42, 1000));
   EXPECT_NE(wander_run(42, 1000), wander_run(43, 1000));

@@ -45,6 +45,13 @@ bool Polygon::blocks_segment(Vec2 a, Vec2 b) const {
   return false;
 }
 
+bool Polygon::touches(const Box& b) const {
+  const Vec2 c[4] = {b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}};
+  for (int i = 0; i < 4; ++i)
+    if (blocks_segment(c[i], c[(i + 1) % 4])) return true;  // an edge, or a corner inside
+  return std::any_of(v_.begin(), v_.end(), [&](Vec2 p) { return b.contains(p); });
+}
+
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   Vec2 ab = b - a;
   double len2 = norm2(ab);

@@ -18,6 +18,27 @@ Box read_box(Fields& f) {
   return b;
 }
 
+StartBox read_start_box(Fields& f) {
+  StartBox b{read_box(f), std::nullopt};
+  if (auto h = f.find("heading_deg")) b.heading_deg = h->number(-360, 360);
+  return b;
+}
+
+// `start:` is one region ({x_min_m: .., heading_deg: ..}) or a list of them.
+std::vector<StartBox> read_starts(const yaml::Value& v) {
+  std::vector<StartBox> out;
+  if (v.node().IsSequence()) {
+    for (const auto& item : v.items("a list of start regions {x_min_m, y_min_m, x_max_m, y_max_m, heading_deg}", 1)) {
+      auto f = item.fields();
+      out.push_back(read_start_box(f));
+    }
+  } else {
+    auto f = v.fields("{x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 14}");
+    out.push_back(read_start_box(f));
+  }
+  return out;
+}
+
 Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   Scenario s;
   {
@@ -50,8 +71,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
       for (auto [name, team] : {std::pair{"red", &s.red}, std::pair{"blue", &s.blue}}) {
         auto tf = t.sub(name);
         team->count = tf.integer("count", 1, 500);
-        auto start = tf.sub("start");
-        team->start = read_box(start);
+        team->start = read_starts(tf.get("start"));
       }
     }
     {
@@ -122,15 +142,33 @@ void validate(const Scenario& s, const std::string& source) {
     if (!arena.contains(b.min) || !arena.contains(b.max))
       fail(fmt::format("obstacles[{}]", i), fmt::format("lies outside the {} x {} m arena", s.width_m, s.height_m));
   }
-  for (auto [name, t] : {std::pair{"teams.red.start", &s.red}, std::pair{"teams.blue.start", &s.blue}}) {
-    const auto& b = t->start;
-    if (!(b.min.x < b.max.x && b.min.y < b.max.y)) fail(name, "the region is empty (min must be below max)");
-    if (!arena.contains(b.min) || !arena.contains(b.max)) fail(name, "lies outside the arena");
-    double area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
-    double need = t->count * 4 * s.vehicle_radius_m * s.vehicle_radius_m * 4;
-    if (area < need) fail(name, fmt::format("too small for {} vehicles of radius {} m", t->count, s.vehicle_radius_m));
+  auto region = [](const char* team, const TeamSpec& t, std::size_t j) {
+    return t.start.size() == 1 ? fmt::format("teams.{}.start", team) : fmt::format("teams.{}.start[{}]", team, j);
+  };
+  const std::pair<const char*, const TeamSpec*> teams[] = {{"red", &s.red}, {"blue", &s.blue}};
+  for (auto [team, t] : teams) {
+    if (t->start.empty()) fail(fmt::format("teams.{}.start", team), "no start region");
+    for (std::size_t j = 0; j < t->start.size(); ++j) {
+      const auto name = region(team, *t, j);
+      const auto& b = t->start[j].box;
+      if (!(b.min.x < b.max.x && b.min.y < b.max.y)) fail(name, "the region is empty (min must be below max)");
+      if (!arena.contains(b.min) || !arena.contains(b.max)) fail(name, "lies outside the arena");
+      // Against every region listed before it, the team's own and the other's.
+      for (auto [other_team, o] : teams) {
+        const std::size_t until = o == t ? j : (o == &s.red ? o->start.size() : 0);
+        for (std::size_t k = 0; k < until; ++k)
+          if (b.overlaps(o->start[k].box))
+            fail(name, o->start.size() == 1 ? fmt::format("overlaps the {} start region", other_team)
+                                            : fmt::format("overlaps the {} start region {}", other_team, region(other_team, *o, k)));
+      }
+      for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+        if (s.obstacles[i].touches(b)) fail(name, fmt::format("touches obstacles[{}]", i));
+      double area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+      const int n = t->count_in(j);
+      double need = n * 4 * s.vehicle_radius_m * s.vehicle_radius_m * 4;
+      if (area < need) fail(name, fmt::format("too small for {} vehicles of radius {} m", n, s.vehicle_radius_m));
+    }
   }
-  if (s.red.start.overlaps(s.blue.start)) fail("teams.blue.start", "overlaps the red start region");
   if (s.attack_radius_m > s.detection_radius_m)
     fail("weapon.attack_radius_m", "is beyond the detection radius: a target must be detected to be hit");
   // No tunnelling: one step never moves a vehicle further than its radius.
@@ -141,22 +179,57 @@ void validate(const Scenario& s, const std::string& source) {
 Scenario mirrored(const Scenario& s) {
   Scenario m = s;
   const TeamFrame turn{true, s.width_m, s.height_m};
-  auto box = [&](const Box& b) { return Box{turn.point(b.max), turn.point(b.min)}; };
+  auto turned = [&](const TeamSpec& t) {
+    TeamSpec u;
+    u.count = t.count;
+    for (const auto& b : t.start) {
+      std::optional<double> h;
+      if (b.heading_deg) h = *b.heading_deg > 0 ? *b.heading_deg - 180 : *b.heading_deg + 180;
+      u.start.push_back({Box{turn.point(b.box.max), turn.point(b.box.min)}, h});
+    }
+    return u;
+  };
   m.obstacles.clear();
   for (const auto& o : s.obstacles) {
     std::vector<Vec2> v;
     for (auto p : o.vertices()) v.push_back(turn.point(p));  // a half turn keeps the winding
     m.obstacles.emplace_back(std::move(v));
   }
-  m.red = {s.blue.count, box(s.blue.start)};
-  m.blue = {s.red.count, box(s.red.start)};
+  m.red = turned(s.blue);
+  m.blue = turned(s.red);
   return m;
 }
 
+Vec2 TeamSpec::start_centre() const {
+  Vec2 sum{0, 0};
+  double area = 0;
+  for (const auto& b : start) {
+    const double a = (b.box.max.x - b.box.min.x) * (b.box.max.y - b.box.min.y);
+    sum = sum + (b.box.min + b.box.max) * (0.5 * a);
+    area += a;
+  }
+  return area > 0 ? sum * (1 / area) : sum;
+}
+
+bool TeamSpec::starts_at(Vec2 p) const {
+  for (const auto& b : start)
+    if (b.box.contains(p)) return true;
+  return false;
+}
+
+int TeamSpec::count_in(std::size_t j) const {
+  const auto n = static_cast<int>(start.size()), k = static_cast<int>(j);
+  return n == 0 ? 0 : count / n + (k < count % n ? 1 : 0);
+}
+
 TeamFrame team_frame(const Scenario& s, const TeamSpec& team) {
-  const Vec2 c = (team.start.min + team.start.max) * 0.5;
-  const bool turned = c.x > 0.5 * s.width_m || (c.x == 0.5 * s.width_m && c.y > 0.5 * s.height_m);
-  return {turned, s.width_m, s.height_m};
+  // East of the centre line (on it, north of the centre); a team whose regions centre on the
+  // arena's centre (interleaved starts) goes by its first region.
+  const Vec2 mid{0.5 * s.width_m, 0.5 * s.height_m};
+  auto east = [&](Vec2 c) { return c.x > mid.x || (c.x == mid.x && c.y > mid.y); };
+  Vec2 c = team.start_centre();
+  if (c == mid && !team.start.empty()) c = (team.start[0].box.min + team.start[0].box.max) * 0.5;
+  return {east(c), s.width_m, s.height_m};
 }
 
 Scenario load_scenario(const std::string& path) { return read_scenario(yaml::load_file(path, "scenario"), path); }

@@ -57,12 +57,14 @@ struct MatchSeeds {
   MatchSeeds swapped() const { return {blue, red}; }
 };
 
-// Places the teams at random, without overlap, in their start regions, each vehicle facing
-// the other team's start region. A team's k-th vehicle is placed at an offset drawn from its
+// Places the teams at random, without overlap, in their start regions (a team's k-th vehicle
+// in region k mod the number of regions), each vehicle with its region's heading or else
+// facing the centre of the other team's regions. A vehicle is placed at an offset drawn from its
 // stream, from the corner of its region nearest its own side of the arena (in its
 // sim::TeamFrame), so the same stream in the mirrored region gives the mirror image. The
 // step itself draws nothing: hit rolls hash the shooter's team key, the step and the
-// vehicles' places in their teams.
+// vehicles' places in their teams. Throws swarm::Error when a vehicle finds no room (which
+// validate()'s checks leave out).
 WorldState initial_world(const Scenario& s, const MatchSeeds& seeds);
 // The same from a generator (two draws: the teams' seeds).
 WorldState initial_world(const Scenario& s, Rng& rng);

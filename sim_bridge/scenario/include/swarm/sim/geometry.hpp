@@ -42,6 +42,8 @@ class Polygon {
   bool overlaps_disc(Vec2 c, double r) const { return contains(c) || boundary_distance(c) < r; }
   // True if the segment a-b crosses or touches the polygon.
   bool blocks_segment(Vec2 a, Vec2 b) const;
+  // True if the box and the polygon touch or overlap (one inside the other included).
+  bool touches(const Box& b) const;
 
  private:
   std::vector<Vec2> v_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,9 +13,26 @@
 
 namespace swarm::sim {
 
+// One of a team's start regions, with the heading its vehicles start with (degrees
+// counter-clockwise from east); without one they face the other team's start.
+struct StartBox {
+  Box box;
+  std::optional<double> heading_deg;
+};
+
 struct TeamSpec {
   int count = 3;
-  Box start;  // start region
+  // The start regions: the team's k-th vehicle starts in start[k % start.size()]. They may
+  // interleave with the other team's; no two regions overlap, no region touches an obstacle.
+  std::vector<StartBox> start;
+
+  TeamSpec() = default;
+  TeamSpec(int n, Box b) : count(n), start{{b, std::nullopt}} {}
+  // The regions' centre, weighted by their areas.
+  Vec2 start_centre() const;
+  bool starts_at(Vec2 p) const;  // p lies in one of the regions
+  // How many of the team's vehicles start in region j.
+  int count_in(std::size_t j) const;
 };
 
 // The bridge's synthetic overhead camera (issue #7): off unless the file has a `camera`
@@ -76,13 +94,15 @@ struct Scenario {
 };
 
 // The scenario from the other side: the arena turned half a turn (x -> W - x, y -> H - y)
-// and the colours swapped (red gets blue's count and turned start region, blue red's). On a
+// and the colours swapped (red gets blue's count and turned start regions and headings, blue
+// red's). On a
 // world fair to both colours, a seed of the mirror plays as the mirror image of the same seed
 // of the original, with the colours swapped (tests/sim_bridge/mirror_test.cpp).
 Scenario mirrored(const Scenario& s);
 
-// A team's own frame: the arena as seen from its start region. A team that starts in the
-// east half (by its region's centre; on the centre line, the north half) sees the arena
+// A team's own frame: the arena as seen from its start regions. A team that starts in the
+// east half (by start_centre(); on the centre line, the north half; at the very centre, by
+// its first region's centre) sees the arena
 // turned half a turn, so code can say "my side" and "the other side" without a colour.
 struct TeamFrame {
   bool turned = false;
@@ -93,7 +113,8 @@ struct TeamFrame {
 TeamFrame team_frame(const Scenario& s, const TeamSpec& team);
 
 // Reads a scenario file. Throws swarm::Error naming the file, line, field and reason for a
-// missing field, a bad value, overlapping start regions or obstacles outside the arena.
+// missing field, a bad value, start regions that touch each other or an obstacle, or
+// obstacles outside the arena.
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
 // Checks the consistency rules (also applied by the loader).
