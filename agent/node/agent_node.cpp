@@ -210,10 +210,10 @@ struct AgentNode::Impl {
   void print_figures(std::uint32_t match) const {
     auto f = step->core().figures();
     std::printf("figures %u id %d team %s decider %s alive_s %.2f switches_per_min %.3f oscillations %d "
-                "deadlock %.4f stalled %.4f rejected_p %llu\n",
+                "deadlock %.4f stalled %.4f rejected_p %llu overridden %.4f\n",
                 match, uid, team_name.c_str(), decider_name.c_str(), f.alive_s, f.switches_per_min, f.oscillations,
                 f.deadlock_fraction, f.stalled_fraction,
-                static_cast<unsigned long long>(step->core().decider().rejected_matrices()));
+                static_cast<unsigned long long>(step->core().decider().rejected_matrices()), f.overridden_fraction);
     std::fflush(stdout);
   }
 

@@ -121,7 +121,7 @@ int play_command(int argc, char** argv, NetworkServers* networks) {
       };
     }
     int wins[3] = {0, 0, 0};
-    double sw[2] = {0, 0}, osc[2] = {0, 0}, dead[2] = {0, 0};
+    double sw[2] = {0, 0}, osc[2] = {0, 0}, dead[2] = {0, 0}, over[2] = {0, 0};
     int played = 0;
     for (int k = 0; k < matches && !cli::g_stop; ++k) {
       o.seed = seed + static_cast<std::uint64_t>(k);
@@ -138,6 +138,7 @@ int play_command(int argc, char** argv, NetworkServers* networks) {
       sw[0] += r.red.mean.switches_per_min, sw[1] += r.blue.mean.switches_per_min;
       osc[0] += r.red.oscillations_per_agent(), osc[1] += r.blue.oscillations_per_agent();
       dead[0] += r.red.mean.deadlock_fraction, dead[1] += r.blue.mean.deadlock_fraction;
+      over[0] += r.red.mean.overridden_fraction, over[1] += r.blue.mean.overridden_fraction;
       if (!quiet)
         std::printf("match %d seed %llu outcome %s ticks %u hash %016llx red_alive %d blue_alive %d red_shots %d "
                     "blue_shots %d red_missiles %d blue_missiles %d\n",
@@ -151,8 +152,10 @@ int play_command(int argc, char** argv, NetworkServers* networks) {
     std::printf("%s (red) vs %s (blue), %d matches: red wins %d (%.0f%%, 95%% CI %.0f-%.0f%%), blue wins %d, draws %d\n",
                 red.player.label().c_str(), blue.player.label().c_str(), played, wins[0], 100 * wins[0] / n, 100 * rl,
                 100 * rh, wins[1], wins[2]);
-    std::printf("switches/min red %.1f blue %.1f, oscillations per agent red %.2f blue %.2f, deadlock red %.1f%% blue %.1f%%\n",
-                sw[0] / n, sw[1] / n, osc[0] / n, osc[1] / n, 100 * dead[0] / n, 100 * dead[1] / n);
+    std::printf("switches/min red %.1f blue %.1f, oscillations per agent red %.2f blue %.2f, deadlock red %.1f%% blue %.1f%%, "
+                "overridden red %.1f%% blue %.1f%%\n",
+                sw[0] / n, sw[1] / n, osc[0] / n, osc[1] / n, 100 * dead[0] / n, 100 * dead[1] / n, 100 * over[0] / n,
+                100 * over[1] / n);
     if (timing && !tick_us.empty()) {
       std::sort(tick_us.begin(), tick_us.end());
       std::printf("agent tick (decision + action + DWA), %zu ticks: median %.1f us, p99 %.1f us, max %.1f us\n",

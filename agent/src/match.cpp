@@ -14,6 +14,7 @@ void add(BehaviourFigures& sum, const BehaviourFigures& f) {
   sum.switches_per_min += f.switches_per_min;
   sum.oscillations += f.oscillations;
   sum.deadlock_fraction += f.deadlock_fraction;
+  sum.overridden_fraction += f.overridden_fraction;
   sum.stalled_fraction += f.stalled_fraction;
   for (int i = 0; i < kStates; ++i) sum.time_in_state_s[static_cast<std::size_t>(i)] += f.time_in_state_s[static_cast<std::size_t>(i)];
 }
@@ -122,6 +123,7 @@ MatchResult Match::result() const {
     out->mean.alive_s /= n;
     out->mean.switches_per_min /= n;
     out->mean.deadlock_fraction /= n;
+    out->mean.overridden_fraction /= n;
     out->mean.stalled_fraction /= n;
   }
   return r;

@@ -221,6 +221,7 @@ cc::GameFigures game_of(std::map<std::string, std::string>& x, const std::vector
     g.switches_per_min += std::stod(f->at("switches_per_min")) / n;
     g.oscillations += std::stod(f->at("oscillations")) / n;
     g.deadlock += std::stod(f->at("deadlock")) / n;
+    if (f->count("overridden")) g.overridden += std::stod(f->at("overridden")) / n;
   }
   return g;
 }
@@ -262,7 +263,7 @@ class Report {
     csv_.open(o.out_dir + "/games.csv");
     if (!csv_) throw swarm::Error(o.out_dir + "/games.csv: cannot write");
     csv_ << "decider,team_size,seed,side,outcome,result,ticks,reward,shots,red_alive,blue_alive,switches_per_min,"
-            "oscillations,deadlock,cooperate,support\n";
+            "oscillations,deadlock,cooperate,support,overridden\n";
     md_.open(o.out_dir + "/results.md");
     md_ << "# Evaluation: each player against " << x.eval.enemy.label << " (" << x.eval.enemy.runs << "), " << o.games
         << " games each" << (o.dds ? ", through the DDS processes (lockstep)" : ", in process") << "\n\n"
@@ -270,8 +271,8 @@ class Report {
         << o.seed + static_cast<std::uint64_t>(o.games) - 1 << ". Players:";
     for (const auto& p : x.tested) md_ << " " << p.label << " (" << p.runs << ");";
     md_ << "\n\n| player | size | win rate | 95% CI | wins as red | wins as blue | draws | losses | mean reward | shots | "
-           "switches/min | oscillations/agent | deadlock |\n"
-        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+           "switches/min | oscillations/agent | deadlock | overridden |\n"
+        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   }
 
   // The games to games.csv, the row to results.md and the log.
@@ -280,18 +281,18 @@ class Report {
     const int size = row.team_size;
     auto [lo, hi] = ag::wilson(row.wins(), games);
     for (const auto& g : row.games)
-      csv_ << fmt::format("{},{},{},{},{},{},{},{:.4f},{},{},{},{:.3f},{:.3f},{:.5f},{:.4f},{:.4f}\n", row.decider, size,
+      csv_ << fmt::format("{},{},{},{},{},{},{},{:.4f},{},{},{},{:.3f},{:.3f},{:.5f},{:.4f},{:.4f},{:.5f}\n", row.decider, size,
                           g.seed, cc::side_name(g.side), outcome_name(g.outcome), cc::to_string(g.result), g.ticks,
                           g.reward, g.shots, g.red_alive, g.blue_alive, g.switches_per_min, g.oscillations, g.deadlock,
-                          g.cooperate, g.support);
+                          g.cooperate, g.support, g.overridden);
     const auto red = wins_of(row.wins_as(Team::red), row.games_as(Team::red));
     const auto blue = wins_of(row.wins_as(Team::blue), row.games_as(Team::blue));
     md_ << fmt::format("| {} | {}v{} | {:.0f}% | {:.0f}-{:.0f}% | {} | {} | {} | {} | {:.2f} | {:.1f} | {:.1f} | {:.2f} | "
-                       "{:.2f}% |\n",
+                       "{:.2f}% | {:.1f}% |\n",
                        row.decider, size, size, 100.0 * row.wins() / std::max(games, 1), 100 * lo, 100 * hi, red, blue,
                        row.draws(), row.losses(), row.mean(&cc::GameFigures::reward), row.mean(&cc::GameFigures::shots_d),
                        row.mean(&cc::GameFigures::switches_per_min), row.mean(&cc::GameFigures::oscillations),
-                       100 * row.mean(&cc::GameFigures::deadlock));
+                       100 * row.mean(&cc::GameFigures::deadlock), 100 * row.mean(&cc::GameFigures::overridden));
     spdlog::info("{:8} {:2}v{:<2}: win {:3.0f}% ({:.0f}-{:.0f}%), as red {}, as blue {}, draws {}, losses {}, {:.1f} "
                  "switches/min",
                  row.decider, size, size, 100.0 * row.wins() / std::max(games, 1), 100 * lo, 100 * hi, red, blue,
@@ -325,7 +326,9 @@ class Report {
     md_ << "\nwin rate: the tested player's wins / games, on whichever side it played (wins as red: wins / games as "
            "red; as blue likewise); every other figure is the tested side's. mean reward: per agent and game "
            "(deploy/train/ppo.yaml's weights); oscillations: A->B->A within 1 s, per agent; deadlock: the share of alive "
-           "time spent in a state the rules would leave.\n";
+           "time spent, beyond 1 s, not reacting (holding a state the rules would leave for another successor than the "
+           "one they advised when it was chosen); overridden: the share spent holding a state the rules would leave, "
+           "whatever they advised (docs/pfsm.md).\n";
     if (!paired_.empty()) {
       md_ << "\n## Paired comparison\n\nA = " << x_.tested[0].label << " (" << x_.tested[0].runs << "), B = "
           << x_.tested[1].label << " (" << x_.tested[1].runs

@@ -86,6 +86,7 @@ GameFigures figures_of(const agent::MatchResult& r, msg::Team side, std::uint64_
   f.switches_per_min = team.mean.switches_per_min;
   f.oscillations = team.oscillations_per_agent();
   f.deadlock = team.mean.deadlock_fraction;
+  f.overridden = team.mean.overridden_fraction;
   f.cooperate = team.occupancy[static_cast<std::size_t>(agent::index(agent::State::cooperate))];
   f.support = team.occupancy[static_cast<std::size_t>(agent::index(agent::State::support))];
   return f;

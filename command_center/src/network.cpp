@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "swarm/agent/pfsm.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::cc {
 namespace {
@@ -67,6 +70,8 @@ std::array<float, kDirect> direct_inputs(const msg::Observation& o) {
   std::copy(x.begin(), x.end(), d.begin());
   d[kExtra] = x[0] > 0 ? 1.0f : 0.0f;  // x[0]: the enemies in view (a fifth each)
   d[kExtra + 1] = 1.0f - d[kExtra];
+  const float t = o.own_window.empty() ? 0.0f : o.own_window.back().time_s;
+  d[kExtra + 2] = d[kExtra + 1] * std::clamp(t / static_cast<float>(kClockScaleS), 0.0f, 1.0f);
   return d;
 }
 
@@ -85,6 +90,7 @@ Batch make_batch(const std::vector<const msg::Observation*>& obs, const Normalis
   b.enemies = torch::zeros({B, E, kWindow, kStepFeatures});
   b.enemy_mask = torch::zeros({B, E}, torch::kBool);
   b.extra = torch::zeros({B, kExtra});
+  b.direct = torch::zeros({B, kDirect});
   b.template_p = torch::zeros({B, kStates * kStates});
   b.state = torch::zeros({B}, torch::kInt64);
   auto* own = b.own.data_ptr<float>();
@@ -94,6 +100,7 @@ Batch make_batch(const std::vector<const msg::Observation*>& obs, const Normalis
   auto* enemies = b.enemies.data_ptr<float>();
   auto* emask = b.enemy_mask.data_ptr<bool>();
   auto* extra = b.extra.data_ptr<float>();
+  auto* direct = b.direct.data_ptr<float>();
   auto* tp = b.template_p.data_ptr<float>();
   auto* state = b.state.data_ptr<std::int64_t>();
   constexpr std::int64_t kTrack = kWindow * kStepFeatures;
@@ -123,6 +130,8 @@ Batch make_batch(const std::vector<const msg::Observation*>& obs, const Normalis
     }
     const auto x = extra_features(o);
     std::copy(x.begin(), x.end(), extra + i * kExtra);
+    const auto d = direct_inputs(o);
+    std::copy(d.begin(), d.end(), direct + i * kDirect);
     std::copy(o.template_p.begin(), o.template_p.end(), tp + i * 25);
     state[i] = static_cast<std::int64_t>(o.state);
   }
@@ -138,6 +147,7 @@ Batch Batch::index(const torch::Tensor& rows) const {
   b.enemies = enemies.index_select(0, rows);
   b.enemy_mask = enemy_mask.index_select(0, rows);
   b.extra = extra.index_select(0, rows);
+  b.direct = direct.index_select(0, rows);
   b.template_p = template_p.index_select(0, rows);
   b.state = state.index_select(0, rows);
   return b;
@@ -162,6 +172,7 @@ Batch Batch::cat(const std::vector<Batch>& parts) {
   b.enemies = join(&Batch::enemies, E);
   b.enemy_mask = join(&Batch::enemy_mask, E);
   b.extra = join(&Batch::extra, -1);
+  b.direct = join(&Batch::direct, -1);
   b.template_p = join(&Batch::template_p, -1);
   b.state = join(&Batch::state, -1);
   return b;
@@ -181,7 +192,12 @@ PolicyNetImpl::PolicyNetImpl(NetworkConfig config, bool linear) : config_(config
     policy_ = register_module("policy", nn::Sequential(nn::Linear(z, config_.hidden), nn::ReLU(),
                                                        nn::Linear(config_.hidden, kStates * kStates)));
     critic_ = register_module("critic", nn::Sequential(nn::Linear(z + 25, config_.hidden), nn::ReLU(), nn::Linear(config_.hidden, 1)));
-    if (config_.direct) direct_ = register_module("direct", nn::Linear(kDirect, kStates * kStates));
+    if (config_.direct) {
+      if (config_.direct_inputs != kDirect && config_.direct_inputs != kDirectWithoutClock)
+        throw Error(fmt::format("the network's direct path has {} inputs; this build reads {} or {}", config_.direct_inputs,
+                                kDirect, kDirectWithoutClock));
+      direct_ = register_module("direct", nn::Linear(config_.direct_inputs, kStates * kStates));
+    }
   }
   // The last policy layer starts at zero: P starts as P^t (linear: uniform over the allowed).
   torch::NoGradGuard no_grad;
@@ -245,8 +261,7 @@ Output PolicyNetImpl::forward(const Batch& b) {
     z = torch::cat({r_a, r_t, r_e, b.extra}, 1);
     logits = policy_->forward(z) + config_.template_weight * torch::log(b.template_p.clamp_min(1e-6f));
     if (direct_) {
-      auto in_view = (b.extra.narrow(1, 0, 1) > 0).to(b.extra.scalar_type());  // as direct_inputs()
-      logits = logits + direct_->forward(torch::cat({b.extra, in_view, 1 - in_view}, 1));
+      logits = logits + direct_->forward(b.direct.narrow(1, 0, config_.direct_inputs));
     }
   }
   Output o;

@@ -21,6 +21,7 @@ void write_network(torch::serialize::OutputArchive& ar, const NetworkConfig& n, 
   ar.write("template_weight", scalar(n.template_weight));
   ar.write("linear", scalar(linear ? 1 : 0));
   ar.write("direct", scalar(n.direct ? 1 : 0));
+  ar.write("direct_inputs", scalar(n.direct_inputs));
 }
 
 double read_scalar(torch::serialize::InputArchive& ar, const char* key) {
@@ -37,6 +38,8 @@ std::pair<NetworkConfig, bool> read_network(torch::serialize::InputArchive& ar) 
   n.template_weight = read_scalar(ar, "template_weight");
   torch::Tensor direct;
   n.direct = ar.try_read("direct", direct) && direct.item<double>() != 0;  // models before it have none
+  torch::Tensor inputs;  // models before the clock input have none
+  n.direct_inputs = ar.try_read("direct_inputs", inputs) ? static_cast<int>(inputs.item<double>()) : kDirectWithoutClock;
   return {n, read_scalar(ar, "linear") != 0};
 }
 
@@ -200,10 +203,10 @@ int Ppo::load(const std::string& path, std::mt19937_64& rng) {
     ar.load_from(path);
     auto [n, linear] = read_network(ar);
     if (n.stream_hidden != config_.network.stream_hidden || n.hidden != config_.network.hidden || linear != config_.linear ||
-        (!linear && n.direct != config_.network.direct))
+        (!linear && n.direct != config_.network.direct) || (!linear && n.direct && n.direct_inputs != config_.network.direct_inputs))
       throw Error(fmt::format("{}: the checkpoint's network (stream_hidden {}, hidden {}, {}{}) is not the config's", path,
                               n.stream_hidden, n.hidden, linear ? "linear" : "compound",
-                              !linear && n.direct ? ", direct path" : ""));
+                              !linear && n.direct ? fmt::format(", direct path of {} inputs", n.direct_inputs) : ""));
     ar.read("net", net);
     ar.read("actor", actor);
     ar.read("critic", critic);

@@ -121,11 +121,12 @@ EpisodeLog Trainer::es_episode(const sim::Scenario& s, agent::MatchOptions o, Ep
   std::vector<std::vector<float>> noise(pairs, std::vector<float>(kDim));
   // es.perturb: "conditions" the biases and the condition and missile inputs (PFSM-RL's
   // features; P^t's 25 inputs would add 25 dimensions per row that say what the conditions
-  // say), "biases" the biases alone, "no_enemy" the weights of the no-enemy-in-view bit alone
-  // (the decisions with no enemy in view, and nothing else, move).
+  // say), "biases" the biases alone, "no_enemy" the weights of the no-enemy-in-view bit and of
+  // the clock (the decisions with no enemy in view, and nothing else, move, and may change as
+  // the match goes on).
   std::array<bool, kDirect + 1> moves{};  // per input of a row (the last: the bias)
   for (std::size_t input = 0; input < moves.size(); ++input)
-    moves[input] = es.perturb == "no_enemy" ? input == kExtra + 1
+    moves[input] = es.perturb == "no_enemy" ? input == kExtra + 1 || input == kExtra + 2
                    : es.perturb == "biases" ? input == kDirect
                                             : input == kDirect || input < 9;  // "conditions"
   for (auto& n : noise)

@@ -189,9 +189,9 @@ TEST(Deciders, LinearPolicyRoundTripsAndBadFilesAreLocated) {
 
 TEST(Metrics, SwitchesOscillationsDeadlockAndStalls) {
   BehaviourMetrics m;
-  // 0-1 s track, 1.0 escape, 1.5 back to track (oscillation), then stuck in search for 3 s
-  // while the rules want track (deadlock beyond the 1 s grace: 2 s), not moving with an
-  // enemy in view.
+  // 0-1 s track, 1.0 escape, 1.5 back to track (oscillation), then in search for 3 s while
+  // the rules want track, not moving with an enemy in view. Search was chosen against that
+  // very advice: overridden beyond the 1 s grace (2 s), not a deadlock.
   double t = 0;
   for (; t < 1.0; t += 0.1) m.add(t, State::track, 1, true, State::track);
   for (; t < 1.5; t += 0.1) m.add(t, State::escape, 1, true, State::escape);
@@ -201,9 +201,39 @@ TEST(Metrics, SwitchesOscillationsDeadlockAndStalls) {
   EXPECT_EQ(f.switches, 3);
   EXPECT_EQ(f.oscillations, 1);
   EXPECT_NEAR(f.alive_s, 5.0, 0.11);
-  EXPECT_NEAR(f.deadlock_fraction, 2.0 / 5.0, 0.05);
+  EXPECT_NEAR(f.overridden_fraction, 2.0 / 5.0, 0.05);
+  EXPECT_EQ(f.deadlock_fraction, 0.0);
   EXPECT_NEAR(f.stalled_fraction, 3.0 / 5.0, 0.05);
   EXPECT_NEAR(f.switches_per_min, 3 / (5.0 / 60), 1.5);
+}
+
+TEST(Metrics, ADeadlockIsNotReactingWhenTheAdviceChanges) {
+  // Track chosen with the rules; the enemy gone at 1 s, the rules say search, the agent stays
+  // in track for 4 s: a deadlock beyond the grace (3 s of 5).
+  BehaviourMetrics stuck;
+  double t = 0;
+  for (; t < 0.95; t += 0.1) stuck.add(t, State::track, 1, true, State::track);
+  for (; t < 5.05; t += 0.1) stuck.add(t, State::track, 1, false, State::search);
+  auto f = stuck.figures();
+  EXPECT_NEAR(f.deadlock_fraction, 3.0 / 5.0, 0.05);
+  EXPECT_NEAR(f.overridden_fraction, 3.0 / 5.0, 0.05);
+  // An ambush: escape chosen while the rules say search, held 3 s (overridden, not a
+  // deadlock), an enemy in view at 3 s (the rules: track), track taken after 0.5 s.
+  BehaviourMetrics ambush;
+  t = 0;
+  for (; t < 2.95; t += 0.1) ambush.add(t, State::escape, 0, false, State::search);
+  for (; t < 3.45; t += 0.1) ambush.add(t, State::escape, 0, true, State::track);
+  for (; t < 5.05; t += 0.1) ambush.add(t, State::track, 1, true, State::track);
+  f = ambush.figures();
+  EXPECT_EQ(f.deadlock_fraction, 0.0);
+  EXPECT_NEAR(f.overridden_fraction, 2.5 / 5.0, 0.05);  // 1-3.5 s: the rules wanted out all along
+  // The same ambush that does not spring: the enemy in view from 3 s on, escape held.
+  BehaviourMetrics asleep;
+  t = 0;
+  for (; t < 2.95; t += 0.1) asleep.add(t, State::escape, 0, false, State::search);
+  for (; t < 5.05; t += 0.1) asleep.add(t, State::escape, 0, true, State::track);
+  f = asleep.figures();
+  EXPECT_NEAR(f.deadlock_fraction, 1.0 / 5.0, 0.05);
 }
 
 }  // namespace

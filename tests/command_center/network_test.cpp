@@ -7,6 +7,8 @@
 #include "swarm/agent/pfsm.hpp"
 #include "swarm/cc/network.hpp"
 #include "swarm/cc/ppo.hpp"
+#include "swarm/core/error.hpp"
+#include "support/temp_files.hpp"
 
 namespace {
 
@@ -98,6 +100,63 @@ TEST(Network, StartsWithTheRuleTemplatesDecisions) {
     std::copy(P[static_cast<std::int64_t>(b)].data_ptr<float>(), P[static_cast<std::int64_t>(b)].data_ptr<float>() + 25, served.begin());
     std::copy(obs[b].template_p.begin(), obs[b].template_p.end(), rule.begin());
     for (auto s : agent::kAllStates) EXPECT_EQ(agent::pfsm_step(served, s), agent::pfsm_step(rule, s)) << b;
+  }
+}
+
+// The direct path's inputs: the two context bits and the clock, which counts only with no
+// enemy in view, and the batch carries the same row.
+TEST(Network, TheDirectPathSeesTheClockOnlyWithNoEnemyInView) {
+  std::mt19937_64 rng(9);
+  auto alone = test::random_observation(rng, 2, 0);
+  auto fighting = test::random_observation(rng, 2, 2);
+  alone.conditions[0] = 0;
+  fighting.conditions[0] = 0.2f;
+  for (auto* o : {&alone, &fighting})
+    for (auto& s : o->own_window) s.time_s += 30 - o->own_window.back().time_s;  // now: 30 s into the match
+  auto a = cc::direct_inputs(alone), f = cc::direct_inputs(fighting);
+  EXPECT_EQ(a[cc::kExtra], 0.0f);
+  EXPECT_EQ(a[cc::kExtra + 1], 1.0f);
+  EXPECT_FLOAT_EQ(a[cc::kExtra + 2], 30 / cc::kClockScaleS);
+  EXPECT_EQ(f[cc::kExtra], 1.0f);
+  EXPECT_EQ(f[cc::kExtra + 1], 0.0f);
+  EXPECT_EQ(f[cc::kExtra + 2], 0.0f);
+  std::vector<msg::Observation> both{alone, fighting};
+  auto b = cc::make_batch(pointers(both), {});
+  for (int j = 0; j < cc::kDirect; ++j) {
+    EXPECT_EQ(b.direct[0][j].item<float>(), a[static_cast<std::size_t>(j)]) << j;
+    EXPECT_EQ(b.direct[1][j].item<float>(), f[static_cast<std::size_t>(j)]) << j;
+  }
+}
+
+// A model saved before the clock input (a direct path of kDirectWithoutClock inputs) still
+// loads and serves; a checkpoint of the other width is refused by name.
+TEST(Network, ModelsWithoutTheClockInputStillLoad) {
+  test::TempDir dir;
+  cc::TrainConfig c;
+  c.network.stream_hidden = 16;
+  c.network.hidden = 32;
+  c.network.direct_inputs = cc::kDirectWithoutClock;
+  cc::Ppo old(c);
+  const auto path = (dir.path() / "old.pt").string();
+  old.save_model(path, 3);
+  auto m = cc::load_model(path);
+  ASSERT_TRUE(m.net->direct());
+  EXPECT_EQ(m.net->direct()->weight.size(1), cc::kDirectWithoutClock);
+  std::mt19937_64 rng(5);
+  std::vector<msg::Observation> obs;
+  for (int k = 0; k < 4; ++k) obs.push_back(test::random_observation(rng, k, 1));
+  torch::NoGradGuard g;
+  expect_valid(m.net->forward(cc::make_batch(pointers(obs), {})).p);
+  std::mt19937_64 r;
+  old.save(path, 1, r);
+  cc::TrainConfig now = c;
+  now.network.direct_inputs = cc::kDirect;
+  cc::Ppo current(now);
+  try {
+    current.load(path, r);
+    FAIL() << "a checkpoint of another direct width was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("direct path of 36 inputs"), std::string::npos) << e.what();
   }
 }
 

@@ -52,7 +52,7 @@ TEST(Ppo, LossGradientsMatchFiniteDifferences) {
   std::vector<const msg::Observation*> ptrs;
   for (const auto& o : obs) ptrs.push_back(&o);
   auto b = cc::make_batch(ptrs, {});
-  for (auto* t : {&b.own, &b.mates, &b.mate_dist, &b.enemies, &b.extra, &b.template_p}) *t = t->to(torch::kFloat64);
+  for (auto* t : {&b.own, &b.mates, &b.mate_dist, &b.enemies, &b.extra, &b.direct, &b.template_p}) *t = t->to(torch::kFloat64);
   auto actions = b.state.clone();  // staying is always allowed
   torch::Tensor old;
   {

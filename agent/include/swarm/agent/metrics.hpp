@@ -2,8 +2,15 @@
 // in-process and DDS runs: feed one sample per decision, read the figures at the end.
 //   switches per minute of alive time;
 //   oscillations: A -> B -> A with the return within `oscillation_window_s` of leaving A;
-//   deadlock: the fraction of alive time spent, beyond `deadlock_grace_s`, in a state that
-//     the stateless rules would leave (its exit conditions hold) but the agent does not;
+//   deadlock: the fraction of alive time spent, beyond `deadlock_grace_s`, not reacting: in a
+//     state that the stateless rules would leave (the mask allowing it) for another successor
+//     than the one they advised when the agent chose the state. Holding a state against the
+//     same advice it was chosen against is a choice (an agent waiting in ambush); holding it
+//     when the situation has changed the advice is a deadlock (a Track that never ends once
+//     the enemy is gone, an ambush that does not spring when the enemy comes into view);
+//   overridden: the fraction of alive time spent, beyond the grace, in a state the rules
+//     would leave, whatever they advised at the choice (the deadlock figure before issue #14's
+//     session 6; it counts waiting on purpose too);
 //   stalled: the fraction of alive time with speed under 0.05 m/s while an enemy is in view.
 #pragma once
 
@@ -19,6 +26,7 @@ struct BehaviourFigures {
   double switches_per_min = 0;
   int oscillations = 0;
   double deadlock_fraction = 0;
+  double overridden_fraction = 0;
   double stalled_fraction = 0;
   std::array<double, kStates> time_in_state_s{};
 };
@@ -37,7 +45,9 @@ class BehaviourMetrics {
   std::optional<double> last_t_;
   State state_ = State::search;
   BehaviourFigures f_;
-  double stuck_since_ = -1;  // since when the rules have wanted to leave the current state
+  double stuck_since_ = -1;       // since when the rules have wanted to leave the current state
+  double unresponsive_since_ = -1;  // since when they have advised another successor than at the choice
+  std::optional<State> chosen_against_;  // the rules' advice when the current state was chosen
   // the last switch: from which state, and when
   std::optional<State> left_;
   double left_at_ = 0;

@@ -20,6 +20,9 @@ struct NetworkConfig {
   // to the logits, beside the hidden layer; zero at the start. It is the low-dimensional part
   // that the evolution strategy moves (es: below); PPO trains it with the rest.
   bool direct = true;
+  // The direct path's input count: kDirect; a model saved before the clock input has
+  // kDirectWithoutClock (read from the model file, not from a config).
+  int direct_inputs = 37;
 };
 
 // The evolution strategy (OpenAI-ES with antithetic pairs, rank-shaped fitness, Adam) on the
@@ -33,7 +36,8 @@ struct EsConfig {
   double win = 1.0, loss = 1.0, draw = 0.5;  // fitness: +win, -loss, -draw per match
   double kills = 0.1;    // plus kills minus deaths per vehicle, times this
   // What the noise moves: "conditions" (the biases and the condition and missile inputs'
-  // weights), "biases", or "no_enemy" (the weights of the no-enemy-in-view input alone).
+  // weights), "biases", or "no_enemy" (the weights of the no-enemy-in-view input and of the
+  // clock input, which is non-zero only with no enemy in view).
   std::string perturb = "conditions";
   double switches = 0;   // minus switches per minute / 100, times this
 };

@@ -40,6 +40,7 @@ struct GameFigures {
   int shots = 0, red_alive = 0, blue_alive = 0;
   double shots_d = 0;  // shots, as a number to average
   double switches_per_min = 0, oscillations = 0, deadlock = 0;  // per agent of the tested side
+  double overridden = 0;  // the share of alive time holding a state the rules would leave (agent/metrics.hpp)
   double cooperate = 0, support = 0;  // the tested side's occupancy of the states
 };
 

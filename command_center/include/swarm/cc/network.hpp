@@ -24,9 +24,15 @@ inline constexpr int kStates = 5;
 inline constexpr int kStepFeatures = 10;   // x, y, vx, vy (normalised), one-hot state, age (s)
 inline constexpr int kWindow = 16;         // steps per track (agent/observation.hpp)
 inline constexpr int kExtra = 8 + 1 + 25;  // condition features, missiles, P^t
-// The direct path's inputs: the extra inputs and two context bits, an enemy in view or not
-// (so that a change can be made to the decisions with no enemy in view alone).
-inline constexpr int kDirect = kExtra + 2;
+// The direct path's inputs: the extra inputs, two context bits, an enemy in view or not (so
+// that a change can be made to the decisions with no enemy in view alone), and the match
+// clock with no enemy in view (min(t / 60 s, 1) when none is, else 0: the same choice may
+// change as the match goes on).
+inline constexpr int kDirect = kExtra + 3;
+// The direct path of models saved before the clock input (session 5).
+inline constexpr int kDirectWithoutClock = kExtra + 2;
+inline constexpr double kClockScaleS = 60;
+static_assert(NetworkConfig{}.direct_inputs == kDirect);
 
 // The observations of one batch as tensors. Shapes: B agents, M teammates, E enemies
 // (the largest counts in the batch; masks say which are real).
@@ -38,6 +44,7 @@ struct Batch {
   torch::Tensor enemies;     // [B, E, T, F] relative to the agent's position now
   torch::Tensor enemy_mask;  // [B, E]      bool
   torch::Tensor extra;       // [B, kExtra]
+  torch::Tensor direct;      // [B, kDirect]  direct_inputs()
   torch::Tensor template_p;  // [B, 25]
   torch::Tensor state;       // [B]         int64, the state before the decision
   std::int64_t size() const { return own.size(0); }
@@ -56,7 +63,8 @@ Batch make_batch(const std::vector<const msg::Observation*>& obs, const Normalis
 // The head's extra inputs of one observation (the `extra` row of make_batch): the condition
 // features, the missiles left, P^t.
 std::array<float, kExtra> extra_features(const msg::Observation& o);
-// The direct path's inputs of one observation: extra_features, then [enemy in view, none].
+// The direct path's inputs of one observation: extra_features, then [enemy in view, none,
+// none x clock] (the `direct` row of make_batch).
 std::array<float, kDirect> direct_inputs(const msg::Observation& o);
 
 struct Output {
