@@ -61,26 +61,29 @@ std::ofstream open_log(const Options& o) {
   if (!append)
     csv << "episode,team_size,matches,wins,draws,losses,win_rate,mean_reward,policy_loss,value_loss,entropy,"
            "template_distance,approx_kl,minibatches,samples,inference_ms,seconds,update_seconds,rollout_seconds,"
-           "decisions_per_s\n";
+           "decisions_per_s,centre_win_rate\n";
   return csv;
 }
 
 // An episode's row of the CSV log and its progress line on stderr.
 void log_episode(std::ofstream& csv, const swarm::cc::EpisodeLog& e, int episodes, double total_s) {
   const double win = static_cast<double>(e.wins) / e.matches;
-  csv << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.5f},{:.6f},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.0f}\n", e.episode,
+  csv << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.5f},{:.6f},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.0f},{}\n", e.episode,
                      e.team_size, e.matches, e.wins, e.draws, e.losses, win, e.mean_reward, e.update.policy_loss,
                      e.update.value_loss, e.update.entropy, e.update.template_distance, e.update.approx_kl,
                      e.update.minibatches, e.update.samples, e.inference_ms, e.seconds, e.update_seconds,
-                     e.rollout_seconds, e.decisions_per_s());
+                     e.rollout_seconds, e.decisions_per_s(),
+                     e.centre_matches ? fmt::format("{:.4f}", static_cast<double>(e.centre_wins) / e.centre_matches) : "");
   csv.flush();
   const int done = e.episode + 1, width = 30;
   const int filled = width * done / episodes;
-  std::fprintf(stderr, "\r[%s%s] %d/%d  %dv%d  win %3.0f%%  draw %3.0f%%  reward %+6.2f  %.1f s/episode  %.0f decisions/s  %s   ",
+  const auto centre =
+      e.centre_matches ? fmt::format("  centre win {:3.0f}%", 100.0 * e.centre_wins / e.centre_matches) : std::string();
+  std::fprintf(stderr, "\r[%s%s] %d/%d  %dv%d  win %3.0f%%  draw %3.0f%%%s  reward %+6.2f  %.1f s/episode  %.0f decisions/s  %s   ",
                std::string(static_cast<std::size_t>(filled), '#').c_str(),
                std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, episodes, e.team_size,
-               e.team_size, 100 * win, 100.0 * e.draws / e.matches, e.mean_reward, e.seconds, e.decisions_per_s(),
-               fmt::format("{:.0f} s", total_s).c_str());
+               e.team_size, 100 * win, 100.0 * e.draws / e.matches, centre.c_str(), e.mean_reward, e.seconds,
+               e.decisions_per_s(), fmt::format("{:.0f} s", total_s).c_str());
   std::fflush(stderr);
 }
 

@@ -32,6 +32,8 @@ TrainConfig load_train_config(const std::string& path, TrainConfig c) {
     maybe(g, "attention_tau_m", c.network.attention_tau_m, 1e-3, 1e3);
     maybe(g, "template_weight", c.network.template_weight, 0, 10);
     c.network.direct = g.boolean_or("direct", c.network.direct);
+    c.network.zero_head = g.choice_or("head_init", c.network.zero_head ? std::string("zero") : std::string("random"),
+                                      {"zero", "random"}) == "zero";
   }
   if (f.has("ppo")) {
     auto g = f.sub("ppo");
@@ -55,7 +57,7 @@ TrainConfig load_train_config(const std::string& path, TrainConfig c) {
     maybe(g, "population", e.population, 0, 100000);
     maybe(g, "sigma", e.sigma, 1e-6, 100);
     maybe(g, "lr", e.lr, 0, 100);
-    e.perturb = g.choice_or("perturb", e.perturb, {"conditions", "biases", "no_enemy"});
+    e.perturb = g.choice_or("perturb", e.perturb, {"conditions", "biases", "no_enemy", "context", "all"});
     for (auto [key, v] : {std::pair{"win", &e.win}, {"loss", &e.loss}, {"draw", &e.draw}, {"kills", &e.kills}, {"switches", &e.switches}})
       maybe(g, key, *v, -1e3, 1e3);
   }

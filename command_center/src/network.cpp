@@ -202,8 +202,10 @@ PolicyNetImpl::PolicyNetImpl(NetworkConfig config, bool linear) : config_(config
   // The last policy layer starts at zero: P starts as P^t (linear: uniform over the allowed).
   torch::NoGradGuard no_grad;
   auto* last = policy_->ptr(policy_->size() - 1)->as<nn::Linear>();
-  last->weight.zero_();
-  last->bias.zero_();
+  if (config_.zero_head) {
+    last->weight.zero_();
+    last->bias.zero_();
+  }
   if (direct_) {
     direct_->weight.zero_();
     direct_->bias.zero_();

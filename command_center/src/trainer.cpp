@@ -123,11 +123,14 @@ EpisodeLog Trainer::es_episode(const sim::Scenario& s, agent::MatchOptions o, Ep
   // features; P^t's 25 inputs would add 25 dimensions per row that say what the conditions
   // say), "biases" the biases alone, "no_enemy" the weights of the no-enemy-in-view bit and of
   // the clock (the decisions with no enemy in view, and nothing else, move, and may change as
-  // the match goes on).
+  // the match goes on), "context" those and the enemy-in-view bit's (a bias per logit for the
+  // decisions with an enemy in view too), "all" every weight and bias of the path.
   std::array<bool, kDirect + 1> moves{};  // per input of a row (the last: the bias)
   for (std::size_t input = 0; input < moves.size(); ++input)
-    moves[input] = es.perturb == "no_enemy" ? input == kExtra + 1 || input == kExtra + 2
+    moves[input] = es.perturb == "no_enemy"  ? input == kExtra + 1 || input == kExtra + 2
+                   : es.perturb == "context" ? input >= kExtra && input < kDirect  // both bits and the clock
                    : es.perturb == "biases" ? input == kDirect
+                   : es.perturb == "all"    ? true
                                             : input == kDirect || input < 9;  // "conditions"
   for (auto& n : noise)
     for (std::size_t j = 0; j < kDim; ++j) n[j] = moves[j % (kDirect + 1)] ? normal(rng_) : 0.0f;
@@ -136,10 +139,12 @@ EpisodeLog Trainer::es_episode(const sim::Scenario& s, agent::MatchOptions o, Ep
   const auto matches = static_cast<std::size_t>(config_.matches_per_episode);
   std::vector<std::unique_ptr<RolloutServer>> servers;
   std::vector<agent::MatchOptions> options;
-  for (std::size_t i = 0; i < 2 * pairs; ++i) {
+  // Members 0 .. 2 pairs - 1, then the centre (the path as it is: the learning curve).
+  for (std::size_t i = 0; i <= 2 * pairs; ++i) {
     std::vector<float> delta(kDim);
     const float sign = i % 2 ? -1.0f : 1.0f;
-    for (std::size_t j = 0; j < kDim; ++j) delta[j] = sign * static_cast<float>(es.sigma) * noise[i / 2][j];
+    if (i < 2 * pairs)
+      for (std::size_t j = 0; j < kDim; ++j) delta[j] = sign * static_cast<float>(es.sigma) * noise[i / 2][j];
     for (std::size_t m = 0; m < matches; ++m) {
       o.seed = match_seed(config_.seed, log.episode, static_cast<int>(m));
       servers.push_back(std::make_unique<RolloutServer>(msg::Team::red, config_.reward, &net, false, o.seed));
@@ -151,6 +156,12 @@ EpisodeLog Trainer::es_episode(const sim::Scenario& s, agent::MatchOptions o, Ep
   RolloutStats rs;
   auto results = play_matches(s, options, config_.rollout_threads, &rs);
   std::vector<double> fitness(2 * pairs, 0.0);
+  const auto population = static_cast<std::ptrdiff_t>(2 * pairs * matches);
+  for (auto r = results.begin() + population; r != results.end(); ++r) {
+    ++log.centre_matches;
+    log.centre_wins += r->outcome == msg::MatchOutcome::red_win;
+  }
+  results.resize(static_cast<std::size_t>(population));
   tally(log, results, rs, t0);
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& r = results[k];

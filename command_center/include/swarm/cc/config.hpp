@@ -20,6 +20,9 @@ struct NetworkConfig {
   // to the logits, beside the hidden layer; zero at the start. It is the low-dimensional part
   // that the evolution strategy moves (es: below); PPO trains it with the rest.
   bool direct = true;
+  // The head's last layer starts at zero (P starts as P^t softened) or at libtorch's random
+  // init (`head_init: random`; with template_weight 0, a network that does not start at the rules).
+  bool zero_head = true;
   // The direct path's input count: kDirect; a model saved before the clock input has
   // kDirectWithoutClock (read from the model file, not from a config).
   int direct_inputs = 37;
@@ -37,7 +40,8 @@ struct EsConfig {
   double kills = 0.1;    // plus kills minus deaths per vehicle, times this
   // What the noise moves: "conditions" (the biases and the condition and missile inputs'
   // weights), "biases", or "no_enemy" (the weights of the no-enemy-in-view input and of the
-  // clock input, which is non-zero only with no enemy in view).
+  // clock input, which is non-zero only with no enemy in view), or "context" (those and the
+  // enemy-in-view input's: the decisions with an enemy in view move too), or "all".
   std::string perturb = "conditions";
   double switches = 0;   // minus switches per minute / 100, times this
 };

@@ -22,6 +22,9 @@ struct EpisodeLog {
   double update_seconds = 0;    // and the PPO update
   double inference_ms = 0;      // mean per batched forward (one per tick over every match)
   std::int64_t decisions = 0;   // the network's decisions in the rollout (PPO's samples)
+  // The evolution strategy's unperturbed path on the episode's seeds (greedy, as evaluated;
+  // not part of the step, nor of wins/draws/losses above, which are the population's).
+  int centre_matches = 0, centre_wins = 0;
   double decisions_per_s() const { return rollout_seconds > 0 ? static_cast<double>(decisions) / rollout_seconds : 0; }
   UpdateStats update;
 };
