@@ -217,6 +217,40 @@ TEST(Ppo, TheEvolutionStrategyMovesTheDirectPathAndResumesBitForBit) {
   EXPECT_TRUE(cc::load_model(path).net->direct());
 }
 
+// Each es.perturb moves the direct path's columns it names and no other, and the centre (the
+// unperturbed path) is played and counted apart from the population.
+TEST(Ppo, EachPerturbationMovesItsOwnColumns) {
+  torch::set_num_threads(1);
+  auto s = scenario(512);  // long enough for fights: members that tie take no step
+  const int none = cc::kExtra + 1, clock = cc::kExtra + 2, bias = cc::kDirect;
+  for (const char* perturb : {"no_enemy", "context", "biases", "all"}) {
+    SCOPED_TRACE(perturb);
+    auto c = tiny();
+    c.es.population = 3;
+    c.es.sigma = 2.0;
+    c.matches_per_episode = 2;
+    c.episodes = 1;
+    c.es.perturb = perturb;
+    cc::Trainer t(c, s);
+    auto log = t.episode(0);
+    EXPECT_EQ(log.matches, 2 * 3 * c.matches_per_episode);
+    EXPECT_EQ(log.centre_matches, c.matches_per_episode);
+    auto& d = t.ppo().net()->direct();
+    auto w = torch::cat({d->weight.detach(), d->bias.detach().unsqueeze(1)}, 1);  // [25, kDirect + 1]
+    const std::string p = perturb;
+    for (int j = 0; j <= cc::kDirect; ++j) {
+      const bool moves = p == "all" || (p == "biases" && j == bias) ||
+                         (p == "no_enemy" && (j == none || j == clock)) || (p == "context" && j >= cc::kExtra && j < bias);
+      const auto nonzero = torch::count_nonzero(w.select(1, j)).item<std::int64_t>();
+      if (moves) {
+        EXPECT_GT(nonzero, 0) << "column " << j;
+      } else {
+        EXPECT_EQ(nonzero, 0) << "column " << j;
+      }
+    }
+  }
+}
+
 TEST(Ppo, ShortTrainingLearnsToBeatTheUntrainedPolicy) {
   // PFSM-RL's linear policy, trained for a few episodes with a larger step size, against
   // the FSM in 3v3; then both policies play the same 24 seeds.
