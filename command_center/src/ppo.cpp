@@ -231,7 +231,11 @@ LoadedModel load_model(const std::string& path) {
     ar.load_from(path);
     auto [n, linear] = read_network(ar);
     LoadedModel m;
-    m.net = PolicyNet(n, linear);
+    try {
+      m.net = PolicyNet(n, linear);
+    } catch (const Error& e) {  // a network this build cannot make (a direct path of another width)
+      throw Error(fmt::format("{}: {}", path, e.what()));
+    }
     ar.read("net", net);
     m.net->load(net);
     m.net->eval();
