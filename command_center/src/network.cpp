@@ -267,6 +267,7 @@ Output PolicyNetImpl::forward(const Batch& b) {
     }
   }
   Output o;
+  o.direct = b.direct;
   o.logits = logits.masked_fill(~mask_, kMasked);
   logits = o.logits.view({B, kStates, kStates});
   auto logp = torch::log_softmax(logits, 2);

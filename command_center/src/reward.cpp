@@ -35,12 +35,12 @@ double decision_reward(const RewardConfig& c, const float* row, const float* rul
 namespace {
 
 // P as the masked softmax of logits + delta [x, 1] (delta: 25 rows of kDirect + 1).
-agent::Matrix perturbed(const float* logits, const std::array<float, kDirect>& x, const std::vector<float>& delta) {
+agent::Matrix perturbed(const float* logits, const float* x, const std::vector<float>& delta) {
   std::array<std::array<double, kStates>, kStates> z{};
   for (int k = 0; k < kStates * kStates; ++k) {
     const float* d = delta.data() + static_cast<std::size_t>(k) * (kDirect + 1);
     double v = logits[k] + d[kDirect];
-    for (int j = 0; j < kDirect; ++j) v += d[j] * x[static_cast<std::size_t>(j)];
+    for (int j = 0; j < kDirect; ++j) v += d[j] * x[j];
     z[static_cast<std::size_t>(k / kStates)][static_cast<std::size_t>(k % kStates)] = v;
   }
   return agent::masked_softmax(z);
@@ -72,12 +72,13 @@ void RolloutServer::decide(const std::vector<msg::Observation>& obs, const Outpu
   const float* pp = out.p.data_ptr<float>() + first * 25;
   const float* logits = out.logits.data_ptr<float>() + first * 25;
   const float* values = out.value.data_ptr<float>() + first;
+  const float* direct = delta_.empty() ? nullptr : out.direct.data_ptr<float>() + first * kDirect;
   for (std::size_t i = 0; i < obs.size(); ++i) {
     const auto& o = obs[i];
     const int s = static_cast<int>(o.state);
     agent::Matrix m;
     if (delta_.empty()) std::copy(pp + i * 25, pp + i * 25 + 25, m.begin());
-    else m = perturbed(logits + i * 25, direct_inputs(o), delta_);
+    else m = perturbed(logits + i * 25, direct + i * kDirect, delta_);
     const float* row = m.data() + s * kStates;
     int action = 0;
     if (sample_) {

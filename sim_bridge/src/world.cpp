@@ -270,7 +270,7 @@ WorldState initial_world(const Scenario& s, const MatchSeeds& seeds) {
       v.team = team;
       v.missiles = s.missiles;
       v.alive = false;  // placed below
-      const auto& b = spec->start[static_cast<std::size_t>(n) % spec->start.size()];
+      const auto& b = spec->region_of(n);
       const Vec2 from = (b.box.min + b.box.max) * 0.5;
       v.yaw_rad = b.heading_deg ? *b.heading_deg * (std::numbers::pi / 180)
                                 : std::atan2(to.y - from.y, to.x - from.x);  // facing the other team's start
@@ -284,7 +284,7 @@ WorldState initial_world(const Scenario& s, const MatchSeeds& seeds) {
     const auto frame = team_frame(s, *spec);
     for (int n = 0; n < spec->count; ++n, ++i) {
       // The region's corner nearest the team's side, and the way into the region from it.
-      const Box& b = spec->start[static_cast<std::size_t>(n) % spec->start.size()].box;
+      const Box& b = spec->region_of(n).box;
       const Vec2 corner = on_grid(frame.turned ? b.max : b.min), size = b.max - b.min;
       bool placed = false;
       g.build(w);  // the vehicles placed so far

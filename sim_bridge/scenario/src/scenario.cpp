@@ -142,32 +142,36 @@ void validate(const Scenario& s, const std::string& source) {
     if (!arena.contains(b.min) || !arena.contains(b.max))
       fail(fmt::format("obstacles[{}]", i), fmt::format("lies outside the {} x {} m arena", s.width_m, s.height_m));
   }
-  auto region = [](const char* team, const TeamSpec& t, std::size_t j) {
-    return t.start.size() == 1 ? fmt::format("teams.{}.start", team) : fmt::format("teams.{}.start[{}]", team, j);
+  // Every start region in order (red's, then blue's), each checked against those before it.
+  struct Region {
+    std::string name;
+    const char* team;
+    const TeamSpec* spec;
+    std::size_t index;
   };
-  const std::pair<const char*, const TeamSpec*> teams[] = {{"red", &s.red}, {"blue", &s.blue}};
-  for (auto [team, t] : teams) {
+  std::vector<Region> regions;
+  for (auto [team, t] : {std::pair{"red", &s.red}, std::pair{"blue", &s.blue}}) {
     if (t->start.empty()) fail(fmt::format("teams.{}.start", team), "no start region");
-    for (std::size_t j = 0; j < t->start.size(); ++j) {
-      const auto name = region(team, *t, j);
-      const auto& b = t->start[j].box;
-      if (!(b.min.x < b.max.x && b.min.y < b.max.y)) fail(name, "the region is empty (min must be below max)");
-      if (!arena.contains(b.min) || !arena.contains(b.max)) fail(name, "lies outside the arena");
-      // Against every region listed before it, the team's own and the other's.
-      for (auto [other_team, o] : teams) {
-        const std::size_t until = o == t ? j : (o == &s.red ? o->start.size() : 0);
-        for (std::size_t k = 0; k < until; ++k)
-          if (b.overlaps(o->start[k].box))
-            fail(name, o->start.size() == 1 ? fmt::format("overlaps the {} start region", other_team)
-                                            : fmt::format("overlaps the {} start region {}", other_team, region(other_team, *o, k)));
-      }
-      for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-        if (s.obstacles[i].touches(b)) fail(name, fmt::format("touches obstacles[{}]", i));
-      double area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
-      const int n = t->count_in(j);
-      double need = n * 4 * s.vehicle_radius_m * s.vehicle_radius_m * 4;
-      if (area < need) fail(name, fmt::format("too small for {} vehicles of radius {} m", n, s.vehicle_radius_m));
-    }
+    for (std::size_t j = 0; j < t->start.size(); ++j)
+      regions.push_back({t->start.size() == 1 ? fmt::format("teams.{}.start", team) : fmt::format("teams.{}.start[{}]", team, j),
+                         team, t, j});
+  }
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const auto& [name, team, t, j] = regions[r];
+    const auto& b = t->start[j].box;
+    if (!(b.min.x < b.max.x && b.min.y < b.max.y)) fail(name, "the region is empty (min must be below max)");
+    if (!arena.contains(b.min) || !arena.contains(b.max)) fail(name, "lies outside the arena");
+    for (std::size_t q = 0; q < r; ++q)
+      if (b.overlaps(regions[q].spec->start[regions[q].index].box))
+        fail(name, regions[q].spec->start.size() == 1
+                       ? fmt::format("overlaps the {} start region", regions[q].team)
+                       : fmt::format("overlaps the {} start region {}", regions[q].team, regions[q].name));
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+      if (s.obstacles[i].touches(b)) fail(name, fmt::format("touches obstacles[{}]", i));
+    const double area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+    const int n = t->count_in(j);
+    const double need = n * 4 * s.vehicle_radius_m * s.vehicle_radius_m * 4;
+    if (area < need) fail(name, fmt::format("too small for {} vehicles of radius {} m", n, s.vehicle_radius_m));
   }
   if (s.attack_radius_m > s.detection_radius_m)
     fail("weapon.attack_radius_m", "is beyond the detection radius: a target must be detected to be hit");

@@ -72,6 +72,7 @@ struct Output {
   torch::Tensor logits;  // [B, 25]  before the rows' softmax (masked entries -1e9)
   torch::Tensor value;   // [B]
   torch::Tensor logp_row;  // [B, 5]  log P(state, .) of each agent's current row (-inf where masked)
+  torch::Tensor direct;  // [B, kDirect]  the batch's direct_inputs (for the strategy's perturbed rows)
 };
 
 class PolicyNetImpl : public torch::nn::Module {

@@ -31,7 +31,8 @@ struct TeamSpec {
   // The regions' centre, weighted by their areas.
   Vec2 start_centre() const;
   bool starts_at(Vec2 p) const;  // p lies in one of the regions
-  // How many of the team's vehicles start in region j.
+  // The region the team's k-th vehicle starts in, and how many start in region j.
+  const StartBox& region_of(int k) const { return start[static_cast<std::size_t>(k) % start.size()]; }
   int count_in(std::size_t j) const;
 };
 
