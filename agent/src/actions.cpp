@@ -195,7 +195,7 @@ Action act(const sim::Scenario& s, State state, const Perception& p, const Condi
       break;
     case State::track: {
       const Contact* t = find(p.seen, c.shot_ready ? c.shot_target : c.nearest_enemy);
-      a.goal = t ? approach(p.p, t->p + t->v * 0.3, standoff) : search_goal(s, p, memory.map);
+      a.goal = t ? approach(p.p, t->p + t->v * 0.3, standoff) : p.p;
       break;
     }
     case State::escape:
