@@ -9,7 +9,7 @@ target_link_libraries(swarm_cc PUBLIC swarm::match swarm::msg torch PRIVATE swar
 
 swarm_command(train SOURCES node/train_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
 swarm_command(center SOURCES node/center_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
-swarm_command(eval SOURCES node/eval_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
+swarm_command(eval SOURCES node/eval_main.cpp LIBS swarm::cc swarm::cli swarm::launch spdlog::spdlog fmt::fmt)
 # `swarm play` (agent/node/play.cpp) with this folder's in-process networks (a build without
 # libtorch makes its swarm-play in agent/node/, without them).
 swarm_command(play SOURCES node/play_main.cpp LIBS swarm::cc swarm::play)

@@ -4,9 +4,11 @@
 
 # Manifests, fleet files and the launch plan made of them (swarm::launch): read by launch and
 # security. The command adds the supervisor and the result table.
-swarm_library(launch SOURCES launch/manifest.cpp launch/fleet.cpp launch/plan.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/launch/include)
-target_link_libraries(swarm_launch PUBLIC swarm::dds PRIVATE swarm::core yaml-cpp fmt::fmt)
-swarm_command(launch SOURCES launch/launch_main.cpp launch/supervisor.cpp launch/results.cpp LIBS swarm::launch swarm::cli spdlog::spdlog fmt::fmt)
+# The run's results as data (results.hpp: gathered from the logs, JSON both ways), read by eval --dds.
+swarm_library(launch SOURCES launch/manifest.cpp launch/fleet.cpp launch/plan.cpp launch/run_results.cpp
+              INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/launch/include)
+target_link_libraries(swarm_launch PUBLIC swarm::dds PRIVATE swarm::core swarm::cli yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+swarm_command(launch SOURCES launch/launch_main.cpp launch/supervisor.cpp launch/report.cpp LIBS swarm::launch swarm::cli spdlog::spdlog fmt::fmt)
 
 # A fleet's DDS Security documents (swarm::security) and `swarm security` (OpenSSL command line).
 swarm_library(security SOURCES security/access.cpp INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/security/include)

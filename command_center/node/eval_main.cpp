@@ -17,6 +17,7 @@
 #include "swarm/cli/cli.hpp"
 #include "swarm/cli/scenario_flags.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/launch/results.hpp"
 
 namespace {
 
@@ -197,36 +198,36 @@ std::string write_manifest(const Options& o, const Setup& x, std::size_t i, Team
   return manifest;
 }
 
-// One game from the bridge's `match` line and the tested side's agents' `figures` lines.
-cc::GameFigures game_of(std::map<std::string, std::string>& x, const std::vector<std::map<std::string, std::string>>& figures,
-                        Team side) {
+// One game from a match of launch's results, with the tested side's agents' figures.
+cc::GameFigures game_of(const swarm::launch::MatchResult& x, Team side) {
   cc::GameFigures g;
-  g.seed = std::stoull(x["seed"]);
+  g.seed = x.seed;
   g.side = side;
-  auto o = x["outcome"];
-  g.outcome = o == "OUTCOME_RED_WIN" ? swarm::msg::MatchOutcome::red_win
-              : o == "OUTCOME_BLUE_WIN" ? swarm::msg::MatchOutcome::blue_win : swarm::msg::MatchOutcome::draw;
+  g.outcome = x.outcome == "red_win"    ? swarm::msg::MatchOutcome::red_win
+              : x.outcome == "blue_win" ? swarm::msg::MatchOutcome::blue_win
+                                        : swarm::msg::MatchOutcome::draw;
   g.result = cc::result_for(g.outcome, side);
-  g.ticks = static_cast<std::uint32_t>(std::stoul(x["ticks"]));
-  g.shots = std::stoi(x[fmt::format("{}_shots", cc::side_name(side))]);
+  g.ticks = x.ticks;
+  g.shots = side == Team::red ? x.red_shots : x.blue_shots;
   g.shots_d = g.shots;
-  g.red_alive = std::stoi(x["red_alive"]);
-  g.blue_alive = std::stoi(x["blue_alive"]);
+  g.red_alive = x.red_alive;
+  g.blue_alive = x.blue_alive;
   g.reward = std::nan("");  // the reward needs the in-process referee's events per agent
-  std::vector<const std::map<std::string, std::string>*> mine;
-  for (const auto& f : figures)
-    if (f.at("team") == cc::side_name(side)) mine.push_back(&f);
-  for (const auto* f : mine) {
+  std::vector<const swarm::launch::AgentResult*> mine;
+  for (const auto& a : x.agents)
+    if (a.team == cc::side_name(side)) mine.push_back(&a);
+  for (const auto* a : mine) {
     const double n = static_cast<double>(mine.size());
-    g.switches_per_min += std::stod(f->at("switches_per_min")) / n;
-    g.oscillations += std::stod(f->at("oscillations")) / n;
-    g.deadlock += std::stod(f->at("deadlock")) / n;
-    if (f->count("overridden")) g.overridden += std::stod(f->at("overridden")) / n;
+    g.switches_per_min += a->switches_per_min / n;
+    g.oscillations += a->oscillations / n;
+    g.deadlock += a->deadlock / n;
+    g.overridden += a->overridden / n;
   }
   return g;
 }
 
-// The same games through the DDS processes: `swarm launch` of a generated manifest (lockstep).
+// The same games through the DDS processes: `swarm launch` of a generated manifest (lockstep),
+// its results read from the JSON file it writes (--results).
 cc::EvalRow dds_row(const Options& o, const Setup& x, std::size_t i, int size) {
   namespace fs = std::filesystem;
   const auto side = cc::side_of_game(x.eval.sides, 0);  // one side per run (make_setup refuses both)
@@ -235,18 +236,14 @@ cc::EvalRow dds_row(const Options& o, const Setup& x, std::size_t i, int size) {
   fs::create_directories(dir);
   const auto manifest = write_manifest(o, x, i, side, size, dir);
   auto bin = fs::read_symlink("/proc/self/exe").parent_path();
-  auto cmd = fmt::format("'{}' '{}' --run-dir '{}/run' --domain {} --log-level warn > '{}/launch.out' 2>&1",
-                         (bin / "swarm-launch").string(), manifest, dir, o.domain, dir);
+  const std::string results = dir + "/results.json";
+  auto cmd = fmt::format("'{}' '{}' --run-dir '{}/run' --results '{}' --domain {} --log-level warn > '{}/launch.out' 2>&1",
+                         (bin / "swarm-launch").string(), manifest, dir, results, o.domain, dir);
   if (std::system(cmd.c_str()) != 0) throw swarm::Error(fmt::format("--dds: {} failed (see {}/launch.out)", cmd, dir));
   cc::EvalRow row;
   row.decider = x.tested[i].label;
   row.team_size = size;
-  std::map<std::string, std::vector<std::map<std::string, std::string>>> figures;
-  for (int id = 1; id <= 2 * size; ++id)
-    for (auto& f : swarm::cli::read_tagged_lines(fmt::format("{}/run/agent-{:02d}.log", dir, id), "figures"))
-      figures[f["figures"]].push_back(f);
-  for (auto& m : swarm::cli::read_tagged_lines(dir + "/run/bridge.log", "match"))
-    row.games.push_back(game_of(m, figures[m["match"]], side));
+  for (const auto& m : swarm::launch::read_results(results).matches) row.games.push_back(game_of(m, side));
   if (static_cast<int>(row.games.size()) != o.games)
     throw swarm::Error(fmt::format("--dds: {} of {} matches reported (see {}/run/bridge.log)", row.games.size(), o.games, dir));
   return row;

@@ -5,7 +5,8 @@
 // `swarm launch --host NAME FLEET` runs the share of one host of a LAN fleet (fleet.hpp):
 // its processes get the host's generated network profile (run folder, network.yaml).
 // What runs is the plan (swarm/launch/plan.hpp), which --dry-run prints; supervisor.hpp
-// runs it, results.hpp prints the outcome.
+// runs it, report.hpp prints the outcome; --results FILE writes it as JSON
+// (swarm/launch/results.hpp).
 #include <spdlog/spdlog.h>
 
 #include <ctime>
@@ -13,13 +14,14 @@
 #include <fstream>
 #include <optional>
 
-#include "results.hpp"
+#include "report.hpp"
 #include "supervisor.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/launch/fleet.hpp"
 #include "swarm/launch/manifest.hpp"
 #include "swarm/launch/plan.hpp"
+#include "swarm/launch/results.hpp"
 
 namespace {
 
@@ -47,9 +49,20 @@ void print_plan(const launch::Plan& plan) {
   for (const auto& p : plan.processes) std::printf("%s\n", launch::command_line(p).c_str());
 }
 
+// --results FILE: refused before anything starts when its folder does not exist.
+void check_results_path(const std::string& path) {
+  if (path.empty()) return;
+  const auto parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw swarm::Error(fmt::format("--results {}: folder {} does not exist", path, parent.string()));
+  if (fs::is_directory(path, ec)) throw swarm::Error(fmt::format("--results {}: is a folder; give a file name", path));
+}
+
 // Runs the plan in `run_dir`: writes its files, starts, watches and stops its processes, prints
-// the results. Returns the exit code.
-int run_plan(const launch::Plan& plan, const std::string& run_dir, const launch::WatchOptions& watch) {
+// the results (and writes them to `results_path` as JSON when given). Returns the exit code.
+int run_plan(const launch::Plan& plan, const std::string& run_dir, const launch::WatchOptions& watch,
+             const std::string& results_path) {
   std::error_code ec;
   fs::create_directories(run_dir, ec);
   if (ec) throw swarm::Error(fmt::format("--run-dir {}: {}", run_dir, ec.message()));
@@ -64,7 +77,10 @@ int run_plan(const launch::Plan& plan, const std::string& run_dir, const launch:
     launch::print_exits(children, run_dir);
     return rc;
   }
-  if (!launch::print_results(plan, children, run_dir) && rc == swarm::cli::kExitOk) rc = swarm::cli::kExitFailed;
+  const auto results = launch::gather_run(plan.manifest, children, run_dir);
+  for (const auto& why : results.skipped) spdlog::warn("results: line left out: {}", why);
+  if (!results_path.empty()) launch::write_results(results_path, results);
+  if (!launch::print_results(results, run_dir) && rc == swarm::cli::kExitOk) rc = swarm::cli::kExitFailed;
   return rc;
 }
 
@@ -74,7 +90,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Run the matches of a manifest: the sim bridge and one process per agent on DDS; print the results. "
                "With --host, run what one host of a fleet file runs (a LAN deployment).",
                "swarm launch"};
-  std::string manifest_path, run_dir, host_name;
+  std::string manifest_path, run_dir, host_name, results_path;
   int domain = 0;
   bool dry_run = false;
   launch::Overrides overrides;
@@ -93,6 +109,9 @@ int main(int argc, char** argv) {
   app.add_option("--decision-period", overrides.decision_period_s, "seconds between decisions (overrides the manifest)");
   app.add_option("--seed", overrides.seed, "seed of the first match (overrides the manifest)");
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
+  app.add_option("--results", results_path, "also write the results as JSON to this file: per match outcome, length, "
+                                            "survivors, shots and every agent's figures (the format: "
+                                            "deploy/launch/include/swarm/launch/results.hpp)");
   app.add_option("--domain", domain, "DDS domain id (overrides the fleet's)")->capture_default_str();
   app.add_flag("--realtime", overrides.realtime, "real time instead of lockstep (overrides the manifest)");
   app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)");
@@ -122,6 +141,7 @@ int main(int argc, char** argv) {
       return swarm::cli::kExitOk;
     }
     if (plan.processes.empty()) throw swarm::Error(fmt::format("host {} runs nothing in {}", host_name, fleet->source));
-    return run_plan(plan, run_dir, watch);
+    check_results_path(results_path);
+    return run_plan(plan, run_dir, watch, results_path);
   });
 }

@@ -13,7 +13,7 @@ at_exit() { [[ -n ${launch:-} ]] && kill -INT "$launch" 2>/dev/null; }
 
 d1=143
 out=$(timeout 150 "$bin/swarm-launch" tests/agent/pfsm-template.yaml --matches 3 --seed 1 --run-dir "$run/a" \
-      --domain $d1 --log-level warn 2>&1)
+      --results "$run/a.json" --domain $d1 --log-level warn 2>&1)
 check "launch exits 0" $?
 echo "$out" | tail -6
 dds=$(awk '/^match/ {print $2, $6, $8}' "$run/a/bridge.log" | tr '\n' ' ')
@@ -24,6 +24,19 @@ echo "in process: $local (hashes $("$bin/swarm-play" --red pfsm-drl --blue fsm -
 check "lockstep DDS matches have the in-process outcomes and lengths" $?
 grep -qE "OUTCOME_(RED|BLUE)_WIN" <<<"$out"
 check "a match ends with a winner" $?
+json=$(python3 - "$run/a.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(" ".join(f"{m['match']} {m['outcome']} {m['ticks']} {len(m['agents'])}" for m in r["matches"]))
+PY
+)
+table=$(awk '/^match/ {o = $6 == "OUTCOME_RED_WIN" ? "red_win" : $6 == "OUTCOME_BLUE_WIN" ? "blue_win" : "draw"; printf "%s %s %s 6 ", $2, o, $8}' "$run/a/bridge.log")
+echo "--results: $json"
+[[ -n "$json" && "$json " == "$table" ]]
+check "--results has every match's outcome and length, and the figures of its 6 agents" $?
+expect 2 "--results $run/nowhere/r.json: folder $run/nowhere does not exist" -- \
+  "$bin/swarm-launch" tests/agent/pfsm-template.yaml --results "$run/nowhere/r.json"
+
 leftovers $d1
 check "no process left after the matches" $?
 

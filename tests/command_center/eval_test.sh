@@ -7,6 +7,8 @@
 #     games; wins = both + only one), and results.md has the paired comparison.
 #  4. swarm play takes a network or a linear policy per side, and its oscillations per agent
 #     are eval's (one definition).
+#  5. --dds plays the games through swarm launch (lockstep) and reads launch's --results
+#     file: the same outcomes, lengths and shots as in process on the same seeds and side.
 # Usage: eval_test.sh BIN_DIR SOURCE_DIR
 set -u
 source "$2/tests/support/checks.sh"
@@ -91,6 +93,18 @@ eval_osc=$(awk -F'|' '/^\| fsm \| 3v3/ {gsub(/ /, "", $13); print $13}' "$run/os
 echo "oscillations per agent, FSM as red, seeds 1-4: play $play_osc, eval $eval_osc"
 [[ -n "$play_osc" && "$play_osc" == "$eval_osc" ]]
 check "play and eval report the same oscillations per agent" $?
+
+# 5. Through the DDS processes (issue #18): launch's results file, not its logs.
+eval_ --dds --deciders pfsm-drl --sizes 3 --games 3 --seed 1 --domain 151 -o "$run/dds" > "$run/dds.out" 2>&1
+check "eval --dds runs" $?
+json=$(ls "$run"/dds/dds/*/results.json 2>/dev/null | head -1)
+[[ -n "$json" ]] && grep -q '"format": "swarm-launch-results"' "$json"
+check "eval --dds had launch write its results file" $?
+eval_ --deciders pfsm-drl --sizes 3 --games 3 --seed 1 --sides red -o "$run/local"
+dds_games=$(col "$run/dds/games.csv" seed side outcome ticks shots)
+echo "over DDS: $(tr '\n' ' ' <<<"$dds_games")"
+[[ $(wc -l <<<"$dds_games") -eq 3 && "$dds_games" == "$(col "$run/local/games.csv" seed side outcome ticks shots)" ]]
+check "eval --dds: the in-process outcomes, lengths and shots of the same seeds" $?
 
 echo "eval_test: $passes passed, $failures failed"
 [[ $failures -eq 0 ]]
