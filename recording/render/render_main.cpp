@@ -35,7 +35,7 @@ std::string scenario_path(const std::string& flag, const std::string& recorded) 
 }
 
 struct Options {
-  std::string file, out, scenario_file, timeline, log_level = "info";
+  std::string file, out, scenario_file, timeline, time, log_level = "info";
   double fps = 10, start_s = 0, duration_s = 0;
   bool start_given = false;  // --start (else frames begin when every vehicle has a pose)
   int width_px = 1280;
@@ -47,13 +47,18 @@ struct Options {
     app.add_option("--scenario", scenario_file,
                    "scenario YAML (default: deploy/scenarios/NAME.yaml for the scenario the match status names, "
                    "else paper-3v3)");
-    app.add_option("--fps", fps, "frames per second of recording time")->capture_default_str()->check(CLI::Range(0.1, 240.0));
+    app.add_option("--time", time,
+                   "the time frames and the timeline follow: sim (the recorded sim clock: a lockstep match at its "
+                   "simulated length; without the clock the match status's ticks) or log (the recorder's receive "
+                   "time). Default: sim when the recording has either, else log");
+    app.add_option("--fps", fps, "frames per second of that time")->capture_default_str()->check(CLI::Range(0.1, 240.0));
     app.add_option("--width", width_px, "frame width in pixels (height follows the arena)")
         ->capture_default_str()
         ->check(CLI::Range(320, 7680));
-    app.add_option("--start", start_s, "seconds into the recording of the first frame (default: when every vehicle has a pose)")
+    app.add_option("--start", start_s, "seconds of that time into the recording of the first frame (default: when every "
+                                       "vehicle has a pose)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--duration", duration_s, "seconds of recording to draw (0: to the end)")
+    app.add_option("--duration", duration_s, "seconds of that time to draw (0: to the end)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     app.add_option("--timeline", timeline, "also draw the PFSM state timeline per agent into this .png");
@@ -87,47 +92,61 @@ swarm::render::Replay load_checked_replay(const Options& o) {
   if (!o.timeline.empty() && replay.states.empty())
     throw Error(fmt::format("--timeline {}: {} has no AgentState (swarm/agent/state): no PFSM states to plot",
                             o.timeline, o.file));
-  const double span_s = replay.duration_s();
-  if (!o.out.empty() && o.start_s > span_s)
-    throw Error(fmt::format("--start {}: past the end of {} ({:.3f} s of recording)", o.start_s, o.file, span_s));
   return replay;
 }
 
-void write_timeline(const Options& o, const swarm::render::Replay& replay) {
+// --time, or sim when the recording has the sim clock; --start checked against the axis.
+swarm::render::TimeAxis time_axis(const Options& o, const swarm::render::Replay& replay) {
+  using swarm::render::TimeBase;
+  const bool has_sim = !replay.clocks.empty() || !replay.statuses.empty();
+  const auto base = !o.time.empty() ? swarm::render::parse_time_base(o.time, "--time")
+                    : has_sim       ? TimeBase::sim
+                                    : TimeBase::log;
+  if (base == TimeBase::sim && !has_sim)
+    throw Error(fmt::format("--time sim: {} has no sim clock (swarm/sim/clock) or match status (swarm/world/status): "
+                            "use --time log",
+                            o.file));
+  swarm::render::TimeAxis axis(replay, base);
+  if (!o.out.empty() && o.start_s > axis.span_s())
+    throw Error(fmt::format("--start {}: past the end of {} ({:.3f} s of {} time)", o.start_s, o.file, axis.span_s(),
+                            swarm::render::to_string(base)));
+  return axis;
+}
+
+void write_timeline(const Options& o, const swarm::render::Replay& replay, const swarm::render::TimeAxis& axis) {
   swarm::render::TimelineStyle ts;
   ts.width_px = o.width_px;
-  auto img = swarm::render::draw_timeline(replay, ts);
+  auto img = swarm::render::draw_timeline(replay, axis, ts);
   if (!cv::imwrite(o.timeline, img)) throw Error(fmt::format("--timeline {}: cannot write the PNG", o.timeline));
   std::printf("render: timeline of %zu agents (%dx%d) -> %s\n", swarm::render::timeline_agents(replay).size(), img.cols,
               img.rows, o.timeline.c_str());
 }
 
 // Draws the frames into -o: exit 1 when Ctrl-C cut it short.
-int write_frames(const Options& o, const swarm::render::Replay& replay, const swarm::sim::Scenario& scenario) {
+int write_frames(const Options& o, const swarm::render::Replay& replay, const swarm::render::TimeAxis& axis,
+                 const swarm::sim::Scenario& scenario) {
   swarm::render::FrameStyle style;
   style.width_px = o.width_px;
   const swarm::render::ArenaView view(scenario.width_m, scenario.height_m, style);
   swarm::render::FrameSink sink(o.out, o.fps, view.frame_size());
   // Without --start, frames begin once every vehicle has a pose: before, there is little to draw.
-  const auto first_ns = o.start_given ? replay.start_ns + static_cast<std::uint64_t>(std::llround(o.start_s * 1e9))
-                                      : replay.first_poses_ns();
-  const auto last_ns = o.duration_s > 0
-                           ? std::min(replay.end_ns, first_ns + static_cast<std::uint64_t>(std::llround(o.duration_s * 1e9)))
-                           : replay.end_ns;
+  // Frame k shows axis time first_s + k / fps (sim time: the tick then, see TimeAxis::log_at).
+  const double first_s = o.start_given ? o.start_s : axis.at(replay.first_poses_ns());
+  const double last_s = o.duration_s > 0 ? std::min(axis.span_s(), first_s + o.duration_s) : axis.span_s();
   const auto t0 = std::chrono::steady_clock::now();
   cv::Mat frame;
   for (std::uint64_t k = 0;; ++k) {
-    const auto t = first_ns + static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * 1e9 / o.fps));
-    if (t > last_ns || swarm::cli::g_stop) break;
-    swarm::render::draw_frame(scenario, swarm::render::snapshot_at(replay, t, style.shot_fade_s), style, frame);
+    const double t = first_s + static_cast<double>(k) / o.fps;
+    if (t > last_s + 1e-9 || swarm::cli::g_stop) break;
+    swarm::render::draw_frame(scenario, swarm::render::snapshot_at(replay, axis.log_at(t), style.shot_fade_s), style,
+                              frame);
     sink.write(frame);
   }
   sink.close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("render: %zu frames %dx%d at %g fps (%.2f s of recording from %.2f s) -> %s in %.2f s\n", sink.frames(),
-              view.frame_size().width, view.frame_size().height, o.fps,
-              static_cast<double>(last_ns - std::min(last_ns, first_ns)) * 1e-9,
-              static_cast<double>(first_ns - replay.start_ns) * 1e-9, sink.describe().c_str(), wall_s);
+  std::printf("render: %zu frames %dx%d at %g fps (%.2f s of %s time from %.2f s) -> %s in %.2f s\n", sink.frames(),
+              view.frame_size().width, view.frame_size().height, o.fps, std::max(0.0, last_s - first_s),
+              std::string(swarm::render::to_string(axis.base())).c_str(), first_s, sink.describe().c_str(), wall_s);
   return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
 }
 
@@ -140,9 +159,10 @@ int run(const Options& o) {
   const auto scenario = swarm::sim::load_scenario(spath);
   if (!recorded.empty() && recorded != scenario.name)
     spdlog::warn("{} was recorded on scenario '{}', drawing it on '{}' ({})", o.file, recorded, scenario.name, spath);
-  if (!o.timeline.empty()) write_timeline(o, replay);
+  const auto axis = time_axis(o, replay);
+  if (!o.timeline.empty()) write_timeline(o, replay, axis);
   if (o.out.empty()) return swarm::cli::kExitOk;
-  return write_frames(o, replay, scenario);
+  return write_frames(o, replay, axis, scenario);
 }
 
 }  // namespace
@@ -150,8 +170,9 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"Draw a recording (MCAP) as a video (-o OUT.mp4 or OUT.avi) or PNG frames (-o FOLDER): the arena, "
                "obstacles, vehicles with heading, detection circle and attack sector, PFSM states (when AgentState "
-               "is recorded), shots, kills, clocks and match status. Frames are taken at a fixed rate of recording "
-               "time; each shows every vehicle's latest pose at or before it. --timeline draws the agents' PFSM "
+               "is recorded), shots, kills, clocks and match status. Frames are taken at a fixed rate of sim time "
+               "(the recorded sim clock, so a lockstep match renders at its simulated length) or of recording time "
+               "(--time log); each shows every vehicle's latest pose at or before it. --timeline draws the agents' PFSM "
                "states over time as a PNG.",
                "swarm render"};
   Options o;

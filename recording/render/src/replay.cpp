@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "swarm/core/error.hpp"
@@ -48,6 +49,82 @@ std::uint64_t Replay::first_poses_ns(double window_s) const {
   std::sort(firsts.begin(), firsts.end());
   const auto limit = firsts.front() + static_cast<std::uint64_t>(std::max(0.0, window_s) * 1e9);
   return *std::prev(std::upper_bound(firsts.begin(), firsts.end(), limit));
+}
+
+TimeBase parse_time_base(const std::string& text, const std::string& flag) {
+  if (text == "sim") return TimeBase::sim;
+  if (text == "log") return TimeBase::log;
+  throw Error(fmt::format("{} {}: expected sim or log", flag, text));
+}
+
+std::string_view to_string(TimeBase b) { return b == TimeBase::sim ? "sim" : "log"; }
+
+namespace {
+
+// A tick of the simulation as recorded: a SimClock, or (without any) a MatchStatus.
+struct TickPoint {
+  std::uint64_t log_ns;
+  std::uint32_t match, tick;
+  double sim_s;
+  double dt_s;  // < 0: not recorded (MatchStatus): from the spacing of the ticks
+};
+
+std::vector<TickPoint> tick_points(const Replay& r) {
+  std::vector<TickPoint> out;
+  if (!r.clocks.empty())
+    for (const auto& c : r.clocks) out.push_back({c.log_time_ns, c.msg.match_id, c.msg.tick, c.msg.sim_time_s, c.msg.dt_s});
+  else
+    for (const auto& st : r.statuses) out.push_back({st.log_time_ns, st.msg.match_id, st.msg.tick, st.msg.sim_time_s, -1});
+  return out;
+}
+
+}  // namespace
+
+TimeAxis::TimeAxis(const Replay& replay, TimeBase base)
+    : base_(base), start_ns_(replay.start_ns), end_ns_(replay.end_ns) {
+  if (base == TimeBase::log) {
+    span_s_ = replay.duration_s();
+    return;
+  }
+  const auto points = tick_points(replay);
+  if (points.empty())
+    throw Error(fmt::format("{}: no SimClock (swarm/sim/clock) or MatchStatus (swarm/world/status) recorded: no sim "
+                            "time to follow (use log time)",
+                            replay.source));
+  double offset = 0, step = 0;  // where the current match's sim time 0 is on the axis; a tick's length
+  const TickPoint* prev = nullptr;
+  for (const auto& p : points) {
+    if (prev && p.match == prev->match && p.tick == prev->tick) continue;  // a resend
+    if (!prev) {
+      offset = -p.sim_s;  // the axis starts at the first recorded tick
+    } else if (p.match != prev->match || p.sim_s < prev->sim_s) {
+      offset = clock_s_.back() + step - p.sim_s;  // a new match starts where the last one ended
+    } else if (p.dt_s < 0 && p.tick > prev->tick) {
+      step = (p.sim_s - prev->sim_s) / (p.tick - prev->tick);
+    }
+    if (p.dt_s >= 0) step = p.dt_s;
+    clock_ns_.push_back(p.log_ns);
+    clock_s_.push_back(clock_s_.empty() ? offset + p.sim_s : std::max(offset + p.sim_s, clock_s_.back()));
+    prev = &p;
+  }
+  span_s_ = clock_s_.back() + step;
+}
+
+double TimeAxis::at(std::uint64_t log_ns) const {
+  if (base_ == TimeBase::log) return log_ns <= start_ns_ ? 0.0 : static_cast<double>(log_ns - start_ns_) * 1e-9;
+  auto it = std::upper_bound(clock_ns_.begin(), clock_ns_.end(), log_ns);
+  return it == clock_ns_.begin() ? 0.0 : clock_s_[static_cast<std::size_t>(it - clock_ns_.begin()) - 1];
+}
+
+std::uint64_t TimeAxis::log_at(double t_s) const {
+  if (base_ == TimeBase::log)
+    return start_ns_ + static_cast<std::uint64_t>(std::llround(std::max(0.0, t_s) * 1e9));
+  // A microsecond of slack: a frame time on a tick (k / fps) shows that tick despite rounding
+  // (the clock's dt is a float).
+  auto it = std::upper_bound(clock_s_.begin(), clock_s_.end(), t_s + 1e-6);
+  if (it == clock_s_.begin()) return clock_ns_.front();
+  const auto next = static_cast<std::size_t>(it - clock_s_.begin());  // the first clock after t_s
+  return next < clock_ns_.size() ? std::max(clock_ns_[next - 1], clock_ns_[next] - 1) : end_ns_;
 }
 
 std::string Replay::scenario_name() const { return statuses.empty() ? "" : statuses.back().msg.scenario; }

@@ -54,14 +54,17 @@ std::vector<std::uint16_t> timeline_agents(const Replay& replay) {
 }
 
 cv::Mat draw_timeline(const Replay& replay, const TimelineStyle& style) {
+  return draw_timeline(replay, TimeAxis(replay, TimeBase::log), style);
+}
+
+cv::Mat draw_timeline(const Replay& replay, const TimeAxis& axis, const TimelineStyle& style) {
   const auto agents = timeline_agents(replay);
   cv::Mat img(timeline_size(agents.size(), style), CV_8UC3, style.background);
   const FrameStyle colours;
   const int x0 = style.left_px, x1 = style.width_px - style.right_px;
-  const double span_s = std::max(replay.duration_s(), 1e-3);
+  const double span_s = std::max(axis.span_s(), 1e-3);
   auto x_of = [&](std::uint64_t t_ns) {
-    double s = t_ns <= replay.start_ns ? 0.0 : static_cast<double>(t_ns - replay.start_ns) * 1e-9;
-    return x0 + static_cast<int>(std::lround(std::min(s, span_s) / span_s * (x1 - x0)));
+    return x0 + static_cast<int>(std::lround(std::min(axis.at(t_ns), span_s) / span_s * (x1 - x0)));
   };
 
   std::string title = "PFSM state per agent";
@@ -87,7 +90,7 @@ cv::Mat draw_timeline(const Replay& replay, const TimelineStyle& style) {
     for (std::size_t i = 0; i < states.size(); ++i) {
       const auto& st = states[i].msg;
       const int xa = x_of(states[i].log_time_ns);
-      const int xb = x_of(i + 1 < states.size() ? states[i + 1].log_time_ns : replay.end_ns);
+      const int xb = i + 1 < states.size() ? x_of(states[i + 1].log_time_ns) : x1;
       const int w = std::max(xb - xa, 1);
       if (!st.alive) {
         cv::rectangle(img, cv::Rect(xa, band_top, w, band_bottom - band_top), kDead, cv::FILLED);
@@ -117,7 +120,8 @@ cv::Mat draw_timeline(const Replay& replay, const TimelineStyle& style) {
     auto size = cv::getTextSize(label, kFont, 0.4, 1, &base);
     text(img, label, {x - size.width / 2, axis_y + 20}, 0.4, kInk);
   }
-  text(img, "recording time (s)", {(x0 + x1) / 2 - 70, axis_y + 40}, 0.45, kInk);
+  text(img, axis.base() == TimeBase::sim ? "sim time (s)" : "recording time (s)", {(x0 + x1) / 2 - 70, axis_y + 40},
+       0.45, kInk);
 
   // Legend: level and name of every state, and the destroyed band.
   int lx = x0;

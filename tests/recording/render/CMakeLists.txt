@@ -8,6 +8,7 @@ swarm_test(render_frame_sink_test SOURCES frame_sink_test.cpp LIBS swarm::render
 swarm_test(render_cli_test SOURCES render_cli_test.cpp LIBS swarm::render opencv_imgcodecs)
 add_dependencies(render_cli_test swarm-render)
 if(SWARM_WITH_CYCLONEDDS)
-  swarm_test(render_integration_test INTEGRATION SOURCES render_integration_test.cpp LIBS swarm::render opencv_imgcodecs)
-  add_dependencies(render_integration_test swarm-render swarm-record swarm-bridge swarm-scripted)
+  swarm_test(render_integration_test INTEGRATION SOURCES render_integration_test.cpp
+             LIBS swarm::render opencv_imgcodecs nlohmann_json::nlohmann_json)
+  add_dependencies(render_integration_test swarm-render swarm-record swarm-bridge swarm-scripted swarm-launch swarm-agent)
 endif()

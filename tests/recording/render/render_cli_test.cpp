@@ -38,12 +38,12 @@ class RenderCli : public ::testing::Test {
 TEST_F(RenderCli, HelpDescribesTheFlags) {
   auto r = test::run({test::bin("swarm-render"), "--help"}, d_.file("out.txt"));
   EXPECT_EQ(r.rc, 0);
-  for (const char* flag : {"--output", "--scenario", "--fps", "--width", "--start", "--duration", "--timeline"})
+  for (const char* flag : {"--output", "--scenario", "--time", "--fps", "--width", "--start", "--duration", "--timeline"})
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag << "\n" << r.output;
 }
 
 TEST_F(RenderCli, DrawsPngFramesAtTheFrameRateOfRecordingTime) {
-  auto r = render({d_.file("duel.mcap"), "-o", d_.file("frames")});
+  auto r = render({d_.file("duel.mcap"), "-o", d_.file("frames"), "--time", "log"});
   ASSERT_EQ(r.rc, 0) << r.output;
   // 4 s of recording at 10 fps: frames at 0, 0.1, ..., 4.0 s.
   EXPECT_EQ(files_in(d_.file("frames")), 41u) << r.output;
@@ -52,11 +52,19 @@ TEST_F(RenderCli, DrawsPngFramesAtTheFrameRateOfRecordingTime) {
   ASSERT_FALSE(first.empty());
   EXPECT_EQ(first.cols, 1280);
 
-  r = render({d_.file("duel.mcap"), "-o", d_.file("part"), "--fps", "5", "--start", "1", "--duration", "2", "--width",
-              "640"});
+  r = render({d_.file("duel.mcap"), "-o", d_.file("part"), "--time", "log", "--fps", "5", "--start", "1", "--duration",
+              "2", "--width", "640"});
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_EQ(files_in(d_.file("part")), 11u) << r.output;  // 1.0, 1.2, ..., 3.0 s
   EXPECT_EQ(cv::imread(d_.file("part/frame_000000.png")).cols, 640);
+}
+
+TEST_F(RenderCli, FollowsSimTimeByDefault) {
+  // The duel's match status: ticks 0..40 of 0.1 s, logged 0.1 s apart; the last lasts to 4.1 s.
+  auto r = render({d_.file("duel.mcap"), "-o", d_.file("frames")});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_EQ(files_in(d_.file("frames")), 42u) << r.output;  // 0, 0.1, ..., 4.1 s
+  EXPECT_NE(r.output.find("of sim time"), std::string::npos) << r.output;
 }
 
 TEST_F(RenderCli, WritesAVideoAndATimeline) {
@@ -75,7 +83,7 @@ TEST_F(RenderCli, WritesAVideoAndATimeline) {
 TEST_F(RenderCli, WorksWithoutAgentStates) {
   auto r = render({d_.file("nostate.mcap"), "-o", d_.file("f")});
   ASSERT_EQ(r.rc, 0) << r.output;
-  EXPECT_EQ(files_in(d_.file("f")), 41u);
+  EXPECT_EQ(files_in(d_.file("f")), 42u);  // sim time, as FollowsSimTimeByDefault
 }
 
 void expect_usage_error(const test::Result& r, const std::string& names) {
@@ -108,6 +116,7 @@ TEST_F(RenderCli, BadInputExitsTwoNamingTheFileOrFlag) {
   expect_usage_error(render({d_.file("duel.mcap"), "-o", d_.file("f"), "--fps", "0"}), "--fps");
   expect_usage_error(render({d_.file("duel.mcap"), "-o", d_.file("f"), "--width", "10"}), "--width");
   expect_usage_error(render({d_.file("duel.mcap"), "-o", d_.file("f"), "--start", "9"}), "--start");
+  expect_usage_error(render({d_.file("duel.mcap"), "-o", d_.file("f"), "--time", "wall"}), "--time wall: expected sim or log");
   expect_usage_error(render({d_.file("nostate.mcap"), "--timeline", d_.file("t.png")}), "AgentState");
   expect_usage_error(render({d_.file("duel.mcap"), "--timeline", d_.file("t.jpg")}), "--timeline");
   auto r = test::run({test::bin("swarm-render"), d_.file("duel.mcap"), "-o", d_.file("f"), "--scenario",

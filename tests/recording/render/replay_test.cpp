@@ -1,5 +1,6 @@
 // load_replay on synthetic recordings (what it keeps, which files it refuses and how) and
-// snapshot_at (latest pose at or before, kills per match, shots fading).
+// snapshot_at (latest pose at or before, kills per match, shots fading), and the time axis
+// frames follow (sim time match after match, or log time).
 #include "swarm/render/replay.hpp"
 
 #include <gtest/gtest.h>
@@ -118,6 +119,92 @@ TEST(Replay, FirstPosesIsWhenTheFirstRoundOfPosesIsComplete) {
   r.poses[4].push_back({ns(7.0), test::pose(4, msg::Team::red, 4, 4)});  // appears much later: not waited for
   EXPECT_EQ(r.first_poses_ns(), ns(1.002));
   EXPECT_EQ(snapshot_at(r, r.first_poses_ns()).vehicles.size(), 3u);
+}
+
+// A lockstep recording: ticks 10 ms apart on the log, 0.1 s apart in the simulation; tick 0
+// of match 1 published twice (a resend); match 2 starts again at sim time 0.
+Replay lockstep_two_matches() {
+  Replay r;
+  r.source = "two.mcap";
+  r.start_ns = 0;
+  std::uint64_t t = ns(1);
+  auto tick = [&](std::uint32_t match, std::uint32_t k) {
+    msg::SimClock c;
+    c.match_id = match;
+    c.tick = k;
+    c.sim_time_s = 0.1 * k;
+    c.dt_s = 0.1f;
+    c.lockstep = true;
+    r.clocks.push_back({t, c});
+    // the world after this tick: red 1 at x = match * 10 + tick
+    r.poses[1].push_back({t + ns(0.005), test::pose(1, msg::Team::red, 10.0 * match + k, 1)});
+    t += ns(0.01);
+  };
+  tick(1, 0);
+  r.clocks.push_back({t, r.clocks.back().msg});  // the resend
+  t += ns(0.01);
+  for (std::uint32_t k = 1; k < 10; ++k) tick(1, k);
+  for (std::uint32_t k = 0; k < 5; ++k) tick(2, k);
+  r.end_ns = t;
+  return r;
+}
+
+// (Within a microsecond: the clock's dt is a float.)
+TEST(TimeAxis, SimTimeFollowsTheClockMatchAfterMatch) {
+  const auto r = lockstep_two_matches();
+  TimeAxis sim(r, TimeBase::sim);
+  EXPECT_NEAR(sim.span_s(), 1.5, 1e-6);  // 10 ticks, then 5, of 0.1 s
+  EXPECT_NEAR(sim.at(r.clocks[0].log_time_ns), 0.0, 1e-6);
+  EXPECT_NEAR(sim.at(r.clocks[1].log_time_ns), 0.0, 1e-6);  // the resend adds nothing
+  EXPECT_NEAR(sim.at(r.clocks[11].log_time_ns), 1.0, 1e-6);  // match 2, tick 0
+  EXPECT_NEAR(sim.at(r.clocks[11].log_time_ns - 1), 0.9, 1e-6);
+  // Sim time 0.35 is tick 3 of match 1: its pose, not tick 4's.
+  EXPECT_NEAR(snapshot_at(r, sim.log_at(0.35)).vehicles.at(0).x_m, 13.0, 1e-5);
+  EXPECT_NEAR(snapshot_at(r, sim.log_at(0.4)).vehicles.at(0).x_m, 14.0, 1e-5);
+  EXPECT_NEAR(snapshot_at(r, sim.log_at(1.2)).vehicles.at(0).x_m, 22.0, 1e-5);
+  EXPECT_EQ(sim.log_at(1.5), r.end_ns);
+  // On log time the same recording lasts 0.16 s.
+  TimeAxis log(r, TimeBase::log);
+  EXPECT_NEAR(log.span_s(), 0.16 + 1.0, 1e-6);
+  EXPECT_EQ(log.log_at(0.5), ns(0.5));
+}
+
+TEST(TimeAxis, WithoutTheClockTheMatchStatusTicks) {
+  Replay r = lockstep_two_matches();
+  for (const auto& c : r.clocks) {
+    msg::MatchStatus st;
+    st.match_id = c.msg.match_id;
+    st.tick = c.msg.tick;
+    st.sim_time_s = c.msg.sim_time_s;
+    r.statuses.push_back({c.log_time_ns, st});
+  }
+  const TimeAxis with_clock(r, TimeBase::sim);
+  r.clocks.clear();
+  const TimeAxis with_status(r, TimeBase::sim);
+  EXPECT_NEAR(with_status.span_s(), with_clock.span_s(), 1e-6);
+  for (double t : {0.0, 0.35, 0.95, 1.0, 1.2, 1.45}) EXPECT_EQ(with_status.log_at(t), with_clock.log_at(t)) << t;
+}
+
+TEST(TimeAxis, SimTimeNeedsTheClock) {
+  Replay r;
+  r.source = "noclock.mcap";
+  r.end_ns = ns(2);
+  EXPECT_NO_THROW(TimeAxis(r, TimeBase::log));
+  try {
+    TimeAxis axis(r, TimeBase::sim);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("noclock.mcap: no SimClock (swarm/sim/clock) or MatchStatus"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(parse_time_base("sim", "--time"), TimeBase::sim);
+  EXPECT_EQ(parse_time_base("log", "--time"), TimeBase::log);
+  try {
+    parse_time_base("wall", "--time");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--time wall: expected sim or log");
+  }
 }
 
 TEST(ReplayErrors, MissingFileNamesIt) {

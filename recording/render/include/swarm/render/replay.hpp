@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "swarm/mcap/reader.hpp"
@@ -84,6 +85,41 @@ struct Snapshot {
   std::optional<msg::MatchStatus> status;
   std::vector<VehicleView> vehicles;    // by id
   std::vector<ShotView> shots;
+};
+
+// The time that frames and the timeline follow: the simulation's (the recorded SimClock; a
+// lockstep match runs faster than the clock on the wall, a real-time one at --speed) or the
+// recorder's log time.
+enum class TimeBase { sim, log };
+
+// "sim" or "log"; throws swarm::Error naming `flag` otherwise.
+TimeBase parse_time_base(const std::string& text, const std::string& flag);
+std::string_view to_string(TimeBase b);
+
+// A map between log time and the time of an axis, in seconds from the axis's start. Sim time
+// is the recorded SimClock's, or without one the MatchStatus's (its tick and sim time; a tick's
+// length from their spacing). The matches of the recording follow one another: each new
+// match id (or a clock going back) starts where the last one's last tick ended. A tick
+// published again (lockstep resends) counts once.
+class TimeAxis {
+ public:
+  // Throws swarm::Error naming the file when `base` is sim and the recording has neither.
+  TimeAxis(const Replay& replay, TimeBase base);
+  TimeBase base() const { return base_; }
+  // The axis's length: the log span, or the sim time from the first clock to the end of the last tick.
+  double span_s() const { return span_s_; }
+  // The axis time of a log instant (sim: that of the latest clock at or before it; 0 before the first).
+  double at(std::uint64_t log_ns) const;
+  // The log instant whose snapshot shows axis time t_s: sim: the tick of the latest clock at or
+  // before t_s, with every pose and state that came after its clock and before the next one.
+  std::uint64_t log_at(double t_s) const;
+
+ private:
+  TimeBase base_;
+  std::uint64_t start_ns_ = 0, end_ns_ = 0;
+  double span_s_ = 0;
+  std::vector<std::uint64_t> clock_ns_;  // sim: the distinct ticks, in log order
+  std::vector<double> clock_s_;          // and their axis times (non-decreasing)
 };
 
 // The arena at log time `t_ns`: each vehicle's latest pose at or before it (vehicles without
