@@ -19,6 +19,8 @@
 #include <random>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/msg/camera.hpp"
@@ -152,8 +154,12 @@ int latency(const std::string& config_file, const sp::PerceptionConfig& config, 
   std::mt19937 rng(11);
   std::vector<cv::Mat> images;
   for (int i = 0; i < 20; ++i) images.push_back(cam.render(ten_in_view(config.camera, rng)));
-  bool matched = writer.wait_matched(1, 15s) && reader.wait_matched(1, 15s);
+  // Only the camera topic can match before frames flow: swarm perception writes a vehicle's pose
+  // in that vehicle's partition ("vehicle/3", dds/topics.hpp), whose writer it makes on the
+  // first pose, so the pose reader matches once the first frames are answered (the warm-up).
+  const bool matched = writer.wait_matched(1, 15s);
   std::vector<double> got;
+  std::size_t received = 0;
   if (matched) {
     std::this_thread::sleep_for(200ms);
     for (int i = 0; i < frames + 10; ++i) {  // 10 warm-up frames, then `frames` measured, at 10 Hz
@@ -162,15 +168,34 @@ int latency(const std::string& config_file, const sp::PerceptionConfig& config, 
     }
     std::this_thread::sleep_for(300ms);
     std::lock_guard lock(m);
+    received = first_pose_ms.size();
     int k = 0;
     for (const auto& [stamp, ms] : first_pose_ms)
       if (k++ >= 10) got.push_back(ms);
   }
-  kill(child, SIGTERM);
   int status = 0;
-  waitpid(child, &status, 0);
+  const bool exited = waitpid(child, &status, WNOHANG) == child;  // before it was asked to stop
+  if (!exited) {
+    kill(child, SIGTERM);
+    waitpid(child, &status, 0);
+  }
+  auto how = [&] {
+    return WIFEXITED(status) ? fmt::format("exit code {}", WEXITSTATUS(status))
+                             : fmt::format("signal {}", WTERMSIG(status));
+  };
   if (!matched) {
-    std::printf("end-to-end latency: swarm perception did not match within 15 s\n");
+    std::printf("end-to-end latency: swarm perception's camera reader (%s) did not match the frames' writer within "
+                "15 s%s\n",
+                std::string(dds::topic::kCameraImage).c_str(),
+                exited ? fmt::format(": it ended first ({})", how()).c_str() : " (it ran on: discovery failed)");
+    return 1;
+  }
+  if (got.empty()) {
+    std::printf("end-to-end latency: swarm perception answered none of the %d frames with a pose on %s (%s; poses "
+                "received in all: %zu; reader matched: %s)\n",
+                frames, std::string(dds::topic::kPerceptionPose).c_str(),
+                exited ? ("it ended first, " + how()).c_str() : "it was running",
+                received, reader.matched() > 0 ? "yes" : "no");
     return 1;
   }
   std::printf("end-to-end latency, frame publication -> first pose received (1280x720 default camera, 10 tags, Cyclone DDS\n"

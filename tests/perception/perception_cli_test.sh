@@ -31,5 +31,15 @@ echo "$out" | grep -E "skipped|^perception frames"
 [[ $rc -eq 0 ]] && grep -q "frame 2 skipped: frame is 640x480" <<<"$out" && grep -qE "^perception frames 6 bad 1 poses 50 " <<<"$out"
 check "the folder run: 6 frames, the 640x480 one skipped, 50 poses (exit $rc)" $?
 
+# The benchmark's end-to-end part (issue #18): frames on the camera topic reach swarm perception
+# in its own process and its poses come back (they travel in per-vehicle partitions, whose
+# writers exist only once the first poses are written: the benchmark must not wait for them).
+out=$(timeout 90 "$bin/swarm-bench" perception --frames 5 --domain 148 2>&1)
+rc=$?
+echo "$out" | tail -3
+answered=$(sed -nE 's/.*: ([0-9]+) of 5 frames answered.*/\1/p' <<<"$out")
+[[ $rc -eq 0 && -n "$answered" && $answered -ge 1 ]]
+check "bench perception: the end-to-end part matches and frames are answered (exit $rc, ${answered:-0} of 5)" $?
+
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]
