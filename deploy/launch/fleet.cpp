@@ -20,8 +20,28 @@ bool is_ipv4(const std::string& a) {
   return inet_pton(AF_INET, a.c_str(), &addr) == 1;
 }
 
+constexpr const char* kProcesses = "bridge, record, monitor, center red|blue, agent N, perception CAMERA";
+
+// "perception CAMERA [config=FILE] [calibration=FILE]": the rest of the entry after the word.
+void parse_perception(const yaml::Value& n, std::istringstream& ss, FleetProcess& p) {
+  if (!(ss >> p.camera))
+    n.fail("'perception CAMERA' needs a camera: a device (/dev/video0), a video file, folder:DIR, or topic (the "
+           "bridge's synthetic camera)");
+  for (std::string word; ss >> word;) {
+    const auto eq = word.find('=');
+    const auto key = word.substr(0, eq), value = eq == std::string::npos ? "" : word.substr(eq + 1);
+    std::string* into = key == "config" ? &p.config : key == "calibration" ? &p.calibration : nullptr;
+    if (!into || eq == std::string::npos)
+      n.fail(fmt::format("unexpected '{}' after 'perception {}' (config=FILE or calibration=FILE)", word, p.camera));
+    if (value.empty()) n.fail(fmt::format("'{}=' needs a file", key));
+    if (!into->empty()) n.fail(fmt::format("'{}' given twice", key));
+    *into = value;
+  }
+}
+
 FleetProcess parse_process(const yaml::Value& n) {
-  if (!n.node().IsScalar()) n.fail("expected 'bridge', 'record', 'monitor', 'center red|blue' or 'agent N'");
+  if (!n.node().IsScalar())
+    n.fail("expected 'bridge', 'record', 'monitor', 'center red|blue', 'agent N' or 'perception CAMERA'");
   const auto text = n.text();
   std::istringstream ss(text);
   std::string word;
@@ -38,8 +58,12 @@ FleetProcess parse_process(const yaml::Value& n) {
   } else if (word == "agent") {
     p.kind = FleetProcess::Kind::agent;
     if (!(ss >> p.id) || p.id < 1) n.fail(fmt::format("'agent N' needs a vehicle id N >= 1, got '{}'", text));
+  } else if (word == "perception") {
+    p.kind = FleetProcess::Kind::perception;
+    parse_perception(n, ss, p);
+    return p;
   } else {
-    n.fail(fmt::format("unknown process '{}' (bridge, record, monitor, center red|blue, agent N)", text));
+    n.fail(fmt::format("unknown process '{}' ({})", text, kProcesses));
   }
   std::string rest;
   if (ss >> rest) n.fail(fmt::format("unexpected '{}' after '{}'", rest, word));
@@ -81,7 +105,7 @@ void read_hosts(yaml::Fields& root, Fleet& f) {
   std::set<std::string> names, addresses;
   std::set<int> agents;
   std::set<std::string> centers;
-  int bridges = 0;
+  int bridges = 0, perceptions = 0;
   for (const auto& item : root.get("hosts").items("a non-empty list of {name, address, run}", 1)) {
     auto n = item.fields("{name, address, run}");
     FleetHost h;
@@ -102,6 +126,9 @@ void read_hosts(yaml::Fields& root, Fleet& f) {
           r.fail(fmt::format("agent {} runs on two hosts", p.id));
         if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
           r.fail(fmt::format("team {}'s command center runs twice", p.team));
+        // One camera's poses per fleet (its security identity is "perception").
+        if (p.kind == FleetProcess::Kind::perception && ++perceptions > 1)
+          r.fail("perception runs twice: a fleet has one perception process");
         h.processes.push_back(p);
       }
     }
@@ -154,6 +181,13 @@ const FleetHost* center_host(const Fleet& f, const std::string& team) {
   for (const auto& h : f.hosts)
     for (const auto& p : h.processes)
       if (p.kind == FleetProcess::Kind::center && p.team == team) return &h;
+  return nullptr;
+}
+
+const FleetHost* perception_host(const Fleet& f) {
+  for (const auto& h : f.hosts)
+    for (const auto& p : h.processes)
+      if (p.kind == FleetProcess::Kind::perception) return &h;
   return nullptr;
 }
 

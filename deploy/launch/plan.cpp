@@ -22,9 +22,10 @@ void check_fleet(const Manifest& m, const Fleet& f, const FleetHost& h) {
     if (p.kind == Kind::agent && p.id > 2 * m.team_size)
       throw Error(fmt::format("{}: host {} runs agent {}, but manifest {} has {} vehicles", f.source, h.name, p.id,
                               f.manifest, 2 * m.team_size));
-  // Not yet in a fleet file: no host, partition or security identity for it.
-  if (m.perception)
-    throw Error(fmt::format("{}: manifest {} runs the perception process, which a fleet file cannot place yet",
+  // The manifest's perception process is placed by the fleet ('perception topic' on a host).
+  if (m.perception && !perception_host(f))
+    throw Error(fmt::format("{}: manifest {} runs the perception process: place it on a host ('perception topic' "
+                            "in its run list, the bridge's synthetic camera; or a camera device, video or folder)",
                             f.source, f.manifest));
   // A fleet places each command center on a host ('center red' in its run list): one for
   // every team the manifest gives a model, and none for a team without one.
@@ -103,8 +104,19 @@ class Builder {
     add("alive", secure(with(args, net_), "monitor"), false);
   }
 
+  // A manifest's on the bridge's synthetic camera; a fleet host's on its camera, config and calibration.
   void perception() {
-    if (m_.perception) add("perception", with({"perception", "--camera", "topic"}, common_), false);
+    if (!fleet_) {
+      if (m_.perception) add("perception", with({"perception", "--camera", "topic"}, common_), false);
+      return;
+    }
+    for (const auto& p : host_->processes) {
+      if (p.kind != Kind::perception) continue;
+      Args args{"perception", "--camera", p.camera};
+      if (!p.config.empty()) args = with(args, {"--config", p.config});
+      if (!p.calibration.empty()) args = with(args, {"--calibration", p.calibration});
+      add("perception", secure(with(args, common_), "perception"), false);
+    }
   }
 
   // Last: in lockstep it waits for every agent's first command, in real time it starts them together.

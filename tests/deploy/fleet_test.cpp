@@ -53,7 +53,16 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
                    "'agent N' needs a vehicle id N >= 1");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
-                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N)");
+                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N, perception CAMERA)");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception]}\n", "f.yaml"),
+                   "f.yaml:4:40: field 'hosts[1].run[0]': 'perception CAMERA' needs a camera");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic threads=2]}\n", "f.yaml"),
+                   "unexpected 'threads=2' after 'perception topic' (config=FILE or calibration=FILE)");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic config=]}\n", "f.yaml"),
+                   "'config=' needs a file");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic]}\n"
+                                       "  - {name: c, address: 10.0.0.4, run: [perception /dev/video0]}\n", "f.yaml"),
+                   "f.yaml:5:40: field 'hosts[2].run[0]': perception runs twice");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [center green]}\n", "f.yaml"),
                    "f.yaml:4:40: field 'hosts[1].run[0]': 'center T' needs a team, red or blue, got 'center green'");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [center red]}\n"
@@ -64,6 +73,20 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");
   EXPECT_ERROR_HAS(parse_fleet("name: f\n", "f.yaml"), "f.yaml:1:1: field 'hosts': missing");
   EXPECT_ERROR_HAS(load_fleet("/nonexistent.yaml"), "fleet /nonexistent.yaml: cannot open the file");
+}
+
+TEST(Fleet, PerceptionTakesItsCameraConfigAndCalibration) {
+  auto f = parse_fleet(kHead + "  - {name: base, address: 10.0.0.3, run: [record, perception /dev/video2 "
+                               "config=cam.yaml calibration=cal.yaml]}\n",
+                       "f.yaml");
+  ASSERT_NE(perception_host(f), nullptr);
+  EXPECT_EQ(perception_host(f)->name, "base");
+  const auto& p = f.host("base")->processes.at(1);
+  EXPECT_EQ(p.kind, FleetProcess::Kind::perception);
+  EXPECT_EQ(p.camera, "/dev/video2");
+  EXPECT_EQ(p.config, "cam.yaml");
+  EXPECT_EQ(p.calibration, "cal.yaml");
+  EXPECT_EQ(perception_host(parse_fleet(kHead, "f.yaml")), nullptr);
 }
 
 TEST(Fleet, HostProfilesRoundTrip) {
@@ -151,6 +174,27 @@ TEST(FleetSecurity, PermissionsFollowTheTeams) {
   EXPECT_NE(gov.find("<allow_unauthenticated_participants>false"), std::string::npos);
   EXPECT_NE(gov.find("<data_protection_kind>ENCRYPT"), std::string::npos);
   EXPECT_NE(gov.find("<discovery_protection_kind>ENCRYPT"), std::string::npos);
+}
+
+TEST(FleetSecurity, PerceptionPublishesOnlyCameraPoses) {
+  auto f = parse_fleet(kHead + "  - {name: base, address: 10.0.0.3, run: [perception topic]}\n", "f.yaml");
+  const security::Participant* perception = nullptr;
+  auto list = security::participants(f, 3);
+  for (const auto& p : list)
+    if (p.name == "perception") perception = &p;
+  ASSERT_NE(perception, nullptr);
+  ASSERT_EQ(perception->publish.size(), 1u);
+  EXPECT_EQ(perception->publish[0].topics, std::vector<std::string>{"swarm/perception/pose"});
+  EXPECT_EQ(perception->publish[0].partitions, std::vector<std::string>{"vehicle/*"});  // every vehicle's
+  ASSERT_EQ(perception->subscribe.size(), 1u);
+  EXPECT_EQ(perception->subscribe[0].topics, std::vector<std::string>{"swarm/camera/image"});
+  // Nobody else publishes camera poses.
+  for (const auto& p : list)
+    for (const auto& r : p.publish)
+      for (const auto& t : r.topics)
+        if (t == "swarm/perception/pose") {
+          EXPECT_EQ(p.name, "perception");
+        }
 }
 
 TEST(FleetSecurity, MissingFilesAreNamed) {

@@ -244,7 +244,27 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
                    "host base runs 'center red', but manifest deploy/manifests/3v3-pfsm.yaml gives team red no model");
   auto camera = manifest("deploy/manifests/3v3-dropout.yaml");
   EXPECT_ERROR_HAS(make_plan(camera, &fleet, fleet.host("sim"), options()),
-                   "runs the perception process, which a fleet file cannot place yet");
+                   "runs the perception process: place it on a host ('perception topic' in its run list");
+}
+
+TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {
+  const std::string text =
+      "name: f\nmanifest: deploy/manifests/3v3-dropout.yaml\nsecurity: /sec\n"
+      "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
+      "  - {name: base, address: 10.0.0.3, run: [record, perception topic config=cam.yaml calibration=cal.yaml]}\n"
+      "  - {name: r1, address: 10.0.0.4, run: [agent 1]}\n";
+  auto f = parse_fleet(text, "f.yaml");
+  auto m = load_manifest(kSource + "/" + f.manifest);
+  auto base = make_plan(m, &f, f.host("base"), options());
+  EXPECT_EQ(names(base), (Args{"record", "perception"}));
+  EXPECT_EQ(base.processes[1].argv,
+            (Args{kBin + "/swarm-perception", "--camera", "topic", "--config", "cam.yaml", "--calibration", "cal.yaml",
+                  "--backend", "cyclone", "--domain", "0", "--scenario", "deploy/scenarios/dropout-3v3.yaml",
+                  "--team-size", "3", "--log-level", "info", "--network", kRun + "/network.yaml", "--security",
+                  "/sec/perception"}));
+  // Nowhere else: not on the sim host, although the manifest asks for perception.
+  EXPECT_EQ(names(make_plan(m, &f, f.host("sim"), options())), (Args{"bridge"}));
+  EXPECT_EQ(names(make_plan(m, &f, f.host("r1"), options())), (Args{"agent-01"}));
 }
 
 TEST(FleetPlanText, DiscoveryServerFirstAndSecureParticipants) {

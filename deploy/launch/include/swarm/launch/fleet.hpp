@@ -14,10 +14,14 @@
 namespace swarm::launch {
 
 struct FleetProcess {
-  enum class Kind { bridge, agent, record, monitor, center };  // monitor: `swarm alive`; center: `swarm center`
+  // monitor: `swarm alive`; center: `swarm center`; perception: `swarm perception` (camera poses)
+  enum class Kind { bridge, agent, record, monitor, center, perception };
   Kind kind = Kind::agent;
   int id = 0;        // agent: the vehicle id (1..2 * team_size, red first)
   std::string team;  // center: red or blue (a pfsm-drl team with a model in the manifest)
+  // perception: its --camera (a device, a video file, folder:DIR, or topic: the bridge's
+  // synthetic camera) and, when given, its --config and --calibration
+  std::string camera, config, calibration;
 };
 
 struct FleetHost {
@@ -47,6 +51,8 @@ struct Fleet {
 
 // The host that runs team `team`'s command center, or nullptr.
 const FleetHost* center_host(const Fleet& f, const std::string& team);
+// The host that runs `swarm perception`, or nullptr.
+const FleetHost* perception_host(const Fleet& f);
 
 // Throws swarm::Error ("fleet.yaml:12:5: field 'hosts[3].run': ...").
 Fleet load_fleet(const std::string& path);
