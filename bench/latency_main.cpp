@@ -485,8 +485,12 @@ struct Commands {
   void add(CLI::App& app) {
     swarm::cli::add_log_flag(app, log_level);
     latency = app.add_subcommand("latency", "round trip of a 16-byte sample for each vendor pair, with UDP and vendor baselines");
-    latency->add_option("--samples", samples, "round trips measured per pair")->capture_default_str();
-    latency->add_option("--warmup", warmup, "round trips discarded first")->capture_default_str();
+    latency->add_option("--samples", samples, "round trips measured per pair")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kSamples));
+    latency->add_option("--warmup", warmup, "round trips discarded first")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kSamples.hi}));
     latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
     sim = app.add_subcommand("sim", "simulation core steps/s (3v3, 10v10, 50v50) and lockstep ticks/s over DDS");
     sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
@@ -494,7 +498,9 @@ struct Commands {
     sim->add_option("--ticks", lockstep_ticks, "lockstep ticks per match")->capture_default_str();
     perception = app.add_subcommand("perception", "AprilTag detection + pose ms per frame (640x480, 1280x720; 1 and 2 threads) and end-to-end latency through swarm perception");
     perception->add_option("--config", perception_config, "perception config")->capture_default_str();
-    perception->add_option("--frames", perception_frames, "frames per measurement")->capture_default_str();
+    perception->add_option("--frames", perception_frames, "frames per measurement")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kSamples));
     perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")->capture_default_str();
     compare = app.add_subcommand("replay-compare",
                                  "a recording vs a recording of its replay: same sample stream? timing errors");

@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
   app.add_option("--team", team_name, "red or blue")->required();
   app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm or ifelse")->capture_default_str();
   app.add_option("--policy", policy_file, "pfsm-rl: the linear policy file (default: the rule template)");
-  app.add_option("--decision-period", o.config.decision_period_s, "seconds of sim time between decisions")->capture_default_str();
+  app.add_option("--decision-period", o.config.decision_period_s, "seconds of sim time between decisions")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
   app.add_option("--pose-timeout", o.fusion.mocap_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
       ->capture_default_str();
   app.add_option("--camera-timeout", o.fusion.camera_timeout_s, "a camera pose older than this (sim s) is not used")

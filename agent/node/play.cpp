@@ -82,8 +82,10 @@ int play_command(int argc, char** argv, NetworkServers* networks) {
   red.add(app);
   blue.add(app);
   app.add_option("--seed", seed, "seed of the first match")->capture_default_str();
-  app.add_option("--matches", matches, "matches to play")->capture_default_str();
-  app.add_option("--decision-period", period_s, "seconds of sim time between decisions")->capture_default_str();
+  app.add_option("--matches", matches, "matches to play")->capture_default_str()->check(swarm::cli::in_range(swarm::limits::kMatches));
+  app.add_option("--decision-period", period_s, "seconds of sim time between decisions")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
   app.add_flag("--quiet", quiet, "only the summary");
   app.add_flag("--timing", timing, "measure each agent's tick (decision, action, DWA): median and p99");
   app.add_option("--trace", trace_path,

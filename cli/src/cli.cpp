@@ -5,6 +5,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <charconv>
+#include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -96,7 +99,60 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   } catch (const Error& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << "\n";
     return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << app.get_name() << ": internal error: " << e.what() << "\n";
+    return kExitFailed;
+  } catch (...) {
+    std::cerr << app.get_name() << ": internal error (not a std::exception)\n";
+    return kExitFailed;
   }
+}
+
+namespace {
+
+// The whole of `s` as a T, or an error text.
+template <class T>
+std::string parse_whole(const std::string& s, T& v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    char* end = nullptr;
+    errno = 0;
+    v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size()) return fmt::format("'{}' is not a number", s);
+    if (!std::isfinite(v)) return fmt::format("'{}' is not a finite number", s);
+  } else {
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec == std::errc::result_out_of_range) return fmt::format("'{}' is out of range", s);
+    if (ec != std::errc() || p != s.data() + s.size()) return fmt::format("'{}' is not an integer", s);
+  }
+  return {};
+}
+
+template <class T>
+CLI::Validator range_validator(Range<T> r) {
+  return CLI::Validator(
+      [r](std::string& text) -> std::string {
+        T v{};
+        if (auto err = parse_whole(text, v); !err.empty()) return err;
+        return r.contains(v) ? std::string() : out_of_range(v, r);
+      },
+      r.hi >= std::numeric_limits<int>::max() ? fmt::format("at least {}", r.lo) : fmt::format("in [{}, {}]", r.lo, r.hi));
+}
+
+}  // namespace
+
+CLI::Validator in_range(Range<int> r) { return range_validator(r); }
+CLI::Validator in_range(Range<std::int64_t> r) { return range_validator(r); }
+CLI::Validator in_range(Range<double> r) { return range_validator(r); }
+
+void make_output_dir(const std::string& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return;
+  const auto parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw Error(fmt::format("{} {}: the folder {} does not exist", flag, path, parent.string()));
+  if (!fs::create_directory(path, ec) && ec) throw Error(fmt::format("{} {}: {}", flag, path, ec.message()));
+  if (!fs::is_directory(path, ec)) throw Error(fmt::format("{} {}: not a folder", flag, path));
 }
 
 std::vector<std::map<std::string, std::string>> read_tagged_lines(const std::string& file, const std::string& tag) {

@@ -66,8 +66,13 @@ struct Options {
                    "(the network against P^t)")
         ->expected(2)
         ->excludes(d);
-    app.add_option("--sizes", sizes, "team sizes")->delimiter(',')->capture_default_str();
-    app.add_option("--games", games, "games per player and size (seeds SEED, SEED+1, ...)")->capture_default_str();
+    app.add_option("--sizes", sizes, "team sizes")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kTeamSize));
+    app.add_option("--games", games, "games per player and size (seeds SEED, SEED+1, ...)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kMatches));
     app.add_option("--seed", seed, "first game's seed")->capture_default_str();
     app.add_option("--sides", sides,
                    "the tested player's colour: red, blue, or both (game g as red when g is even, as blue when odd, on the "
@@ -78,7 +83,9 @@ struct Options {
         ->capture_default_str();
     app.add_option("--enemy-model", enemy_model, "the enemy's network (its decider must be pfsm-drl)");
     app.add_option("--enemy-policy", enemy_policy, "the enemy's linear policy (its decider must be pfsm-rl)");
-    app.add_option("--decision-period", period_s, "seconds between decisions")->capture_default_str();
+    app.add_option("--decision-period", period_s, "seconds between decisions")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
     app.add_option("--train-logs", train_logs, "swarm train CSV logs of pfsm-drl (one per training seed) for the curves")->delimiter(',');
     app.add_option("--linear-logs", linear_logs, "the same for pfsm-rl")->delimiter(',');
     app.add_option("--config", config_file, "training config whose reward weights score the games (default: deploy/train/ppo.yaml)");
@@ -256,7 +263,7 @@ std::string wins_of(int k, int n) { return n ? fmt::format("{}/{} ({:.0f}%)", k,
 class Report {
  public:
   Report(const Options& o, const Setup& x, const swarm::sim::Scenario& s) : o_(o), x_(x) {
-    std::filesystem::create_directories(o.out_dir);
+    swarm::cli::make_output_dir(o.out_dir, "-o");
     csv_.open(o.out_dir + "/games.csv");
     if (!csv_) throw swarm::Error(o.out_dir + "/games.csv: cannot write");
     csv_ << "decider,team_size,seed,side,outcome,result,ticks,reward,shots,red_alive,blue_alive,switches_per_min,"

@@ -26,11 +26,13 @@ struct Options {
     app.add_option("--config", config_file, "training config (default: deploy/train/ppo.yaml)");
     app.add_option("-o,--output", out, "checkpoint to write after every episode")->capture_default_str();
     app.add_option("--log", log_file, "per-episode CSV log (default: OUTPUT with .csv)");
-    app.add_option("--episodes", episodes, "episodes (overrides the config)");
-    app.add_option("--matches", matches, "matches per episode (overrides the config)");
-    app.add_option("--sizes", sizes, "team sizes, one per episode in turn (overrides the config)");
+    app.add_option("--episodes", episodes, "episodes (overrides the config)")->check(swarm::cli::in_range(swarm::limits::kEpisodes));
+    app.add_option("--matches", matches, "matches per episode (overrides the config)")
+        ->check(swarm::cli::in_range(swarm::limits::kMatches));
+    app.add_option("--sizes", sizes, "team sizes, one per episode in turn (overrides the config)")
+        ->check(swarm::cli::in_range(swarm::limits::kTeamSize));
     app.add_option("--seed", seed, "seed (overrides the config)");
-    app.add_option("--threads", threads, "torch threads (overrides the config)");
+    app.add_option("--threads", threads, "torch threads (overrides the config)")->check(swarm::cli::in_range(swarm::limits::kThreads));
     app.add_flag("--resume", resume, "continue from OUTPUT if it exists");
     app.add_flag("--linear", linear, "train PFSM-RL's linear policy instead of the network");
     app.add_option("--export-model", model_out, "also write the network alone (no optimiser state: smaller) at the end");
@@ -108,7 +110,7 @@ int run(Options& o) {
   auto s = o.scenario.load();
   torch::set_num_threads(config.threads);
   if (o.log_file.empty()) o.log_file = o.out.substr(0, o.out.rfind('.')) + ".csv";
-  if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
+  if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty()) swarm::cli::make_output_dir(dir.string(), "-o");
   auto csv = open_log(o);
   swarm::cc::Trainer trainer(config, s);
   spdlog::info("training {} ({}), {} episodes of {} matches, sizes {}, {} threads, against {}; checkpoint {}",

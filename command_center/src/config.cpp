@@ -12,18 +12,19 @@ void maybe(yaml::Fields& f, const char* key, int& v, int lo, int hi) { v = f.int
 
 TrainConfig load_train_config(const std::string& path, TrainConfig c) {
   yaml::Fields f(yaml::load_file(path, "training config"), path);
-  if (auto n = f.find("seed")) c.seed = static_cast<std::uint64_t>(n->integer(0, 1 << 30));
-  maybe(f, "episodes", c.episodes, 1, 1000000);
-  maybe(f, "matches_per_episode", c.matches_per_episode, 1, 100000);
+  if (auto n = f.find("seed")) c.seed = static_cast<std::uint64_t>(n->integer(limits::kSeed.lo, limits::kSeed.hi));
+  maybe(f, "episodes", c.episodes, limits::kEpisodes.lo, limits::kEpisodes.hi);
+  maybe(f, "matches_per_episode", c.matches_per_episode, limits::kMatches.lo, limits::kMatches.hi);
   if (auto n = f.find("team_sizes")) {
     c.team_sizes.clear();
-    for (const auto& x : n->items("a list of team sizes", 1)) c.team_sizes.push_back(static_cast<int>(x.integer(1, 50)));
+    for (const auto& x : n->items("a list of team sizes", 1))
+      c.team_sizes.push_back(static_cast<int>(x.integer(limits::kTeamSize.lo, limits::kTeamSize.hi)));
   }
   c.scenario = f.text_or("scenario", c.scenario);
   c.enemy = f.text_or("enemy", c.enemy);
-  maybe(f, "decision_period_s", c.decision_period_s, 0.01, 10);
-  maybe(f, "threads", c.threads, 1, 256);
-  maybe(f, "rollout_threads", c.rollout_threads, 1, 256);
+  maybe(f, "decision_period_s", c.decision_period_s, limits::kDecisionPeriodS.lo, limits::kDecisionPeriodS.hi);
+  maybe(f, "threads", c.threads, limits::kThreads.lo, limits::kThreads.hi);
+  maybe(f, "rollout_threads", c.rollout_threads, limits::kThreads.lo, limits::kThreads.hi);
   c.linear = f.boolean_or("linear", c.linear);
   if (f.has("network")) {
     auto g = f.sub("network");

@@ -102,22 +102,30 @@ int main(int argc, char** argv) {
                                       "with the fleet's discovery, domain and security");
   app.add_flag("--dry-run", dry_run,
                "print the plan: the network profile and each command line (with its environment); start nothing");
-  app.add_option("--matches", overrides.matches, "matches to play (overrides the manifest)");
-  app.add_option("--team-size", overrides.team_size, "vehicles per team (overrides the manifest)");
+  app.add_option("--matches", overrides.matches, "matches to play (overrides the manifest)")
+      ->check(swarm::cli::in_range(swarm::limits::kMatches));
+  app.add_option("--team-size", overrides.team_size, "vehicles per team (overrides the manifest)")
+      ->check(swarm::cli::in_range(swarm::limits::kTeamSize));
   app.add_option("--scenario", overrides.scenario, "scenario file (overrides the manifest)");
-  app.add_option("--max-steps", plan_options.max_steps, "time limit of a match in steps (overrides the scenario)");
-  app.add_option("--decision-period", overrides.decision_period_s, "seconds between decisions (overrides the manifest)");
-  app.add_option("--seed", overrides.seed, "seed of the first match (overrides the manifest)");
+  app.add_option("--max-steps", plan_options.max_steps, "time limit of a match in steps (overrides the scenario)")
+      ->check(swarm::cli::in_range(swarm::limits::kMaxSteps));
+  app.add_option("--decision-period", overrides.decision_period_s, "seconds between decisions (overrides the manifest)")
+      ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
+  app.add_option("--seed", overrides.seed, "seed of the first match (overrides the manifest)")
+      ->check(swarm::cli::in_range(swarm::limits::kSeed));
   app.add_option("--run-dir", run_dir, "folder for the logs (default: runs/<name>-<UTC time>)");
   app.add_option("--results", results_path, "also write the results as JSON to this file: per match outcome, length, "
                                             "survivors, shots and every agent's figures (the format: "
                                             "deploy/launch/include/swarm/launch/results.hpp)");
   app.add_option("--domain", domain, "DDS domain id (overrides the fleet's)")->capture_default_str();
   app.add_flag("--realtime", overrides.realtime, "real time instead of lockstep (overrides the manifest)");
-  app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)");
+  app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)")
+      ->check(swarm::cli::in_range(swarm::limits::kSpeed));
   app.add_flag("--record", overrides.record, "record every topic into the run folder (swarm record -a)");
   app.add_flag("--keep-going", watch.keep_going, "an agent that dies is reported, and the matches go on (its vehicle brakes)");
-  app.add_option("--timeout", watch.timeout_s, "stop everything after this many seconds")->capture_default_str();
+  app.add_option("--timeout", watch.timeout_s, "stop everything after this many seconds")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   swarm::cli::add_log_flag(app, plan_options.log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(plan_options.log_level);

@@ -31,14 +31,13 @@ Manifest load_manifest(const std::string& path) {
   Manifest m;
   m.name = f.text_or("name", "match");
   m.scenario = f.text_or("scenario", m.scenario);
-  m.team_size = f.integer_or("team_size", m.team_size, 1, 100);
-  m.matches = f.integer_or("matches", m.matches, 1, std::numeric_limits<int>::max());
-  m.seed = static_cast<std::uint64_t>(f.integer64_or("seed", static_cast<std::int64_t>(m.seed), 0, std::numeric_limits<std::int64_t>::max()));
+  m.team_size = f.integer_or("team_size", m.team_size, limits::kTeamSize);
+  m.matches = f.integer_or("matches", m.matches, limits::kMatches);
+  m.seed = static_cast<std::uint64_t>(f.integer64_or("seed", static_cast<std::int64_t>(m.seed), limits::kSeed));
   m.lockstep = f.boolean_or("lockstep", m.lockstep);
-  constexpr double kAny = std::numeric_limits<double>::infinity();  // checked where used
-  m.speed = f.number_or("speed", m.speed, -kAny, kAny);
+  m.speed = f.number_or("speed", m.speed, limits::kSpeed);
   m.backend = f.choice_or("backend", m.backend, {"fast", "cyclone"});
-  m.decision_period_s = f.number_or("decision_period_s", m.decision_period_s, -kAny, kAny);
+  m.decision_period_s = f.number_or("decision_period_s", m.decision_period_s, limits::kDecisionPeriodS);
   m.record = f.boolean_or("record", m.record);
   m.perception = f.boolean_or("perception", m.perception);
   m.red = team(f, "red", m.red);

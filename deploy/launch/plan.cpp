@@ -204,6 +204,14 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
   b.monitor();
   b.perception();
   b.bridge();
+  // Each process is a DDS participant; one host holds about 120 in a domain (the RTPS port
+  // mapping; our Cyclone profile probes participant indices up to 127).
+  constexpr std::size_t kMaxParticipantsPerHost = 120;
+  if (plan.processes.size() > kMaxParticipantsPerHost)
+    throw Error(fmt::format("team size {}: {} processes on {}, more than the {} DDS participants one host holds in "
+                            "a domain; place the agents on several hosts (a fleet file) or play fewer",
+                            plan.manifest.team_size, plan.processes.size(), host ? "host " + host->name : "this host",
+                            kMaxParticipantsPerHost));
   return plan;
 }
 

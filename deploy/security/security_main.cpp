@@ -83,7 +83,8 @@ int init(const std::string& fleet_path, const std::string& out_dir, int days, bo
   fs::path dir(out_dir);
   if (fs::exists(dir / "ca") && !force)
     throw swarm::Error(fmt::format("--out {}: already holds a fleet's CAs (--force makes new ones)", out_dir));
-  fs::create_directories(dir / "ca");
+  swarm::cli::make_output_dir(out_dir, "--out");
+  swarm::cli::make_output_dir((dir / "ca").string(), "--out");
   fs::permissions(dir / "ca", fs::perms::owner_all, fs::perm_options::replace);
   const fs::path log = dir / "ca/openssl.log";
   fs::remove(log);
@@ -103,7 +104,7 @@ int init(const std::string& fleet_path, const std::string& out_dir, int days, bo
   auto list = swarm::security::participants(fleet, manifest.team_size);
   for (const auto& p : list) {
     fs::path pd = dir / p.name;
-    fs::create_directories(pd);
+    swarm::cli::make_output_dir(pd.string(), "--out");
     openssl({"req", "-new", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-keyout",
              (pd / "key.pem").string(), "-out", (dir / "ca" / (p.name + ".csr")).string(), "-subj",
              fmt::format("/O=swarm/CN={}", p.name)},

@@ -22,9 +22,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--red-partition", o.red_partition, "partition of red's commands")->capture_default_str();
   app.add_option("--blue-partition", o.blue_partition, "partition of blue's commands")->capture_default_str();
-  app.add_option("--speed", o.speed, "real time: sim seconds per wall second")->capture_default_str();
+  app.add_option("--speed", o.speed, "real time: sim seconds per wall second")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kSpeed));
   app.add_option("--decision-period", o.decision_period_s,
-                 "the agents' decision period (sim s): the round trip on decision ticks is also given per team");
+                 "the agents' decision period (sim s): the round trip on decision ticks is also given per team")
+      ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
   app.add_flag("--start-together", o.start_together,
                "real time: the first tick waits (up to --start-timeout) for every vehicle's command");
   scenario.add(app);

@@ -70,6 +70,30 @@ expect 2 "governance.p7s is missing" -- "$bin/swarm" echo swarm/mocap/pose --sec
 expect 2 "A subcommand is required" -- "$bin/swarm" security
 printf 'name: x\nmanifest: nope.yaml\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge]}\n' > "$run/f2.yaml"
 expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" security init "$run/f2.yaml" --out "$run/sec"
+# One range per value, whether a file or a flag sets it (swarm/core/limits.hpp, issue #17):
+# the same words, exit 2, the flag or the field named; nothing runs, nothing is created.
+expect 2 "--team-size: 0 is out of range [1, 500]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --team-size 0 --dry-run
+printf 'name: x\nteam_size: 0\n' > "$run/m0.yaml"
+expect 2 "$run/m0.yaml:2:12: field 'team_size': 0 is out of range [1, 500]" -- "$bin/swarm" launch "$run/m0.yaml" --dry-run
+expect 2 "--team-size: 10000 is out of range [1, 500]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --team-size 10000
+expect 2 "team size 100: 201 processes on this host, more than the 120 DDS participants" -- \
+  "$bin/swarm" launch deploy/manifests/3v3.yaml --team-size 100 --dry-run
+expect 2 "--matches: 0 is out of range [1, 10000000]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --matches 0
+expect 2 "--seed: must be at least 0, got -1" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --seed -1
+expect 2 "--timeout: -1 is out of range [0, 10000000]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --timeout -1
+expect 2 "--decision-period: 'nan' is not a finite number" -- "$bin/swarm" play --decision-period nan
+expect 2 "--decision-period: 0 is out of range [0.01, 60]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --decision-period 0
+printf 'name: x\ndecision_period_s: .nan\n' > "$run/m1.yaml"
+expect 2 "field 'decision_period_s': nan is out of range [0.01, 60]" -- "$bin/swarm" launch "$run/m1.yaml" --dry-run
+expect 2 "--games: -1 is out of range [1, 10000000]" -- "$bin/swarm" eval --games -1 --no-plots -o "$run/ev"
+expect 2 "--sizes: -3 is out of range [1, 500]" -- "$bin/swarm" eval --sizes 3,-3 --no-plots -o "$run/ev"
+expect 2 "--episodes: 0 is out of range [1, 10000000]" -- "$bin/swarm" train --episodes 0 -o "$run/t0.pt"
+expect 2 "--threads: 0 is out of range [1, 64]" -- "$bin/swarm" center --team red --threads 0 --model deploy/models/pfsm-drl.pt
+expect 2 "--samples: -1 is out of range [1, 100000000]" -- "$bin/swarm" bench latency --samples -1
+expect 2 "-o $run/no/such/x: the folder $run/no/such does not exist" -- "$bin/swarm" eval -o "$run/no/such/x" --no-plots
+[[ ! -e $run/no ]]
+check "a refused output folder creates nothing" $?
+expect 2 "--out /proc/swarm-x: No such file or directory" -- "$bin/swarm" security init deploy/fleets/lan-3v3.yaml --out /proc/swarm-x
 # Two processes, two vendors: echo on one prints what the demo talker on the other writes.
 expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone
 expect 0 "received 3 samples from the cyclone talker" -- "$bin/swarm" demo --count 3 --talker cyclone --listener fast

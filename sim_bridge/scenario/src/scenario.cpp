@@ -70,7 +70,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
       auto t = f.sub("teams");
       for (auto [name, team] : {std::pair{"red", &s.red}, std::pair{"blue", &s.blue}}) {
         auto tf = t.sub(name);
-        team->count = tf.integer("count", 1, 500);
+        team->count = tf.integer("count", limits::kTeamSize);
         team->start = read_starts(tf.get("start"));
       }
     }
@@ -96,7 +96,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
     {
       auto t = f.sub("time");
       s.dt_s = t.number("dt_s", 1e-4, 10);
-      s.max_steps = t.integer("max_steps", 1, 100'000'000);
+      s.max_steps = t.integer("max_steps", limits::kMaxSteps);
     }
     {
       auto b = f.sub("bridge");

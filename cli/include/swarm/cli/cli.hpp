@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/core/limits.hpp"
 #include "swarm/dds/participant.hpp"
 
 namespace swarm::cli {
@@ -53,7 +54,21 @@ extern std::atomic<bool> g_stop;
 void install_signal_handlers();
 
 // Parses and runs `body`, turning CLI11 errors and swarm::Error into a message on stderr
-// and exit code 2. `name` is the command as the user typed it ("swarm echo").
+// and exit code 2. `name` is the command as the user typed it ("swarm echo"). Anything else
+// thrown becomes a one-line "internal error" and exit code 1 (a bug to report: input is
+// meant to be refused before, with the field or flag named).
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+// A flag's check against a shared Range (swarm/core/limits.hpp), the file loaders' words:
+// `app.add_option("--team-size", n, "...")->check(in_range(limits::kTeamSize))` refuses
+// "--team-size 0" with "--team-size: 0 is out of range [1, 500]" (exit 2), and NaN, inf or
+// trailing text with the flag named too.
+CLI::Validator in_range(Range<int> r);
+CLI::Validator in_range(Range<std::int64_t> r);
+CLI::Validator in_range(Range<double> r);
+
+// An output folder a command writes into (`-o DIR`): made if missing, but only inside an
+// existing parent (nothing else is created); `flag` names it in the swarm::Error.
+void make_output_dir(const std::string& path, const std::string& flag);
 
 }  // namespace swarm::cli

@@ -19,8 +19,8 @@ struct ScenarioFlags {
 
   void add(CLI::App& app) {
     app.add_option("--scenario", file, "scenario file (default: deploy/scenarios/paper-3v3.yaml)");
-    app.add_option("--team-size", team_size, "vehicles per team (overrides the file)");
-    app.add_option("--max-steps", max_steps, "time limit in steps (overrides the file)");
+    app.add_option("--team-size", team_size, "vehicles per team (overrides the file)")->check(in_range(limits::kTeamSize));
+    app.add_option("--max-steps", max_steps, "time limit in steps (overrides the file)")->check(in_range(limits::kMaxSteps));
   }
   sim::Scenario load() const {
     const std::string path = file.empty() ? project_file("deploy/scenarios/paper-3v3.yaml") : file;

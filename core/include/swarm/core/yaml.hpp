@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "swarm/core/limits.hpp"
+
 namespace swarm::yaml {
 
 class Fields;
@@ -75,6 +77,13 @@ class Fields {
   std::int64_t integer64_or(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi);
   bool boolean_or(const std::string& key, bool fallback);
   std::string text_or(const std::string& key, const std::string& fallback);
+  // The same with a shared Range (swarm/core/limits.hpp): a value a flag can also set.
+  double number_or(const std::string& key, double fallback, Range<double> r) { return number_or(key, fallback, r.lo, r.hi); }
+  int integer_or(const std::string& key, int fallback, Range<int> r) { return integer_or(key, fallback, r.lo, r.hi); }
+  std::int64_t integer64_or(const std::string& key, std::int64_t fallback, Range<std::int64_t> r) {
+    return integer64_or(key, fallback, r.lo, r.hi);
+  }
+  int integer(const std::string& key, Range<int> r) { return integer(key, r.lo, r.hi); }
 
   // One of `names` ("field 'kind': expected loopback or lan, got 'wan'"): its index.
   std::size_t choice(const std::string& key, const std::vector<std::string>& names);

@@ -1,0 +1,42 @@
+// The range of every input value that both a file and a command-line flag can set, in one
+// place: the file loaders (yaml::Fields) and the flags (swarm::cli::in_range) check a value
+// against the same Range, with the same words, so `team_size: 0` in a manifest and
+// `--team-size 0` are refused alike. NaN is in no range.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace swarm {
+
+template <class T>
+struct Range {
+  T lo, hi;
+  constexpr bool contains(T v) const { return v >= lo && v <= hi; }  // false for NaN
+};
+
+// "V is out of range [LO, HI]", or for a range open at the top "must be at least LO, got V":
+// yaml::Value's words.
+template <class T>
+std::string out_of_range(T v, Range<T> r) {
+  if (r.hi >= std::numeric_limits<int>::max()) return fmt::format("must be at least {}, got {}", r.lo, v);
+  return fmt::format("{} is out of range [{}, {}]", v, r.lo, r.hi);
+}
+
+namespace limits {
+inline constexpr Range<int> kTeamSize{1, 500};                  // vehicles per team
+inline constexpr Range<int> kMatches{1, 10'000'000};            // matches, games, matches per episode
+inline constexpr Range<int> kEpisodes{1, 10'000'000};           // training episodes
+inline constexpr Range<std::int64_t> kSeed{0, std::numeric_limits<std::int64_t>::max()};
+inline constexpr Range<int> kMaxSteps{1, 100'000'000};          // a match's time limit in steps
+inline constexpr Range<double> kDecisionPeriodS{0.01, 60.0};    // sim seconds between decisions
+inline constexpr Range<double> kSpeed{0.01, 1000.0};            // real time: sim seconds per wall second
+inline constexpr Range<double> kDurationS{0.0, 1e7};            // a run's limit in seconds (0: none)
+inline constexpr Range<int> kThreads{1, 64};                    // worker threads (libtorch, rollouts)
+inline constexpr Range<int> kSamples{1, 100'000'000};           // benchmark samples and warm-up rounds
+}  // namespace limits
+
+}  // namespace swarm
