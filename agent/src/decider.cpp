@@ -173,6 +173,7 @@ LinearPolicy load_linear_policy(const std::string& path) {
   header >> magic >> version >> features;
   if (magic != "swarm-linear-policy" || version != 1)
     throw Error(fmt::format("policy {}:1: not a swarm-linear-policy 1 file", path));
+  if (std::string extra; header >> extra) throw Error(fmt::format("policy {}:1: unexpected '{}' after the header", path, extra));
   if (features != kFeatures)
     throw Error(fmt::format("policy {}:1: {} features, this build has {}", path, features, kFeatures));
   LinearPolicy p;
@@ -187,6 +188,14 @@ LinearPolicy load_linear_policy(const std::string& path) {
         throw Error(fmt::format("policy {}:{}: value {} is missing or not a finite number", path, line_no, i + 1));
       p.w[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = v;
     }
+    if (std::string extra; row >> extra)
+      throw Error(fmt::format("policy {}:{}: more than {} values (the {} weights and the bias)", path, line_no,
+                              kFeatures + 1, kFeatures));
+  }
+  while (std::getline(in, line)) {  // only blank lines may follow the last row
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+      throw Error(fmt::format("policy {}:{}: more than {} rows", path, line_no, kStates * kStates));
   }
   return p;
 }

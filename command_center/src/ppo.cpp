@@ -239,6 +239,10 @@ LoadedModel load_model(const std::string& path) {
     ar.read("net", net);
     m.net->load(net);
     m.net->eval();
+    // A diverged or damaged model would serve P that every agent rejects: refused here.
+    for (const auto& p : m.net->named_parameters())
+      if (!torch::isfinite(p.value()).all().item<bool>())
+        throw Error(fmt::format("{}: parameter '{}' holds NaN or Inf (a diverged or damaged model)", path, p.key()));
     m.version = static_cast<std::uint32_t>(read_scalar(ar, "episode"));
     return m;
   });

@@ -182,6 +182,29 @@ TEST(Deciders, LinearPolicyRoundTripsAndBadFilesAreLocated) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(path + ":2: value 4 is missing"), std::string::npos) << e.what();
   }
+  // An extra value on a row, an extra row, trailing text after the header: refused, located.
+  auto good = [&] {
+    std::ifstream in(path + ".good");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  save_linear_policy(p, path + ".good");
+  auto refused = [&](const std::string& text, const std::string& where) {
+    std::ofstream(path) << text;
+    try {
+      load_linear_policy(path);
+      ADD_FAILURE() << "accepted: " << where;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path + where), std::string::npos) << e.what();
+    }
+  };
+  const std::string text = good();
+  const auto first_row_end = text.find('\n', text.find('\n') + 1);
+  refused(text.substr(0, first_row_end) + " 7" + text.substr(first_row_end), ":2: more than 9 values");
+  refused(text + text.substr(text.find('\n') + 1, first_row_end - text.find('\n')), ":27: more than 25 rows");
+  refused("swarm-linear-policy 1 8 extra\n", ":1: unexpected 'extra' after the header");
+  std::ofstream(path) << text << "\n  \n";  // blank lines after the rows are fine
+  EXPECT_EQ(load_linear_policy(path).w, p.w);
+  std::filesystem::remove(path + ".good");
   std::filesystem::remove(path);
   EXPECT_THROW(parse_decider("mcts"), Error);
   EXPECT_EQ(parse_decider("pfsm-rl"), DeciderKind::pfsm_rl);

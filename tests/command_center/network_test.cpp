@@ -128,6 +128,29 @@ TEST(Network, TheDirectPathSeesTheClockOnlyWithNoEnemyInView) {
   }
 }
 
+// A model with a NaN weight (diverged or damaged) is refused on load, the parameter named.
+TEST(Network, AModelWithANanWeightIsRefused) {
+  test::TempDir dir;
+  cc::TrainConfig c;
+  c.network.stream_hidden = 16;
+  c.network.hidden = 32;
+  cc::Ppo ppo(c);
+  const auto path = (dir.path() / "nan.pt").string();
+  {
+    torch::NoGradGuard g;
+    auto params = ppo.net()->named_parameters();
+    params[params.keys().back()].view(-1)[0] = std::nanf("");
+  }
+  ppo.save_model(path, 1);
+  try {
+    cc::load_model(path);
+    FAIL() << "a model with a NaN weight loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": parameter '"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("holds NaN or Inf"), std::string::npos) << e.what();
+  }
+}
+
 // A model saved before the clock input (a direct path of kDirectWithoutClock inputs) still
 // loads and serves; a checkpoint of the other width is refused by name.
 TEST(Network, ModelsWithoutTheClockInputStillLoad) {
