@@ -37,7 +37,8 @@ void add_dds_flags(CLI::App& app, DdsFlags& flags) {
   app.add_option("--backend", flags.backend, "DDS vendor: fast, cyclone or inproc")
       ->capture_default_str();
   app.add_option("--domain", flags.domain, fmt::format("DDS domain id (0..{})", dds::kMaxDomainId))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(in_range(limits::kDomainId));
   app.add_option("--network", flags.network,
                  "network profile: 'loopback' (127.0.0.1 only), a profile name from "
                  "deploy/profiles/, or a .yaml file")

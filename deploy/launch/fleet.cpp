@@ -145,7 +145,7 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
   f.name = root.text_or("name", "fleet");
   f.manifest = root.text_or("manifest", f.manifest);
   f.backend = root.choice_or("backend", f.backend, {"fast", "cyclone"});
-  f.domain_id = root.integer_or("domain", f.domain_id, 0, dds::kMaxDomainId);
+  f.domain_id = root.integer_or("domain", f.domain_id, limits::kDomainId);
   read_network(root, f, marks);
   read_partitions(root, f);
   marks.security = root.find("security");

@@ -17,6 +17,7 @@
 #include "report.hpp"
 #include "supervisor.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/launch/fleet.hpp"
 #include "swarm/launch/manifest.hpp"
@@ -47,6 +48,22 @@ std::string default_run_dir(const std::string& name) {
 void print_plan(const launch::Plan& plan) {
   for (const auto& f : plan.files) std::printf("# %s\n%s", f.path.c_str(), f.text.c_str());
   for (const auto& p : plan.processes) std::printf("%s\n", launch::command_line(p).c_str());
+}
+
+// What the children would refuse at their start, refused here first with the reason: the
+// scenario (with the team size and step limit of the run, by the children's own code) and
+// every model and policy file this host's processes read.
+void preflight(const launch::Plan& plan, int max_steps) {
+  bool scenario = false;
+  for (const auto& p : plan.processes)
+    for (std::size_t i = 0; i + 1 < p.argv.size(); ++i) {
+      const auto& flag = p.argv[i];
+      if (flag == "--scenario") scenario = true;
+      if ((flag == "--model" || flag == "--policy") && !fs::is_regular_file(p.argv[i + 1]))
+        throw swarm::Error(fmt::format("{} of {}: {}: no such file (manifest {})", flag, p.name, p.argv[i + 1],
+                                       plan.manifest.name));
+    }
+  if (scenario) swarm::cli::ScenarioFlags{plan.manifest.scenario, plan.manifest.team_size, max_steps}.load();
 }
 
 // --results FILE: refused before anything starts when its folder does not exist.
@@ -117,7 +134,9 @@ int main(int argc, char** argv) {
   app.add_option("--results", results_path, "also write the results as JSON to this file: per match outcome, length, "
                                             "survivors, shots and every agent's figures (the format: "
                                             "deploy/launch/include/swarm/launch/results.hpp)");
-  app.add_option("--domain", domain, "DDS domain id (overrides the fleet's)")->capture_default_str();
+  app.add_option("--domain", domain, "DDS domain id (overrides the fleet's)")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDomainId));
   app.add_flag("--realtime", overrides.realtime, "real time instead of lockstep (overrides the manifest)");
   app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)")
       ->check(swarm::cli::in_range(swarm::limits::kSpeed));
@@ -150,6 +169,7 @@ int main(int argc, char** argv) {
     }
     if (plan.processes.empty()) throw swarm::Error(fmt::format("host {} runs nothing in {}", host_name, fleet->source));
     check_results_path(results_path);
+    preflight(plan, plan_options.max_steps);
     return run_plan(plan, run_dir, watch, results_path);
   });
 }

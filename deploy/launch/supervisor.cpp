@@ -106,9 +106,13 @@ bool ended(const Child& c, bool keep_going, int& rc) {
     return true;
   }
   spdlog::error("launch: {} (pid {}) died unexpectedly: {} (see {})", c.name, c.pid, describe_exit(c.status), c.log);
-  if (keep_going) return false;
+  // --keep-going lets the matches go on past a dead agent (its vehicle brakes) or command
+  // center (its agents decide on P^t until one is back): the run still succeeds. A dead
+  // recorder loses what was asked for, so the run fails, although the matches go on.
+  if (keep_going && c.name != "record") return false;
   rc = cli::kExitFailed;
-  return true;
+  if (keep_going) spdlog::error("launch: the run fails: the recording stopped; the matches go on (--keep-going)");
+  return !keep_going;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #     runs, see the README); a match ends with a winner; no process is left behind.
 #  2. In real time, `kill -9` of one agent mid-match: the match goes on, that vehicle brakes
 #     to a stop; Ctrl-C (SIGINT) then stops everything, with no orphans.
+#  3. With --record --keep-going, `kill -9` of the recorder: the match goes on, the run fails.
 # Usage: launch_test.sh BIN_DIR SOURCE_DIR
 set -u
 source "$2/tests/support/checks.sh"
@@ -73,6 +74,24 @@ wait $launch
 launch=""
 leftovers $d2
 check "Ctrl-C stops every process" $?
+
+# 3. --record --keep-going, kill -9 of the recorder: the match goes on, but the run fails (exit
+# 1) and says why in launch's own output.
+d3=149
+"$bin/swarm-launch" tests/agent/braking.yaml --realtime --speed 4 --keep-going --record --matches 1 --seed 1 \
+  --max-steps 300 --run-dir "$run/c" --domain $d3 --log-level warn > "$run/c.out" 2>&1 &
+launch=$!
+recorder=$(pid_of "$run/c" record)
+wait_for 20 "the recording to grow" -- test -s "$run/c/match.mcap"
+kill -9 "$recorder"
+wait $launch
+rc=$?
+launch=""
+[[ $rc -eq 1 ]] && grep -q "the run fails: the recording stopped; the matches go on" "$run/c.out" &&
+  grep -qE "^1 +OUTCOME_" "$run/c.out"
+check "a dead recorder fails the run (exit $rc), the match is played and its result printed" $?
+leftovers $d3
+check "no process left after the failed recording" $?
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -17,7 +17,7 @@ expect 0 "@final struct Motion2D" -- "$bin/swarm" topics swarm/mocap/pose --idl
 expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" topics swarm/nope
 expect 2 "unknown topic 'swarm/nope'" -- "$bin/swarm" echo swarm/nope
 expect 2 "unknown backend 'opendds'" -- "$bin/swarm" echo swarm/mocap/pose --backend opendds
-expect 2 "domain id 999 is out of range" -- "$bin/swarm" echo swarm/mocap/pose --domain 999
+expect 2 "--domain: 999 is out of range [0, 230]" -- "$bin/swarm" echo swarm/mocap/pose --domain 999
 expect 2 "refused: a vendor's default configuration" -- "$bin/swarm" echo swarm/mocap/pose --network vendor-default
 printf 'kind: lan\ninterface: eth0\ndiscovery: [multicast\n' > "$run/bad.yaml"
 expect 2 "$run/bad.yaml:4:1: malformed YAML" -- "$bin/swarm" echo swarm/mocap/pose --network "$run/bad.yaml"
@@ -94,6 +94,14 @@ expect 2 "-o $run/no/such/x: the folder $run/no/such does not exist" -- "$bin/sw
 [[ ! -e $run/no ]]
 check "a refused output folder creates nothing" $?
 expect 2 "--out /proc/swarm-x: No such file or directory" -- "$bin/swarm" security init deploy/fleets/lan-3v3.yaml --out /proc/swarm-x
+# What a child would refuse at its start, launch refuses first, with the reason in its own output.
+printf 'name: x\nred: {decider: pfsm-drl, model: %s/nope.pt}\n' "$run" > "$run/mm.yaml"
+expect 2 "--model of center-red: $run/nope.pt: no such file" -- "$bin/swarm" launch "$run/mm.yaml"
+printf 'name: x\nred: {decider: pfsm-rl, policy: %s/nope.txt}\n' "$run" > "$run/mp.yaml"
+expect 2 "--policy of agent-01: $run/nope.txt: no such file" -- "$bin/swarm" launch "$run/mp.yaml"
+printf 'name: x\nscenario: %s/no-scenario.yaml\n' "$run" > "$run/ms.yaml"
+expect 2 "scenario $run/no-scenario.yaml: cannot open the file" -- "$bin/swarm" launch "$run/ms.yaml"
+expect 2 "--domain: 999 is out of range [0, 230]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --domain 999
 # Two processes, two vendors: echo on one prints what the demo talker on the other writes.
 expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone
 expect 0 "received 3 samples from the cyclone talker" -- "$bin/swarm" demo --count 3 --talker cyclone --listener fast

@@ -37,6 +37,7 @@ inline constexpr Range<double> kSpeed{0.01, 1000.0};            // real time: si
 inline constexpr Range<double> kDurationS{0.0, 1e7};            // a run's limit in seconds (0: none)
 inline constexpr Range<int> kThreads{1, 64};                    // worker threads (libtorch, rollouts)
 inline constexpr Range<int> kSamples{1, 100'000'000};           // benchmark samples and warm-up rounds
+inline constexpr Range<int> kDomainId{0, 230};                  // DDS domain (dds::kMaxDomainId: the RTPS port mapping)
 }  // namespace limits
 
 }  // namespace swarm

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarm/core/limits.hpp"
 #include "swarm/dds/event.hpp"
 #include "swarm/dds/network_profile.hpp"
 #include "swarm/dds/qos.hpp"
@@ -34,6 +35,7 @@ Backend parse_backend(std::string_view s);
 std::vector<Backend> available_backends();
 
 constexpr int kMaxDomainId = 230;  // RTPS port mapping with 128 participants per host
+static_assert(kMaxDomainId == limits::kDomainId.hi, "one range for the domain id (swarm/core/limits.hpp)");
 
 struct ParticipantOptions {
   Backend backend = Backend::cyclonedds;
