@@ -149,11 +149,17 @@ void make_output_dir(const std::string& path, const std::string& flag) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) return;
-  const auto parent = fs::path(path).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec))
+  const fs::path p = fs::path(path).lexically_normal();
+  // Under the working directory (a relative path that stays inside it: runs/train/...) the
+  // missing folders are made; anywhere else only the last one, inside an existing parent.
+  const bool inside = p.is_relative() && !p.empty() && *p.begin() != "..";
+  const auto parent = p.parent_path();
+  if (!inside && !parent.empty() && !fs::is_directory(parent, ec))
     throw Error(fmt::format("{} {}: the folder {} does not exist", flag, path, parent.string()));
-  if (!fs::create_directory(path, ec) && ec) throw Error(fmt::format("{} {}: {}", flag, path, ec.message()));
-  if (!fs::is_directory(path, ec)) throw Error(fmt::format("{} {}: not a folder", flag, path));
+  if (inside) fs::create_directories(p, ec);
+  else fs::create_directory(p, ec);
+  if (ec) throw Error(fmt::format("{} {}: {}", flag, path, ec.message()));
+  if (!fs::is_directory(p, ec)) throw Error(fmt::format("{} {}: not a folder", flag, path));
 }
 
 std::vector<std::map<std::string, std::string>> read_tagged_lines(const std::string& file, const std::string& tag) {

@@ -93,6 +93,9 @@ expect 2 "--samples: -1 is out of range [1, 100000000]" -- "$bin/swarm" bench la
 expect 2 "-o $run/no/such/x: the folder $run/no/such does not exist" -- "$bin/swarm" eval -o "$run/no/such/x" --no-plots
 [[ ! -e $run/no ]]
 check "a refused output folder creates nothing" $?
+(cd "$run" && "$bin/swarm" eval -o out/deep/er --games 1 --sizes 3 --deciders fsm --no-plots --log-level warn > /dev/null 2>&1) &&
+  [[ -f $run/out/deep/er/results.md ]]
+check "under the working directory missing folders are made (eval -o out/deep/er)" $?
 expect 2 "--out /proc/swarm-x: No such file or directory" -- "$bin/swarm" security init deploy/fleets/lan-3v3.yaml --out /proc/swarm-x
 # What a child would refuse at its start, launch refuses first, with the reason in its own output.
 printf 'name: x\nred: {decider: pfsm-drl, model: %s/nope.pt}\n' "$run" > "$run/mm.yaml"

@@ -67,8 +67,10 @@ CLI::Validator in_range(Range<int> r);
 CLI::Validator in_range(Range<std::int64_t> r);
 CLI::Validator in_range(Range<double> r);
 
-// An output folder a command writes into (`-o DIR`): made if missing, but only inside an
-// existing parent (nothing else is created); `flag` names it in the swarm::Error.
+// An output folder a command writes into (`-o DIR`): made if missing. Under the working
+// directory (a relative path that stays inside it, as runs/train) missing parents are made
+// too; anywhere else only the folder itself, inside an existing parent (`-o /nonexistent/x`
+// creates nothing). `flag` names it in the swarm::Error.
 void make_output_dir(const std::string& path, const std::string& flag);
 
 }  // namespace swarm::cli
