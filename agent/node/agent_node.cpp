@@ -30,6 +30,20 @@ using Clock = std::chrono::steady_clock;
 
 std::chrono::milliseconds ms(double x) { return std::chrono::milliseconds(static_cast<long>(x)); }
 
+// Endpoint::wait_matched in slices of 100 ms, so that SIGTERM or SIGINT (`stop`) ends the
+// wait at once; false when stopped or timed out.
+template <class E>
+bool wait_matched_or_stop(const E& e, int n, std::chrono::milliseconds timeout, const std::atomic<bool>& stop) {
+  using namespace std::chrono_literals;
+  const auto end = Clock::now() + timeout;
+  while (!stop) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now());
+    if (left <= 0ms) return e.matched() >= n;
+    if (e.wait_matched(n, std::min(left, std::chrono::milliseconds(100)))) return true;
+  }
+  return false;
+}
+
 // The team's name, as the --team flag and the partitions spell it.
 const char* team_label(msg::Team t) { return t == msg::Team::red ? "red" : "blue"; }
 
@@ -188,20 +202,24 @@ struct AgentNode::Impl {
     in.cv.notify_all();
   }
 
-  void start_up() {
+  void start_up(const std::atomic<bool>& stop) {
     // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
     const int others = size - 1;  // teammates (states are in the team's partition)
-    if (!state_r.wait_matched(others, 10s) || !state_w.wait_matched(others, 10s))
+    if (!wait_matched_or_stop(state_r, others, 10s, stop) || !wait_matched_or_stop(state_w, others, 10s, stop)) {
+      if (stop) return;
       spdlog::warn("agent {}: not every teammate found after 10 s ({} writers, {} readers of agent states)", uid,
                    state_r.matched(), state_w.matched());
+    }
     if (o.center_wait_s > 0 && o.config.decider == DeciderKind::pfsm_drl) {
       auto wait = ms(o.center_wait_s * 1000);
-      if (!obs_w.wait_matched(1, wait) || !matrix_r.wait_matched(1, wait))
+      if (!wait_matched_or_stop(obs_w, 1, wait, stop) || !wait_matched_or_stop(matrix_r, 1, wait, stop)) {
+        if (stop) return;
         spdlog::warn("agent {}: no command center for team {} after {} s: deciding on P^t until one serves", uid, team_name,
                      o.center_wait_s);
-      else
+      } else {
         spdlog::info("agent {}: command center found", uid);
+      }
     }
   }
 
@@ -366,7 +384,7 @@ struct AgentNode::Impl {
   }
 
   void run(const std::atomic<bool>& stop, double duration_s) {
-    start_up();
+    start_up(stop);
     const auto end = Clock::now() + ms(duration_s * 1000);
     // A start-up failure's trace: no clock at all after 10 s (what DDS matched by then).
     const auto started = Clock::now();
