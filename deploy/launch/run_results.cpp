@@ -19,16 +19,16 @@ namespace {
 using Json = nlohmann::ordered_json;  // keys in the order written (the schema's)
 using Fields = std::map<std::string, std::string>;
 
-constexpr const char *kFormat = "swarm-launch-results";
+constexpr const char* kFormat = "swarm-launch-results";
 constexpr int kVersion = 1;
 
 // A field of a tagged log line, converted; the error names the log, the line's
 // tag and the key.
 template <typename T>
-T field(const Fields &f, const std::string &key, const std::string &where) {
+T field(const Fields& f, const std::string& key, const std::string& where) {
   auto it = f.find(key);
   if (it == f.end()) throw Error(fmt::format("{}: no field '{}'", where, key));
-  const std::string &s = it->second;
+  const std::string& s = it->second;
   T v{};
   if constexpr (std::is_same_v<T, std::string>) {
     return s;
@@ -46,35 +46,35 @@ T field(const Fields &f, const std::string &key, const std::string &where) {
   return v;
 }
 
-std::string outcome_name(const std::string &label, const std::string &where) {
+std::string outcome_name(const std::string& label, const std::string& where) {
   if (label == "OUTCOME_RED_WIN") return "red_win";
   if (label == "OUTCOME_BLUE_WIN") return "blue_win";
   if (label == "OUTCOME_DRAW") return "draw";
   throw Error(fmt::format("{}: field 'outcome': unknown outcome '{}'", where, label));
 }
 
-std::string team_name(const std::string &label, const std::string &where) {
+std::string team_name(const std::string& label, const std::string& where) {
   if (label == "red" || label == "TEAM_RED") return "red";
   if (label == "blue" || label == "TEAM_BLUE") return "blue";
   throw Error(fmt::format("{}: field 'team': unknown team '{}'", where, label));
 }
 
-Json team_json(const TeamEntry &t) { return {{"decider", t.decider}, {"model", t.model}, {"policy", t.policy}}; }
+Json team_json(const TeamEntry& t) { return {{"decider", t.decider}, {"model", t.model}, {"policy", t.policy}}; }
 
 // Reading JSON: each access names its path in the file.
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  const Json &at(const Json &j, const std::string &key, const std::string &path) const {
+  const Json& at(const Json& j, const std::string& key, const std::string& path) const {
     if (!j.is_object()) throw fail(path, "not an object");
     auto it = j.find(key);
     if (it == j.end()) throw fail(join(path, key), "missing");
     return *it;
   }
   template <typename T>
-  T get(const Json &j, const std::string &key, const std::string &path) const {
-    const Json &v = at(j, key, path);
+  T get(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& v = at(j, key, path);
     const auto p = join(path, key);
     if constexpr (std::is_same_v<T, std::string>) {
       if (!v.is_string()) throw fail(p, "not a string");
@@ -98,15 +98,15 @@ class Reader {
     }
     return v.get<T>();
   }
-  const Json &array(const Json &j, const std::string &key, const std::string &path) const {
-    const Json &v = at(j, key, path);
+  const Json& array(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& v = at(j, key, path);
     if (!v.is_array()) throw fail(join(path, key), "not a list");
     return v;
   }
-  Error fail(const std::string &path, const std::string &what) const {
+  Error fail(const std::string& path, const std::string& what) const {
     return Error(fmt::format("{}: {}: {}", file_, path.empty() ? "(top)" : path, what));
   }
-  static std::string join(const std::string &path, const std::string &key) {
+  static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
 
@@ -114,7 +114,7 @@ class Reader {
   std::string file_;
 };
 
-TeamEntry read_team(const Reader &r, const Json &j, const std::string &path) {
+TeamEntry read_team(const Reader& r, const Json& j, const std::string& path) {
   TeamEntry t;
   t.decider = r.get<std::string>(j, "decider", path);
   t.model = r.get<std::string>(j, "model", path);
@@ -124,14 +124,14 @@ TeamEntry read_team(const Reader &r, const Json &j, const std::string &path) {
 
 }  // namespace
 
-RunResults gather_results(const Manifest &m, const std::string &bridge_log,
-                          const std::vector<std::string> &agent_logs) {
+RunResults gather_results(const Manifest& m, const std::string& bridge_log,
+                          const std::vector<std::string>& agent_logs) {
   RunResults out;
   out.manifest = m;
   std::map<std::uint32_t, std::vector<AgentResult>> agents;
-  for (const auto &log : agent_logs) {
+  for (const auto& log : agent_logs) {
     int n = 0;
-    for (const auto &f : cli::read_tagged_lines(log, "figures")) {
+    for (const auto& f : cli::read_tagged_lines(log, "figures")) {
       const auto where = fmt::format("{}: figures line {}", log, ++n);
       try {
         AgentResult a;
@@ -146,13 +146,13 @@ RunResults gather_results(const Manifest &m, const std::string &bridge_log,
         a.rejected_p = field<std::uint64_t>(f, "rejected_p", where);
         a.overridden = f.count("overridden") ? field<double>(f, "overridden", where) : 0.0;
         agents[field<std::uint32_t>(f, "figures", where)].push_back(std::move(a));
-      } catch (const Error &e) {
+      } catch (const Error& e) {
         out.skipped.emplace_back(e.what());
       }
     }
   }
   int n = 0;
-  for (const auto &f : cli::read_tagged_lines(bridge_log, "match")) {
+  for (const auto& f : cli::read_tagged_lines(bridge_log, "match")) {
     const auto where = fmt::format("{}: match line {}", bridge_log, ++n);
     try {
       MatchResult r;
@@ -169,19 +169,28 @@ RunResults gather_results(const Manifest &m, const std::string &bridge_log,
       r.commands_due = field<int>(f, "commands_due", where);
       if (auto it = agents.find(r.match); it != agents.end()) r.agents = std::move(it->second);
       out.matches.push_back(std::move(r));
-    } catch (const Error &e) {
+    } catch (const Error& e) {
       out.skipped.emplace_back(e.what());
     }
   }
   return out;
 }
 
-std::string to_json(const RunResults &r) {
-  const auto &m = r.manifest;
+std::vector<std::string> stalled_matches(const RunResults& r) {
+  std::vector<std::string> out;
+  for (const auto& m : r.matches)
+    if (m.commands_due > 0 && 2 * static_cast<long>(m.late_commands) > m.commands_due)
+      out.push_back(fmt::format("match {} stalled: {} of {} commands late ({:.0f}%); its result is not a normal one",
+                                m.match, m.late_commands, m.commands_due, 100.0 * m.late_commands / m.commands_due));
+  return out;
+}
+
+std::string to_json(const RunResults& r) {
+  const auto& m = r.manifest;
   Json matches = Json::array();
-  for (const auto &x : r.matches) {
+  for (const auto& x : r.matches) {
     Json agents = Json::array();
-    for (const auto &a : x.agents)
+    for (const auto& a : x.agents)
       agents.push_back({{"id", a.id},
                         {"team", a.team},
                         {"decider", a.decider},
@@ -222,7 +231,7 @@ std::string to_json(const RunResults &r) {
   return j.dump(2) + "\n";
 }
 
-void write_results(const std::string &path, const RunResults &r) {
+void write_results(const std::string& path, const RunResults& r) {
   namespace fs = std::filesystem;
   const std::string tmp = path + ".tmp";
   {
@@ -236,7 +245,7 @@ void write_results(const std::string &path, const RunResults &r) {
   if (ec) throw Error(fmt::format("--results {}: {}", path, ec.message()));
 }
 
-RunResults read_results(const std::string &path) {
+RunResults read_results(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(fmt::format("{}: cannot open", path));
   Json j = Json::parse(in, nullptr, /*allow_exceptions=*/false);
@@ -246,8 +255,8 @@ RunResults read_results(const std::string &path) {
   if (const int v = r.get<int>(j, "version", ""); v != kVersion)
     throw r.fail("version", fmt::format("{} (this build reads version {})", v, kVersion));
   RunResults out;
-  const Json &m = r.at(j, "manifest", "");
-  auto &mf = out.manifest;
+  const Json& m = r.at(j, "manifest", "");
+  auto& mf = out.manifest;
   mf.name = r.get<std::string>(m, "name", "manifest");
   mf.scenario = r.get<std::string>(m, "scenario", "manifest");
   mf.team_size = r.get<int>(m, "team_size", "manifest");
@@ -258,10 +267,10 @@ RunResults read_results(const std::string &path) {
   mf.decision_period_s = r.get<double>(m, "decision_period_s", "manifest");
   mf.red = read_team(r, r.at(m, "red", "manifest"), "manifest.red");
   mf.blue = read_team(r, r.at(m, "blue", "manifest"), "manifest.blue");
-  const Json &ms = r.array(j, "matches", "");
+  const Json& ms = r.array(j, "matches", "");
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const auto p = fmt::format("matches[{}]", i);
-    const Json &x = ms[i];
+    const Json& x = ms[i];
     MatchResult mr;
     mr.match = r.get<std::uint32_t>(x, "match", p);
     mr.seed = r.get<std::uint64_t>(x, "seed", p);
@@ -276,10 +285,10 @@ RunResults read_results(const std::string &path) {
     mr.blue_shots = r.get<int>(x, "blue_shots", p);
     mr.late_commands = r.get<int>(x, "late_commands", p);
     mr.commands_due = r.get<int>(x, "commands_due", p);
-    const Json &as = r.array(x, "agents", p);
+    const Json& as = r.array(x, "agents", p);
     for (std::size_t k = 0; k < as.size(); ++k) {
       const auto q = fmt::format("{}.agents[{}]", p, k);
-      const Json &y = as[k];
+      const Json& y = as[k];
       AgentResult a;
       a.id = r.get<int>(y, "id", q);
       a.team = r.get<std::string>(y, "team", q);

@@ -79,6 +79,19 @@ TEST(Results, ADamagedLogLineIsLeftOutAndNamedTheRestKept) {
   EXPECT_NE(r.skipped[1].find("bridge.log: match line 2: no field 'sim_s'"), std::string::npos) << r.skipped[1];
 }
 
+TEST(Results, AMatchWithMostCommandsLateStalled) {
+  test::TempDir d;
+  // match 2: 5 of 3072 late (fine); match 3: 2873 of 3066 late (the forged-packet run of #17).
+  write(d.file("bridge.log"), kMatch1 + kMatch2 +
+                                  "match 3 seed 9 outcome OUTCOME_DRAW ticks 512 hash 00ef sim_s 51.2 red_alive 3 "
+                                  "blue_alive 3 red_shots 0 blue_shots 0 late_ticks 500 commands_due 3066 "
+                                  "late_commands 2873 deadline_missed 0 commands 193\n");
+  const auto r = gather_results(manifest(), d.file("bridge.log"), {});
+  const auto stalled = stalled_matches(r);
+  ASSERT_EQ(stalled.size(), 1u);
+  EXPECT_EQ(stalled[0], "match 3 stalled: 2873 of 3066 commands late (94%); its result is not a normal one");
+}
+
 TEST(Results, JsonReadsBackAsWritten) {
   test::TempDir d;
   write(d.file("bridge.log"), kMatch1 + kMatch2);

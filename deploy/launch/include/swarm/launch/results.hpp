@@ -53,6 +53,11 @@ struct RunResults {
 // writing it) is left out and named in `skipped` with the log, line and field; the rest is kept.
 RunResults gather_results(const Manifest& m, const std::string& bridge_log, const std::vector<std::string>& agent_logs);
 
+// The matches that stalled: more than half of their commands late (the bridge's
+// late_commands against commands_due), a run that cannot be reported as a normal result (forged
+// packets that froze the agents, an overloaded host). One line per such match, for the log.
+std::vector<std::string> stalled_matches(const RunResults& r);
+
 std::string to_json(const RunResults& r);
 // Writes `to_json(r)` to `path` (through a temporary file, renamed). Throws swarm::Error.
 void write_results(const std::string& path, const RunResults& r);
