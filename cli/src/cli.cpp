@@ -145,6 +145,21 @@ CLI::Validator in_range(Range<int> r) { return range_validator(r); }
 CLI::Validator in_range(Range<std::int64_t> r) { return range_validator(r); }
 CLI::Validator in_range(Range<double> r) { return range_validator(r); }
 
+namespace {
+void check_parent(const std::filesystem::path& p, const std::string& path, const std::string& flag) {
+  std::error_code ec;
+  const auto parent = p.parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw Error(fmt::format("{} {}: the folder {} does not exist", flag, path, parent.string()));
+}
+}  // namespace
+
+void check_output_file(const std::string& path, const std::string& flag) {
+  check_parent(path, path, flag);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(fmt::format("{} {}: is a folder; give a file name", flag, path));
+}
+
 void make_output_dir(const std::string& path, const std::string& flag) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -153,9 +168,7 @@ void make_output_dir(const std::string& path, const std::string& flag) {
   // Under the working directory (a relative path that stays inside it: runs/train/...) the
   // missing folders are made; anywhere else only the last one, inside an existing parent.
   const bool inside = p.is_relative() && !p.empty() && *p.begin() != "..";
-  const auto parent = p.parent_path();
-  if (!inside && !parent.empty() && !fs::is_directory(parent, ec))
-    throw Error(fmt::format("{} {}: the folder {} does not exist", flag, path, parent.string()));
+  if (!inside) check_parent(p, path, flag);
   if (inside) fs::create_directories(p, ec);
   else fs::create_directory(p, ec);
   if (ec) throw Error(fmt::format("{} {}: {}", flag, path, ec.message()));

@@ -40,8 +40,7 @@ void parse_perception(const yaml::Value& n, std::istringstream& ss, FleetProcess
 }
 
 FleetProcess parse_process(const yaml::Value& n) {
-  if (!n.node().IsScalar())
-    n.fail("expected 'bridge', 'record', 'monitor', 'center red|blue', 'agent N' or 'perception CAMERA'");
+  if (!n.node().IsScalar()) n.fail(fmt::format("expected a process ({})", kProcesses));
   const auto text = n.text();
   std::istringstream ss(text);
   std::string word;

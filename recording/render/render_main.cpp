@@ -76,9 +76,7 @@ void check_outputs(const Options& o) {
   if (o.timeline.empty()) return;
   auto ext = fs::path(o.timeline).extension().string();
   if (ext != ".png" && ext != ".PNG") throw Error(fmt::format("--timeline {}: must end in .png", o.timeline));
-  auto parent = fs::path(o.timeline).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent))
-    throw Error(fmt::format("--timeline {}: the folder {} does not exist", o.timeline, parent.string()));
+  swarm::cli::check_output_file(o.timeline, "--timeline");
 }
 
 // The recording, with warnings for what could not be read; refused where it lacks what the

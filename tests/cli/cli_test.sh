@@ -105,18 +105,19 @@ expect 2 "--policy of agent-01: $run/nope.txt: no such file" -- "$bin/swarm" lau
 printf 'name: x\nscenario: %s/no-scenario.yaml\n' "$run" > "$run/ms.yaml"
 expect 2 "scenario $run/no-scenario.yaml: cannot open the file" -- "$bin/swarm" launch "$run/ms.yaml"
 expect 2 "--domain: 999 is out of range [0, 230]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --domain 999
-# An agent waiting at start for its teammates (10 s) answers SIGTERM at once (#17): a guard
-# kills it after 3 s, so exit 0 means it stopped on the signal within that deadline.
+# An agent waiting at start for its teammates (10 s) answers SIGTERM at once (#17): it must be
+# gone within 3 s, and exit 0 (it is killed afterwards if it is not).
 "$bin/swarm-agent" --id 1 --team red --domain 152 --log-level info > "$run/agent.log" 2>&1 &
 agent=$!
 wait_for 10 "the agent's participant" -- log_has "$run/agent.log" "agent 1 \(red, fsm\): Cyclone DDS"
 kill -TERM $agent
-(sleep 3; kill -KILL $agent 2> /dev/null) &
-guard=$!
+gone() { ! kill -0 "$agent" 2> /dev/null; }
+wait_for 3 "the agent to stop on SIGTERM" -- gone
+stopped=$?
+kill -KILL $agent 2> /dev/null
 wait $agent
 rc=$?
-kill $guard 2> /dev/null
-[[ $rc -eq 0 ]]
+[[ $stopped -eq 0 && $rc -eq 0 ]]
 check "an agent waiting for its teammates stops on SIGTERM within 3 s (exit $rc)" $?
 # Two processes, two vendors: echo on one prints what the demo talker on the other writes.
 expect 0 "received 3 samples from the fast talker" -- "$bin/swarm" demo --count 3 --talker fast --listener cyclone

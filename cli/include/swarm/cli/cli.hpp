@@ -67,6 +67,10 @@ CLI::Validator in_range(Range<int> r);
 CLI::Validator in_range(Range<std::int64_t> r);
 CLI::Validator in_range(Range<double> r);
 
+// An output file a command will write (`--results FILE`, `--timeline PNG`): refused (a
+// swarm::Error naming `flag`) when its folder does not exist or the path is a folder.
+void check_output_file(const std::string& path, const std::string& flag);
+
 // An output folder a command writes into (`-o DIR`): made if missing. Under the working
 // directory (a relative path that stays inside it, as runs/train) missing parents are made
 // too; anywhere else only the folder itself, inside an existing parent (`-o /nonexistent/x`
