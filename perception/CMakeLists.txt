@@ -15,9 +15,10 @@ swarm_library(perception SOURCES
   src/tag_detector.cpp
   src/pose_estimator.cpp
   src/perception_config.cpp
-  src/localiser.cpp)
+  src/localiser.cpp
+  src/scenario_landmarks.cpp)
 target_include_directories(swarm_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(swarm_perception PUBLIC swarm::core opencv_core opencv_imgproc opencv_calib3d
+target_link_libraries(swarm_perception PUBLIC swarm::core swarm::scenario opencv_core opencv_imgproc opencv_calib3d
                                        PRIVATE apriltag::apriltag yaml-cpp fmt::fmt)
 
 swarm_library(perception_synthetic SOURCES src/synthetic_camera.cpp)

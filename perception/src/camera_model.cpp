@@ -21,6 +21,11 @@ cv::Matx33d rotation_from_rpy_deg(double roll_deg, double pitch_deg, double yaw_
   return rz * ry * rx;
 }
 
+CameraPose camera_on_vehicle(const CameraPose& mount, double x, double y, double yaw) {
+  const auto turn = rotation_from_rpy_deg(0, 0, yaw * 180 / CV_PI);
+  return {turn * mount.rotation, turn * mount.position_m + cv::Vec3d(x, y, 0)};
+}
+
 namespace {
 
 using Fail = std::function<void(const char* field, const std::string& why)>;  // throws

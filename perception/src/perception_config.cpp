@@ -21,13 +21,18 @@ PerceptionConfig load_perception_config(const std::string& path) {
     cal.fail(e.what());
   }
   constexpr double kAny = std::numeric_limits<double>::infinity();
+  c.onboard = top.has("camera_to_vehicle");
+  if (c.onboard && top.has("camera_to_arena"))
+    top.get("camera_to_vehicle").fail("a camera is fixed (camera_to_arena) or on a vehicle (camera_to_vehicle), not both");
   {
-    auto s = top.sub("camera_to_arena");
+    auto s = top.sub(c.onboard ? "camera_to_vehicle" : "camera_to_arena");
     auto pos = s.get("position_m").numbers(3, -kAny, kAny);
     auto rpy = s.get("rpy_deg").numbers(3, -kAny, kAny);
-    c.camera.pose.position_m = {pos[0], pos[1], pos[2]};
-    c.camera.pose.rotation = rotation_from_rpy_deg(rpy[0], rpy[1], rpy[2]);
+    auto& pose = c.onboard ? c.mount : c.camera.pose;
+    pose.position_m = {pos[0], pos[1], pos[2]};
+    pose.rotation = rotation_from_rpy_deg(rpy[0], rpy[1], rpy[2]);
   }
+  if (c.onboard) c.method = PoseMethod::pnp;
   if (top.has("tag")) {
     auto s = top.sub("tag");
     if (auto fam = s.find("family"); fam && fam->text() != "tag36h11") fam->fail("only tag36h11 is supported");
@@ -54,6 +59,8 @@ PerceptionConfig load_perception_config(const std::string& path) {
     auto s = top.sub("pose");
     c.method = s.choice_or<PoseMethod>("method", c.method, {{"plane", PoseMethod::plane}, {"pnp", PoseMethod::pnp}});
     c.min_quality = s.number_or("min_quality", c.min_quality, 0.0, 1.0);
+    if (c.onboard && c.method != PoseMethod::pnp)
+      s.get("method").fail("an onboard camera (camera_to_vehicle) localises from wall tags: the method is pnp");
   }
   return c;
 }

@@ -14,4 +14,16 @@ cv::Vec3d tag_point_in_arena(const TagMount& m, double vx, double vy, double yaw
   return {vx + px * std::cos(yaw) - py * std::sin(yaw), vy + px * std::sin(yaw) + py * std::cos(yaw), m.z_m};
 }
 
+cv::Matx33d landmark_rotation(const Landmark& l) {
+  const double c = std::cos(l.facing_rad), s = std::sin(l.facing_rad);
+  return {-s, 0, c,  //
+          c, 0, s,   //
+          0, 1, 0};
+}
+
+cv::Vec3d landmark_point(const Landmark& l, double tx, double ty) {
+  const double h = l.size_m / 2;
+  return cv::Vec3d(l.x_m, l.y_m, l.z_m) + landmark_rotation(l) * cv::Vec3d(tx * h, -ty * h, 0);
+}
+
 }  // namespace swarm::perception

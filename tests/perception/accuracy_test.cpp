@@ -1,7 +1,8 @@
 // Localisation accuracy on synthetic frames with known poses: the default overhead camera
 // (deploy/perception/sim-overhead.yaml), ten vehicles a frame on a jittered grid over the
 // whole arena, headings all round. Prints the error distribution; then heavy blur (graceful
-// loss: fewer detections, never a wrong pose) and a frame of the wrong size.
+// loss: fewer detections, never a wrong pose) and a frame of the wrong size. Then the onboard
+// camera (deploy/perception/sim-onboard.yaml) at random poses, localising from the wall tags.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,8 +12,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "swarm/core/error.hpp"
 #include "swarm/perception/localiser.hpp"
+#include "swarm/perception/scenario_landmarks.hpp"
 #include "swarm/perception/synthetic_camera.hpp"
+#include "swarm/sim/scenario.hpp"
 
 namespace sp = swarm::perception;
 namespace sc = swarm::perception;
@@ -126,6 +130,88 @@ TEST(Accuracy, HeavyBlurLosesDetectionsNotPoses) {
     last_rate = e.rate();
   }
   EXPECT_LT(last_rate, 0.5);  // heavy blur does lose the tags: the test can see a loss
+}
+
+// The onboard camera (deploy/perception/sim-onboard.yaml) on one vehicle at `frames` random
+// poses in deploy/scenarios/onboard-3v3.yaml (off the obstacles, headings all round), seeing
+// the scenario's wall tags; `found` counts the frames that gave a pose.
+Errors run_onboard(const sc::ImagingOptions& imaging, int frames, std::uint32_t seed) {
+  auto config = sp::load_perception_config(SWARM_SOURCE_DIR "/deploy/perception/sim-onboard.yaml");
+  auto scenario = swarm::sim::load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/onboard-3v3.yaml");
+  std::vector<std::vector<cv::Point2d>> obstacles;
+  for (const auto& o : scenario.obstacles) {
+    obstacles.emplace_back();
+    for (auto v : o.vertices()) obstacles.back().emplace_back(v.x, v.y);
+  }
+  sc::ImagingOptions im = imaging;
+  im.floor = false;
+  sc::SyntheticCamera cam(config.camera, config.tag, im, obstacles);
+  const auto landmarks = sp::landmarks_of(scenario);
+  sp::Localiser loc(config, landmarks, 1);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0, 1);
+  Errors e;
+  for (int f = 0; f < frames; ++f) {
+    swarm::sim::Vec2 p;
+    do p = {0.5 + 21 * u01(rng), 0.5 + 14 * u01(rng)};
+    while (std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(), [&](const auto& o) { return o.overlaps_disc(p, 0.4); }));
+    const double yaw = (u01(rng) * 2 - 1) * CV_PI;
+    cam.set_pose(sp::camera_on_vehicle(config.mount, p.x, p.y, yaw));
+    cv::Mat frame = cam.render({}, landmarks);
+    if (f == 0 && std::getenv("SWARM_DUMP_FRAME")) cv::imwrite(std::getenv("SWARM_DUMP_FRAME"), frame);
+    auto r = loc.process(frame);
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    ++e.expected;
+    for (const auto& fix : r.vehicles) {
+      if (fix.vehicle_id != 1) {
+        ++e.wrong_id;
+        continue;
+      }
+      ++e.found;
+      e.pos_m.push_back(std::hypot(fix.estimate.x_m - p.x, fix.estimate.y_m - p.y));
+      e.yaw_deg.push_back(std::abs(std::remainder(fix.estimate.yaw_rad - yaw, 2 * CV_PI)) * 180 / CV_PI);
+    }
+  }
+  return e;
+}
+
+TEST(Accuracy, OnboardCameraFromWallTags) {
+  auto e = run_onboard({}, 200, 5);
+  print("onboard camera, pnp on wall tags", e);
+  // The frames without a pose face an obstacle or a corner with no tag in view, or see only
+  // far tags that pin the pose too loosely (quality under pose.min_quality).
+  EXPECT_GE(e.rate(), 0.85);
+  EXPECT_EQ(e.wrong_id, 0);
+  EXPECT_LT(quantile(e.pos_m, 0.5), 0.02);
+  EXPECT_LT(quantile(e.pos_m, 0.9), 0.10);
+  EXPECT_LT(quantile(e.pos_m, 1), 0.30);
+  EXPECT_LT(quantile(e.yaw_deg, 0.9), 1.0);
+}
+
+TEST(Accuracy, OnboardCameraWithNoise) {
+  sc::ImagingOptions im;
+  im.noise_sigma = 2;
+  auto e = run_onboard(im, 100, 6);
+  print("onboard camera, noise 2", e);
+  EXPECT_GE(e.rate(), 0.8);
+  EXPECT_LT(quantile(e.pos_m, 0.5), 0.03);
+  EXPECT_LT(quantile(e.pos_m, 1), 0.40);
+}
+
+TEST(Accuracy, OnboardNeedsWallTagsAndAVehicle) {
+  auto config = sp::load_perception_config(SWARM_SOURCE_DIR "/deploy/perception/sim-onboard.yaml");
+  EXPECT_TRUE(config.onboard);
+  EXPECT_EQ(config.method, sp::PoseMethod::pnp);
+  EXPECT_THROW(sp::Localiser{config}, swarm::Error);
+  EXPECT_THROW(sp::Localiser(config, {}, 1), swarm::Error);
+  EXPECT_THROW(sp::Localiser(config, {sp::Landmark{}}, 0), swarm::Error);
+  auto fixed = sp::load_perception_config(kConfig);
+  EXPECT_THROW(sp::Localiser(fixed, {sp::Landmark{}}, 1), swarm::Error);
+  // a frame with no wall tag in it gives no pose, and no error
+  sp::Localiser loc(config, {sp::Landmark{}}, 1);
+  auto r = loc.process(cv::Mat(480, 640, CV_8UC1, cv::Scalar(150)));
+  EXPECT_TRUE(r.error.empty());
+  EXPECT_TRUE(r.vehicles.empty());
 }
 
 TEST(Accuracy, WrongFrameSizeIsRefusedWithAMessage) {

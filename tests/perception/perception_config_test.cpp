@@ -99,6 +99,40 @@ TEST(PerceptionConfig, TheDeployedFileLoads) {
   EXPECT_NEAR((c.camera.pose.rotation * cv::Vec3d(0, 0, 1))[2], -1, 1e-12);
 }
 
+TEST(PerceptionConfig, TheOnboardFileLoads) {
+  auto c = sp::load_perception_config(kDir + "sim-onboard.yaml");
+  EXPECT_TRUE(c.onboard);
+  EXPECT_EQ(c.method, sp::PoseMethod::pnp);
+  EXPECT_EQ(c.camera.intrinsics.width_px, 640);
+  // looking forward: the optical axis is the vehicle's x, the image's down is -z
+  EXPECT_NEAR((c.mount.rotation * cv::Vec3d(0, 0, 1))[0], 1, 1e-12);
+  EXPECT_NEAR((c.mount.rotation * cv::Vec3d(0, 1, 0))[2], -1, 1e-12);
+  // on a vehicle at (5, 4) facing north, the camera is 0.15 m north of it, looking north
+  auto at = sp::camera_on_vehicle(c.mount, 5, 4, CV_PI / 2);
+  EXPECT_NEAR(at.position_m[0], 5, 1e-12);
+  EXPECT_NEAR(at.position_m[1], 4.15, 1e-12);
+  EXPECT_NEAR(at.position_m[2], 0.3, 1e-12);
+  EXPECT_NEAR((at.rotation * cv::Vec3d(0, 0, 1))[1], 1, 1e-12);
+}
+
+TEST(PerceptionConfig, OnboardErrorsAreNamed) {
+  swarm::test::TempDir d;
+  write(d, "cal.yaml", kCalibration);
+  const std::string mount = "camera_to_vehicle: {position_m: [0.1, 0, 0.3], rpy_deg: [-90, 0, -90]}\n";
+  const std::string fixed = "camera_to_arena: {position_m: [1, 2, 3], rpy_deg: [180, 0, 0]}\n";
+  auto e = error_of([&] { sp::load_perception_config(write(d, "both.yaml", "calibration: cal.yaml\n" + mount + fixed)); });
+  EXPECT_NE(e.find("both.yaml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not both"), std::string::npos) << e;
+  e = error_of([&] {
+    sp::load_perception_config(write(d, "plane.yaml", "calibration: cal.yaml\n" + mount + "pose: {method: plane}\n"));
+  });
+  EXPECT_NE(e.find("plane.yaml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("pose.method"), std::string::npos) << e;
+  EXPECT_NE(e.find("pnp"), std::string::npos) << e;
+  e = error_of([&] { sp::load_perception_config(write(d, "none.yaml", "calibration: cal.yaml\n")); });
+  EXPECT_NE(e.find("camera_to_arena"), std::string::npos) << e;
+}
+
 TEST(PerceptionConfig, ErrorsNameFileLineAndField) {
   swarm::test::TempDir d;
   write(d, "cal.yaml", kCalibration);

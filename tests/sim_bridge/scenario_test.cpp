@@ -163,5 +163,41 @@ TEST(Scenario, CameraIsOffByDefaultAndReadFromItsSection) {
   EXPECT_NE(error_of(missing).find("field 'camera.config': missing"), std::string::npos) << error_of(missing);
 }
 
+TEST(Scenario, WallTagsAndOnboardCamerasAreReadAndChecked) {
+  auto s = load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/onboard-3v3.yaml");
+  ASSERT_EQ(s.wall_tags.size(), 38u);
+  EXPECT_EQ(s.wall_tags[0].id, 100);
+  EXPECT_DOUBLE_EQ(s.wall_tags[0].z_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.wall_tags[0].facing_deg, 90);
+  EXPECT_TRUE(s.onboard_camera.enabled);
+  EXPECT_FALSE(s.camera.enabled);
+  EXPECT_EQ(s.onboard_camera.vehicles, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(s.onboard_camera.camera_of(2), 102);
+  EXPECT_EQ(std::filesystem::path(s.onboard_camera.config).lexically_normal(),
+            std::filesystem::path(SWARM_SOURCE_DIR "/deploy/perception/sim-onboard.yaml").lexically_normal());
+  // the mirror turns the tags with the arena and keeps the cameras on the same vehicles
+  auto m = mirrored(s);
+  EXPECT_DOUBLE_EQ(m.wall_tags[0].x_m, 22 - 1.5);
+  EXPECT_DOUBLE_EQ(m.wall_tags[0].y_m, 15);
+  EXPECT_DOUBLE_EQ(m.wall_tags[0].facing_deg, -90);
+  EXPECT_EQ(m.onboard_camera.vehicles, (std::vector<int>{4, 5, 6}));
+
+  const std::string tags = "wall_tags:\n  tags:\n    - {id: 100, x_m: 0, y_m: 2, facing_deg: 0}\n";
+  auto e = error_of(paper_text() + "wall_tags:\n  tags:\n    - {id: 600, x_m: 0, y_m: 2, facing_deg: 0}\n");
+  EXPECT_NE(e.find("wall_tags.tags[0].id"), std::string::npos) << e;
+  e = error_of(paper_text() + "wall_tags:\n  tags:\n    - {id: 1, x_m: 30, y_m: 2, facing_deg: 0}\n");
+  EXPECT_NE(e.find("wall_tags.tags[0].x_m"), std::string::npos) << e;
+  e = error_of(paper_text() + tags + "    - {id: 100, x_m: 1, y_m: 0, facing_deg: 90}\n");
+  EXPECT_NE(e.find("used twice"), std::string::npos) << e;
+  e = error_of(paper_text() + "onboard_camera: {config: x.yaml, vehicles: [1]}\n");
+  EXPECT_NE(e.find("need wall_tags"), std::string::npos) << e;
+  e = error_of(paper_text() + tags + "onboard_camera: {config: x.yaml, vehicles: [7]}\n");
+  EXPECT_NE(e.find("onboard_camera.vehicles[0]"), std::string::npos) << e;
+  e = error_of(paper_text() + tags + "onboard_camera: {config: x.yaml, vehicles: [2, 2]}\n");
+  EXPECT_NE(e.find("listed twice"), std::string::npos) << e;
+  e = error_of(paper_text() + tags + "camera: {config: y.yaml, camera_id: 101}\nonboard_camera: {config: x.yaml, vehicles: [1]}\n");
+  EXPECT_NE(e.find("overhead camera"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace swarm::sim

@@ -1,5 +1,6 @@
 #include "swarm/sim/scenario.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -35,6 +36,41 @@ std::vector<StartBox> read_starts(const yaml::Value& v) {
   } else {
     auto f = v.fields("{x_min_m: 1, y_min_m: 1, x_max_m: 5, y_max_m: 14}");
     out.push_back(read_start_box(f));
+  }
+  return out;
+}
+
+// A `camera` or `onboard_camera` section's common fields.
+void read_camera(Fields& c, const std::string& source, SyntheticCameraSpec& out) {
+  out.enabled = true;
+  std::filesystem::path config = c.text("config");
+  if (config.is_relative()) config = std::filesystem::path(source).parent_path() / config;
+  out.config = config.lexically_normal().string();
+  out.rate_hz = c.number_or("rate_hz", out.rate_hz, 0.01, 1e3);
+  out.camera_id = c.integer_or("camera_id", out.camera_id, 0, 65535);
+  out.exposure = c.number_or("exposure", out.exposure, 0.01, 100);
+  out.blur_sigma_px = c.number_or("blur_sigma_px", out.blur_sigma_px, 0, 100);
+  out.noise_sigma = c.number_or("noise_sigma", out.noise_sigma, 0, 255);
+}
+
+// `wall_tags: {size_m, z_m, tags: [{id, x_m, y_m, facing_deg}, ...]}`: ids of tag36h11, each
+// once, inside the arena.
+std::vector<WallTag> read_wall_tags(Fields& w, const Scenario& s) {
+  std::vector<WallTag> out;
+  WallTag common;
+  common.size_m = w.number_or("size_m", common.size_m, 0.01, 10);
+  common.z_m = w.number_or("z_m", common.z_m, 0, 100);
+  for (const auto& item : w.get("tags").items("a list of tags {id, x_m, y_m, facing_deg}", 1)) {
+    auto f = item.fields("{id: 100, x_m: 0.0, y_m: 2.5, facing_deg: 0}");
+    WallTag t = common;
+    t.id = f.integer("id", 0, 586);
+    t.x_m = f.number("x_m", 0, s.width_m);
+    t.y_m = f.number("y_m", 0, s.height_m);
+    t.facing_deg = f.number("facing_deg", -360, 360);
+    t.z_m = f.number_or("z_m", t.z_m, 0, 100);
+    for (const auto& other : out)
+      if (other.id == t.id) item.fail(fmt::format("tag id {} is used twice", t.id));
+    out.push_back(t);
   }
   return out;
 }
@@ -111,15 +147,31 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
     }
     if (f.has("camera")) {
       auto c = f.sub("camera");
-      s.camera.enabled = true;
-      std::filesystem::path config = c.text("config");
-      if (config.is_relative()) config = std::filesystem::path(source).parent_path() / config;
-      s.camera.config = config.lexically_normal().string();
-      s.camera.rate_hz = c.number_or("rate_hz", s.camera.rate_hz, 0.01, 1e3);
-      s.camera.camera_id = c.integer_or("camera_id", s.camera.camera_id, 0, 65535);
-      s.camera.exposure = c.number_or("exposure", s.camera.exposure, 0.01, 100);
-      s.camera.blur_sigma_px = c.number_or("blur_sigma_px", s.camera.blur_sigma_px, 0, 100);
-      s.camera.noise_sigma = c.number_or("noise_sigma", s.camera.noise_sigma, 0, 255);
+      read_camera(c, source, s.camera);
+    }
+    if (f.has("wall_tags")) {
+      auto w = f.sub("wall_tags");
+      s.wall_tags = read_wall_tags(w, s);
+    }
+    if (f.has("onboard_camera")) {
+      auto c = f.sub("onboard_camera");
+      auto& oc = s.onboard_camera;
+      oc.camera_id = 100;
+      read_camera(c, source, oc);
+      auto list = c.get("vehicles");
+      for (const auto& v : list.items("a list of vehicle ids", 1)) {
+        const int id = static_cast<int>(v.integer(1, s.vehicle_count()));
+        if (std::find(oc.vehicles.begin(), oc.vehicles.end(), id) != oc.vehicles.end())
+          v.fail(fmt::format("vehicle {} is listed twice", id));
+        oc.vehicles.push_back(id);
+      }
+      if (s.wall_tags.empty()) list.fail("onboard cameras need wall_tags to see");
+      for (int v : oc.vehicles) {
+        if (oc.camera_of(v) > 65535)
+          list.fail(fmt::format("vehicle {}'s camera id (camera_id {} + {}) is over 65535", v, oc.camera_id, v));
+        if (s.camera.enabled && oc.camera_of(v) == s.camera.camera_id)
+          list.fail(fmt::format("vehicle {}'s camera id {} is the overhead camera's", v, oc.camera_of(v)));
+      }
     }
   }
   validate(s, source);
@@ -201,6 +253,13 @@ Scenario mirrored(const Scenario& s) {
   }
   m.red = turned(s.blue);
   m.blue = turned(s.red);
+  for (auto& t : m.wall_tags) {
+    const Vec2 q = turn.point({t.x_m, t.y_m});
+    t.x_m = q.x, t.y_m = q.y;
+    t.facing_deg = t.facing_deg > 0 ? t.facing_deg - 180 : t.facing_deg + 180;
+  }
+  // the same vehicles carry the cameras: red's k-th is blue's k-th now, and the other way
+  for (auto& v : m.onboard_camera.vehicles) v = v <= s.red.count ? v + m.red.count : v - s.red.count;
   return m;
 }
 

@@ -25,6 +25,11 @@ struct CameraPose {
   cv::Vec3d position_m{0, 0, 10};
 };
 
+// Where a camera carried by a vehicle is in the arena: `mount` is the camera-to-vehicle
+// transform (vehicle frame: x forward, y left, z up from the floor), the vehicle at (x, y)
+// heading `yaw_rad`.
+CameraPose camera_on_vehicle(const CameraPose& mount, double vehicle_x_m, double vehicle_y_m, double vehicle_yaw_rad);
+
 // roll, pitch, yaw (degrees) as R = Rz(yaw) * Ry(pitch) * Rx(roll). [180, 0, 0] looks
 // straight down with the image's top towards +y.
 cv::Matx33d rotation_from_rpy_deg(double roll_deg, double pitch_deg, double yaw_deg);

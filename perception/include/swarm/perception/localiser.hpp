@@ -1,5 +1,5 @@
 // One camera's frames in, vehicle poses out: detection, pose estimation, the tag-to-vehicle
-// id map and the quality threshold. A frame of the wrong size or type is refused with a
+// id map and the quality threshold (an onboard camera: its own vehicle's pose from the wall tags). A frame of the wrong size or type is refused with a
 // message (and nothing else changes): the caller logs it and goes on. Not thread safe.
 #pragma once
 
@@ -25,12 +25,17 @@ struct FrameResult {
 class Localiser {
  public:
   explicit Localiser(PerceptionConfig c);
+  // An onboard camera (c.onboard): it finds vehicle `vehicle_id`, the one carrying it, from
+  // `landmarks`. Throws swarm::Error when there are none or the id is not positive.
+  Localiser(PerceptionConfig c, std::vector<Landmark> landmarks, int vehicle_id);
   const PerceptionConfig& config() const { return config_; }
   // `frame`: CV_8UC1 or CV_8UC3 (BGR) of the calibration's size.
   FrameResult process(const cv::Mat& frame);
 
  private:
   PerceptionConfig config_;
+  std::vector<Landmark> landmarks_;
+  int vehicle_id_ = 0;
   TagDetector detector_;
   cv::Mat grey_;
 };

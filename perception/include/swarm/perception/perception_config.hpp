@@ -13,9 +13,14 @@
 
 namespace swarm::perception {
 
+// A camera is fixed in the arena (`camera_to_arena`: it localises the vehicles' tags) or
+// carried by a vehicle (`camera_to_vehicle`, `onboard`: it localises its own vehicle from the
+// scenario's wall tags, with the pnp method).
 struct PerceptionConfig {
   std::string calibration;  // as resolved: relative paths are against the config file's folder
   CameraModel camera;       // intrinsics from `calibration`, pose from camera_to_arena
+  bool onboard = false;     // the file has camera_to_vehicle instead
+  CameraPose mount;         // onboard: the camera-to-vehicle transform
   TagMount tag;
   int id_offset = 0;        // vehicle id = tag id + id_offset
   DetectorConfig detector;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 
 #include "swarm/perception/camera_model.hpp"
 #include "swarm/perception/tag_detector.hpp"
@@ -26,9 +27,27 @@ struct VehicleEstimate {
   double reprojection_px = 0;  // RMS over the four corners
   double height_error_m = 0;   // pnp: its tag height minus the mount's
   double side_px = 0;
+  double sigma_m = 0;          // onboard: the position's expected error (corners found to 0.3 px)
 };
+
+// An onboard fix's quality is divided by 1 + (sigma_m / this)^2: a far, lone landmark pins
+// the vehicle loosely, and says so.
+inline constexpr double kSigmaScaleM = 0.1;
 
 std::optional<VehicleEstimate> estimate_pose(const TagObservation& tag, const CameraModel& camera, const TagMount& mount,
                                              PoseMethod method);
+
+// An onboard camera's vehicle from the landmarks among `tags` (the others are ignored): each
+// landmark's square (IPPE, both of its solutions) proposes a camera pose, carried to the
+// vehicle through `mount` (camera-to-vehicle) and put on the floor; each proposal's (x, y,
+// yaw) is then fitted to every landmark corner seen (Levenberg-Marquardt on the reprojection)
+// and the best fit wins. `camera`'s own pose is not used. tag_id is the largest landmark in
+// the image, quality the weakest decode's margin times the fit over all corners and divided
+// by 1 + (sigma_m / kSigmaScaleM)^2, and
+// height_error_m the winning proposal's height above the floor before it was put there. nullopt
+// when no landmark is among the tags.
+std::optional<VehicleEstimate> estimate_from_landmarks(std::span<const TagObservation> tags,
+                                                       std::span<const Landmark> landmarks, const Intrinsics& camera,
+                                                       const CameraPose& mount);
 
 }  // namespace swarm::perception

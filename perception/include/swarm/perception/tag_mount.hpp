@@ -21,4 +21,20 @@ struct TagMount {
 cv::Vec3d tag_point_in_arena(const TagMount& m, double vehicle_x_m, double vehicle_y_m, double vehicle_yaw_rad,
                              double tx, double ty);
 
+// A tag fixed in the arena (on a wall or an obstacle's face), the landmarks an onboard camera
+// localises its vehicle from: upright, its face towards `facing_rad` (counter-clockwise from
+// east), its top edge up, its centre at (x, y, z).
+struct Landmark {
+  int tag_id = 0;
+  double x_m = 0, y_m = 0, z_m = 0.3;
+  double facing_rad = 0;
+  double size_m = 0.3;  // the black square's edge
+};
+
+// The arena point of tag coordinate (tx, ty) on a landmark: tx to the right as one faces
+// the tag, ty down.
+cv::Vec3d landmark_point(const Landmark& l, double tx, double ty);
+// The landmark's frame in the arena: columns right (tx), up (-ty), out of the face.
+cv::Matx33d landmark_rotation(const Landmark& l);
+
 }  // namespace swarm::perception

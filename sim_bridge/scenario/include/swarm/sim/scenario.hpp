@@ -49,6 +49,23 @@ struct SyntheticCameraSpec {
   double noise_sigma = 0;
 };
 
+// A tag36h11 tag on a wall or an obstacle's face, for onboard cameras to localise from:
+// upright, its centre at (x, y, z), its face towards `facing_deg` (counter-clockwise from east).
+struct WallTag {
+  int id = 0;
+  double x_m = 0, y_m = 0, z_m = 0.3;
+  double facing_deg = 0;
+  double size_m = 0.3;  // the black square's edge
+};
+
+// The bridge's synthetic onboard cameras (issue #18): off unless the file has an
+// `onboard_camera` section. Each listed vehicle carries one (the perception config it names
+// has `camera_to_vehicle`); vehicle v's frames go out as camera `camera_id + v`.
+struct OnboardCameraSpec : SyntheticCameraSpec {
+  std::vector<int> vehicles;
+  int camera_of(int vehicle_id) const { return camera_id + vehicle_id; }
+};
+
 struct Scenario {
   std::string name = "paper-3v3";
   double width_m = 22;
@@ -85,6 +102,8 @@ struct Scenario {
   double command_timeout_s = 0.5;     // no command for this long: the vehicle brakes
   double lockstep_timeout_s = 1.0;    // lockstep: step anyway after this long
   SyntheticCameraSpec camera;
+  std::vector<WallTag> wall_tags;
+  OnboardCameraSpec onboard_camera;
 
   // True while the mocap dropout window covers sim time `t_s`.
   bool mocap_dropout(double t_s) const {

@@ -1,0 +1,13 @@
+#include "swarm/perception/scenario_landmarks.hpp"
+
+#include <cmath>
+
+namespace swarm::perception {
+
+std::vector<Landmark> landmarks_of(const sim::Scenario& s) {
+  std::vector<Landmark> out;
+  for (const auto& t : s.wall_tags) out.push_back({t.id, t.x_m, t.y_m, t.z_m, t.facing_deg * CV_PI / 180, t.size_m});
+  return out;
+}
+
+}  // namespace swarm::perception
