@@ -30,15 +30,21 @@ function(swarm_test name)
 endfunction()
 
 # A test script: `tests/<folder>/NAME.sh BIN_DIR SOURCE_DIR`.
+# swarm_script_test(NAME [SCRIPT S] [ARGS ...]): runs S.sh (default NAME.sh) with the binary and
+# source folders, then ARGS.
 function(swarm_script_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;SCRIPT" "LABELS;ARGS" ${ARGN})
+  if(NOT ARG_SCRIPT)
+    set(ARG_SCRIPT ${name})
+  endif()
   if(NOT ARG_LABELS)
     set(ARG_LABELS integration)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 240)
   endif()
-  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SCRIPT}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR}
+                                ${ARG_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 

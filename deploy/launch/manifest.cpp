@@ -1,5 +1,6 @@
 #include "swarm/launch/manifest.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <set>
 
@@ -40,6 +41,13 @@ Manifest load_manifest(const std::string& path) {
   m.decision_period_s = f.number_or("decision_period_s", m.decision_period_s, limits::kDecisionPeriodS);
   m.record = f.boolean_or("record", m.record);
   m.perception = f.boolean_or("perception", m.perception);
+  if (auto list = f.find("onboard_perception"))
+    for (const auto& v : list->items("a list of vehicle ids")) {
+      const int id = static_cast<int>(v.integer(1, 2 * limits::kTeamSize.hi));
+      if (std::find(m.onboard_perception.begin(), m.onboard_perception.end(), id) != m.onboard_perception.end())
+        v.fail(fmt::format("vehicle {} is listed twice", id));
+      m.onboard_perception.push_back(id);
+    }
   m.red = team(f, "red", m.red);
   m.blue = team(f, "blue", m.blue);
   return m;

@@ -22,6 +22,9 @@ void check_fleet(const Manifest& m, const Fleet& f, const FleetHost& h) {
     if (p.kind == Kind::agent && p.id > 2 * m.team_size)
       throw Error(fmt::format("{}: host {} runs agent {}, but manifest {} has {} vehicles", f.source, h.name, p.id,
                               f.manifest, 2 * m.team_size));
+  if (!m.onboard_perception.empty())
+    throw Error(fmt::format("{}: manifest {} runs onboard perception (onboard_perception), which a fleet cannot place yet",
+                            f.source, f.manifest));
   // The manifest's perception process is placed by the fleet ('perception topic' on a host).
   if (m.perception && !perception_host(f))
     throw Error(fmt::format("{}: manifest {} runs the perception process: place it on a host ('perception topic' "
@@ -108,6 +111,8 @@ class Builder {
   void perception() {
     if (!fleet_) {
       if (m_.perception) add("perception", with({"perception", "--camera", "topic"}, common_), false);
+      for (int v : m_.onboard_perception)
+        add(fmt::format("perception-{:02}", v), with({"perception", "--vehicle", std::to_string(v)}, common_), false);
       return;
     }
     for (const auto& p : host_->processes) {
@@ -196,6 +201,10 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
   plan.manifest.name = run_name(m, fleet, host);
   if (fleet) plan.manifest.backend = fleet->backend;
   plan.domain = o.domain ? *o.domain : fleet ? fleet->domain_id : 0;
+  for (int v : plan.manifest.onboard_perception)
+    if (v > 2 * plan.manifest.team_size)
+      throw Error(fmt::format("manifest {}: onboard_perception lists vehicle {}, but a {}v{} match has vehicles 1 to {}",
+                              m.name, v, plan.manifest.team_size, plan.manifest.team_size, 2 * plan.manifest.team_size));
   Builder b(plan, fleet, host, o);
   b.discovery_server();
   b.centers();

@@ -1,5 +1,5 @@
-# paper-3v3 with tags on the walls and the obstacles' faces, an onboard camera on each red
-# vehicle and motion capture out from 5 s to 15 s of sim time: red's agents go on with the
+# paper-3v3 with tags on the walls and the obstacles' faces, an onboard camera on every
+# vehicle and motion capture out from 5 s to 15 s of sim time: the agents go on with the
 # poses `swarm perception --vehicle N` finds from what their own camera sees of the tags
 # (deploy/manifests/3v3-onboard.yaml runs it). No overhead camera.
 name: onboard-3v3
@@ -82,7 +82,7 @@ wall_tags:                 # tag36h11, upright, facing into the arena (ids clear
     - {id: 137, x_m: 15.0, y_m: 11.25, facing_deg: 0}
 onboard_camera:            # the bridge renders what each listed vehicle's camera sees
   config: ../perception/sim-onboard.yaml   # geometry: the file swarm perception reads
-  vehicles: [1, 2, 3]      # red's
+  vehicles: [1, 2, 3, 4, 5, 6]   # every vehicle
   rate_hz: 10
   camera_id: 100           # vehicle v's frames: camera 100 + v
   exposure: 1.0

@@ -1,9 +1,11 @@
 // `swarm perception`: one camera's AprilTag localisation as its own DDS participant. Frames
 // from the camera topic (the sim bridge's synthetic camera), a V4L2 device, a video file or
-// a folder of images; each vehicle's pose out on swarm/perception/pose (source camera, the
+// a folder of images; each vehicle's pose (an onboard camera's, `--vehicle N`: its own
+// vehicle's, from the scenario's wall tags) out on swarm/perception/pose (source camera, the
 // pose quality, stamped with the frame's capture time, so a reader's latency is its clock
 // minus stamp_ns). A bad frame is logged and skipped; a camera that does not open is bad
 // input (exit 2); no frame within --timeout is exit 1.
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "swarm/msg/sensing.hpp"
 #include "swarm/perception/frame_source.hpp"
 #include "swarm/perception/localiser.hpp"
+#include "swarm/perception/scenario_landmarks.hpp"
 
 namespace {
 
@@ -45,7 +48,7 @@ struct Options {
   swarm::cli::DdsFlags dds;
   swarm::cli::ScenarioFlags scenario;
   std::string log_level = "info", camera = "topic", config_file, calibration, method;
-  int threads = 0, count = 0;
+  int threads = 0, count = 0, vehicle = 0;
   double decimate = 0, folder_rate_hz = 10, timeout_s = 0, run_s = 0;
 
   void add(CLI::App& app) {
@@ -60,6 +63,10 @@ struct Options {
     app.add_option("--threads", threads, "detector threads (overrides the config)")->check(CLI::Range(1, 64));
     app.add_option("--decimate", decimate, "detector quad decimation (overrides the config)")->check(CLI::Range(1.0, 8.0));
     app.add_option("--method", method, "pose method: plane or pnp (overrides the config)");
+    app.add_option("--vehicle", vehicle,
+                   "an onboard camera: the vehicle carrying it, localised from the scenario's wall tags (default config: "
+                   "the scenario's onboard_camera's, camera: topic:ID of that vehicle's camera)")
+        ->check(CLI::Range(1, 65535));
     app.add_option("--folder-rate", folder_rate_hz, "a folder's frames: their time stamps' rate in Hz")->capture_default_str();
     app.add_option("--count", count, "stop after this many frames (0: no limit)");
     app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C or the end of the source)");
@@ -73,6 +80,24 @@ struct Options {
 // The config the flags name (--config, else the scenario's synthetic camera's, else the
 // default) with the flags' overrides; the scenario's camera also becomes the default source.
 sp::PerceptionConfig resolve_config(Options& o, const swarm::sim::Scenario& s) {
+  if (o.vehicle > 0) {
+    if (o.vehicle > s.vehicle_count())
+      throw swarm::Error(fmt::format("--vehicle {}: scenario {} has vehicles 1 to {}", o.vehicle, s.name, s.vehicle_count()));
+    if (o.config_file.empty() && !s.onboard_camera.enabled)
+      throw swarm::Error(fmt::format("--vehicle {}: scenario {} has no onboard_camera section; name the camera's config "
+                                     "with --config",
+                                     o.vehicle, s.name));
+    if (o.config_file.empty()) o.config_file = s.onboard_camera.config;
+    // the bridge's frames of this vehicle's camera, when the scenario has it carry one
+    const auto& carriers = s.onboard_camera.vehicles;
+    if (s.onboard_camera.enabled && o.camera == "topic") {
+      if (std::find(carriers.begin(), carriers.end(), o.vehicle) == carriers.end())
+        throw swarm::Error(fmt::format("--vehicle {}: it carries no onboard camera in scenario {} (onboard_camera.vehicles: "
+                                       "{})",
+                                       o.vehicle, s.name, fmt::join(carriers, ", ")));
+      o.camera = fmt::format("topic:{}", s.onboard_camera.camera_of(o.vehicle));
+    }
+  }
   if (o.config_file.empty() && s.camera.enabled) {
     o.config_file = s.camera.config;  // the scenario's synthetic camera: the file it renders from
     if (o.camera == "topic") o.camera = fmt::format("topic:{}", s.camera.camera_id);
@@ -93,7 +118,18 @@ sp::PerceptionConfig resolve_config(Options& o, const swarm::sim::Scenario& s) {
   if (!o.method.empty()) {
     if (o.method != "plane" && o.method != "pnp") throw swarm::Error("--method: expected plane or pnp, got '" + o.method + "'");
     config.method = o.method == "pnp" ? sp::PoseMethod::pnp : sp::PoseMethod::plane;
+    if (config.onboard && config.method != sp::PoseMethod::pnp)
+      throw swarm::Error(fmt::format("--method plane: {} is an onboard camera's (camera_to_vehicle): it localises with pnp",
+                                     o.config_file));
   }
+  if (config.onboard && o.vehicle == 0)
+    throw swarm::Error(fmt::format("{} is an onboard camera's (camera_to_vehicle): name the vehicle carrying it with --vehicle",
+                                   o.config_file));
+  if (!config.onboard && o.vehicle > 0)
+    throw swarm::Error(fmt::format("--vehicle {}: {} is a fixed camera's (camera_to_arena), not an onboard one", o.vehicle,
+                                   o.config_file));
+  if (config.onboard && s.wall_tags.empty())
+    throw swarm::Error(fmt::format("--vehicle {}: scenario {} has no wall_tags to localise from", o.vehicle, s.name));
   return config;
 }
 
@@ -197,10 +233,11 @@ int run(Options& o) {
   auto p = swarm::dds::Participant::create(o.dds.options("swarm-perception"));
   auto source = sp::open_source(o.camera, &p, o.folder_rate_hz);
   PosePublisher poses(p, s.red.count);
-  sp::Localiser localiser(config);
-  spdlog::info("perception: {}, {}x{} ({}), {} threads, decimate {}, {} pose; {}", source->describe(),
+  auto localiser = config.onboard ? sp::Localiser(config, sp::landmarks_of(s), o.vehicle) : sp::Localiser(config);
+  spdlog::info("perception: {}, {}x{} ({}), {} threads, decimate {}, {} pose; {}{}", source->describe(),
                config.camera.intrinsics.width_px, config.camera.intrinsics.height_px, config.calibration,
                config.detector.threads, config.detector.decimate, config.method == sp::PoseMethod::plane ? "plane" : "pnp",
+               config.onboard ? fmt::format("onboard vehicle {} from {} wall tags; ", o.vehicle, s.wall_tags.size()) : "",
                p.describe());
   Figures fig;
   const int rc = localise(o, *source, localiser, poses, fig);

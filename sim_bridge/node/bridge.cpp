@@ -1,5 +1,6 @@
 #include "swarm/sim/bridge.hpp"
 
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #ifdef SWARM_HAVE_SYNTHETIC_CAMERA
 #include "swarm/perception/frame_message.hpp"
 #include "swarm/perception/perception_config.hpp"
+#include "swarm/perception/scenario_landmarks.hpp"
 #include "swarm/perception/synthetic_camera.hpp"
 #endif
 
@@ -60,35 +62,64 @@ struct Bridge::Impl {
   Rng mocap_rng{0};
   std::deque<std::pair<double, msg::VehiclePose>> delayed;  // (due sim time, pose)
 
-  // The synthetic overhead camera, when the scenario has one.
+  // The synthetic overhead camera and the onboard ones, when the scenario has them.
 #ifdef SWARM_HAVE_SYNTHETIC_CAMERA
   std::optional<perception::SyntheticCamera> camera;
+  struct Onboard {
+    int vehicle_id;
+    perception::SyntheticCamera camera;
+    std::uint32_t frames = 0;
+  };
+  std::vector<Onboard> onboard;
+  perception::CameraPose onboard_mount;
+  std::vector<perception::Landmark> landmarks;
 #else
   std::optional<int> camera;  // never set: this build has no synthetic camera
+  std::vector<int> onboard;
 #endif
   int tag_offset = 0;  // tag id = vehicle id - the config's id_offset
   std::uint32_t frames = 0;
 
   Impl(dds::Participant& p, Scenario s, BridgeOptions o) : participant(p), scenario(std::move(s)), options(o) {
-    if (scenario.camera.enabled) {
+    if (scenario.camera.enabled || scenario.onboard_camera.enabled) {
 #ifndef SWARM_HAVE_SYNTHETIC_CAMERA
       throw Error(fmt::format("scenario {}: it has a camera section, but this build has no synthetic camera "
                               "(configured with SWARM_WITH_OPENCV or SWARM_WITH_APRILTAG off)",
                               scenario.name));
 #else
-      auto c = perception::load_perception_config(scenario.camera.config);
       std::vector<std::vector<cv::Point2d>> obstacles;
       for (const auto& poly : scenario.obstacles) {
         obstacles.emplace_back();
         for (const auto& v : poly.vertices()) obstacles.back().emplace_back(v.x, v.y);
       }
-      const auto& cs = scenario.camera;
-      camera.emplace(c.camera, c.tag, perception::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, o.seed},
-                     obstacles, scenario.vehicle_radius_m);
-      tag_offset = c.id_offset;
+      auto imaging = [&](const SyntheticCameraSpec& cs, std::uint64_t seed) {
+        return perception::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, seed};
+      };
+      if (const auto& cs = scenario.camera; cs.enabled) {
+        auto c = perception::load_perception_config(cs.config);
+        if (c.onboard) throw Error(fmt::format("scenario {}: camera.config {} is an onboard camera's (camera_to_vehicle)",
+                                               scenario.name, cs.config));
+        camera.emplace(c.camera, c.tag, imaging(cs, o.seed), obstacles, scenario.vehicle_radius_m);
+        tag_offset = c.id_offset;
+        spdlog::info("bridge: synthetic camera {} at {} Hz, {}x{} ({})", cs.camera_id, cs.rate_hz,
+                     c.camera.intrinsics.width_px, c.camera.intrinsics.height_px, cs.config);
+      }
+      if (const auto& cs = scenario.onboard_camera; cs.enabled) {
+        auto c = perception::load_perception_config(cs.config);
+        if (!c.onboard)
+          throw Error(fmt::format("scenario {}: onboard_camera.config {} has no camera_to_vehicle", scenario.name, cs.config));
+        onboard_mount = c.mount;
+        landmarks = perception::landmarks_of(scenario);
+        for (int v : cs.vehicles) {
+          auto im = imaging(cs, o.seed + static_cast<std::uint64_t>(v));
+          im.floor = false;
+          onboard.push_back({v, perception::SyntheticCamera(c.camera, c.tag, im, obstacles)});
+        }
+        spdlog::info("bridge: onboard cameras on vehicles {} (cameras {} + id) at {} Hz, {}x{}, {} wall tags ({})",
+                     fmt::join(cs.vehicles, ", "), cs.camera_id, cs.rate_hz, c.camera.intrinsics.width_px,
+                     c.camera.intrinsics.height_px, landmarks.size(), cs.config);
+      }
       frame_writer = p.writer<msg::CameraFrame>(dds::topic::kCameraImage);
-      spdlog::info("bridge: synthetic camera {} at {} Hz, {}x{} ({})", cs.camera_id, cs.rate_hz, c.camera.intrinsics.width_px,
-                   c.camera.intrinsics.height_px, cs.config);
 #endif
     }
     pose_writer = p.writer<msg::VehiclePose>(dds::topic::kMocapPose);
@@ -187,6 +218,20 @@ struct Bridge::Impl {
       if (v.alive) tags.push_back({v.id - tag_offset, v.p.x, v.p.y, v.yaw_rad});
     frame_writer.write(perception::to_message(camera->render(tags), static_cast<std::uint16_t>(scenario.camera.camera_id),
                                               frames++, sim_ns(w.time_s)));
+#endif
+  }
+
+  // What each live carrier's onboard camera sees now of the wall tags, from its true pose.
+  void publish_onboard_frames([[maybe_unused]] const WorldState& w) {
+#ifdef SWARM_HAVE_SYNTHETIC_CAMERA
+    for (auto& c : onboard) {
+      const auto* v = w.find(static_cast<std::uint16_t>(c.vehicle_id));
+      if (!v || !v->alive) continue;
+      c.camera.set_pose(perception::camera_on_vehicle(onboard_mount, v->p.x, v->p.y, v->yaw_rad));
+      frame_writer.write(perception::to_message(c.camera.render({}, landmarks),
+                                                static_cast<std::uint16_t>(scenario.onboard_camera.camera_of(c.vehicle_id)),
+                                                c.frames++, sim_ns(w.time_s)));
+    }
 #endif
   }
 
@@ -302,7 +347,7 @@ struct Bridge::Impl {
     const double dt = scenario.dt_s;
     auto every = [&](double rate_hz) { return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt)))); };
     const int pose_every = every(scenario.pose_rate_hz), det_every = every(scenario.detection_rate_hz);
-    const int frame_every = every(scenario.camera.rate_hz);
+    const int frame_every = every(scenario.camera.rate_hz), onboard_every = every(scenario.onboard_camera.rate_hz);
     auto next_wall = Clock::now();
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / options.speed));
     std::vector<msg::CombatEvent> events;
@@ -317,6 +362,7 @@ struct Bridge::Impl {
       // What the vehicles perceive of this tick, then the clock that asks them to act.
       publish_sensors(w, w.tick % pose_every == 0, w.tick % det_every == 0);
       if (camera && w.tick % frame_every == 0) publish_frame(w);
+      if (!onboard.empty() && w.tick % onboard_every == 0) publish_onboard_frames(w);
       msg::SimClock c{match_id, w.tick, w.time_s, static_cast<float>(dt), options.lockstep, events_total};
       clock_writer.write(c);
       const auto sent = Clock::now();

@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
-# A lockstep 3v3 match with motion capture out from 5 s to 15 s (deploy/manifests/3v3-dropout.yaml):
-# the bridge renders the overhead camera, `swarm perception` localises the tags, and
+# A lockstep 3v3 match with motion capture out from 5 s to 15 s (deploy/manifests/3v3-dropout.yaml:
+# the bridge renders the overhead camera, `swarm perception` localises the vehicles' tags; or
+# deploy/manifests/3v3-onboard.yaml: each vehicle's onboard camera, `swarm perception --vehicle N`
+# localises it from the wall tags), and
 #  - every agent switches to the camera at the dropout, and the ones still alive switch back
 #    at its end (the log shows each switch with the sources' disagreement);
 #  - the agents keep deciding meanwhile: no lockstep tick runs without every command;
 #  - the match ends normally, perception saw no bad frame, no process is left behind.
-# Usage: dropout_test.sh BIN_DIR SOURCE_DIR
+# Usage: dropout_test.sh BIN_DIR SOURCE_DIR [MANIFEST DOMAIN]
 set -u
 source "$2/tests/support/checks.sh"
 test_init "$@"
-d=147
-out=$(timeout 200 "$bin/swarm-launch" deploy/manifests/3v3-dropout.yaml --run-dir "$run/a" --domain $d --log-level info 2>&1)
+manifest=${3:-deploy/manifests/3v3-dropout.yaml}
+d=${4:-147}
+out=$(timeout 200 "$bin/swarm-launch" "$manifest" --run-dir "$run/a" --domain $d --log-level info 2>&1)
 check "launch exits 0" $?
 echo "$out" | tail -4
 grep -h "pose source" "$run"/a/agent-*.log | sed 's/^\[[^]]*\] //'
@@ -46,10 +49,15 @@ done
 check "some agent outlives the dropout ($back)" $?
 grep -h "switches/min" "$run"/a/agent-*.log | grep -qE "[12] pose source switches"
 check "the agents count their switches" $?
-p=$(grep "^perception frames" "$run/a/perception.log")
-echo "$p"
-grep -qE "^perception frames [0-9]+ bad 0 poses [1-9][0-9]+ " <<<"$p"
-check "perception published poses from good frames" $?
+for log in "$run"/a/perception*.log; do
+  p=$(grep "^perception frames" "$log")
+  echo "$(basename "$log"): $p"
+  grep -qE "^perception frames [0-9]+ bad 0 poses [1-9][0-9]+ " <<<"$p"
+  check "$(basename "$log" .log) published poses from good frames" $?
+  # a pose from most frames (an onboard camera facing a bare wall or corner has none)
+  awk '{for (i = 1; i < NF; i++) { if ($i == "frames") f = $(i + 1); if ($i == "poses") p = $(i + 1) }} END { exit !(p >= 0.8 * f) }' <<<"$p"
+  check "$(basename "$log" .log): poses from at least 80% of its frames" $?
+done
 pgrep -f -- "--domain $d( |$)" > /dev/null
 [[ $? -ne 0 ]]
 check "no process left after the match" $?

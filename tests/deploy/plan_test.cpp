@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <iterator>
 #include <stdexcept>
 
 #include "support/errors.hpp"
+#include "support/temp_files.hpp"
 #include "swarm/launch/plan.hpp"
 
 namespace swarm::launch {
@@ -159,6 +161,27 @@ TEST(Plan, PerceptionRunsOnTheCameraTopic) {
   EXPECT_EQ(Args(q.argv.begin(), q.argv.begin() + 3), (Args{kBin + "/swarm-perception", "--camera", "topic"}));
 }
 
+TEST(Plan, OnboardPerceptionRunsOnePerVehicle) {
+  auto m = manifest("deploy/manifests/3v3-onboard.yaml");
+  EXPECT_EQ(m.onboard_perception, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  auto p = plan_of(m);
+  const auto& q = find(p, "perception-02");
+  EXPECT_EQ(Args(q.argv.begin(), q.argv.begin() + 3), (Args{kBin + "/swarm-perception", "--vehicle", "2"}));
+  EXPECT_EQ(p.processes.back().name, "bridge");  // they start before it
+  Overrides o;
+  o.team_size = 2;
+  apply_overrides(m, o);
+  EXPECT_ERROR_HAS(plan_of(m), "onboard_perception lists vehicle 5, but a 2v2 match has vehicles 1 to 4");
+  swarm::test::TempDir d;
+  for (auto [text, error] :
+       {std::pair{"onboard_perception: [1, 1]\n", "m.yaml:1:25: field 'onboard_perception[1]': vehicle 1 is listed twice"},
+        std::pair{"onboard_perception: [0]\n", "field 'onboard_perception[0]'"},
+        std::pair{"onboard_perception: 3\n", "field 'onboard_perception'"}}) {
+    std::ofstream(d.file("m.yaml")) << text;
+    EXPECT_ERROR_HAS(load_manifest(d.file("m.yaml")), error);
+  }
+}
+
 // The shipped fleet: red pfsm-drl with its center on the base station, one host per vehicle.
 class FleetPlan : public ::testing::Test {
  protected:
@@ -245,6 +268,8 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
   auto camera = manifest("deploy/manifests/3v3-dropout.yaml");
   EXPECT_ERROR_HAS(make_plan(camera, &fleet, fleet.host("sim"), options()),
                    "runs the perception process: place it on a host ('perception topic' in its run list");
+  EXPECT_ERROR_HAS(make_plan(manifest("deploy/manifests/3v3-onboard.yaml"), &fleet, fleet.host("sim"), options()),
+                   "runs onboard perception (onboard_perception), which a fleet cannot place yet");
 }
 
 TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {

@@ -19,6 +19,22 @@ expect 2 "cfg.yaml:1:14: field 'calibration'" -- "$bin/swarm-perception" --confi
 expect 2 "--method: expected plane or pnp" -- "$bin/swarm-perception" --method magic --domain $d
 expect 2 "--threads" -- "$bin/swarm-perception" --threads 0 --domain $d
 expect 1 "no frame from topic" -- "$bin/swarm-perception" --camera topic --timeout 1 --domain $d
+# The onboard camera (--vehicle N): the scenario must carry one on that vehicle, the config must be onboard.
+onboard=deploy/scenarios/onboard-3v3.yaml
+expect 2 "--vehicle 1: scenario paper-3v3 has no onboard_camera section" -- "$bin/swarm-perception" --vehicle 1 --domain $d
+expect 2 "--vehicle 7: scenario onboard-3v3 has vehicles 1 to 6" -- "$bin/swarm-perception" --vehicle 7 --scenario $onboard --domain $d
+expect 2 "sim-onboard.yaml is an onboard camera's (camera_to_vehicle): name the vehicle carrying it with --vehicle" -- \
+  "$bin/swarm-perception" --config deploy/perception/sim-onboard.yaml --scenario $onboard --domain $d
+expect 2 "--vehicle 2: deploy/perception/sim-overhead.yaml is a fixed camera's" -- \
+  "$bin/swarm-perception" --vehicle 2 --config deploy/perception/sim-overhead.yaml --scenario $onboard --domain $d
+expect 2 "--method plane: " -- "$bin/swarm-perception" --vehicle 2 --method plane --scenario $onboard --domain $d
+expect 2 "scenario paper-3v3 has no wall_tags" -- \
+  "$bin/swarm-perception" --vehicle 2 --config deploy/perception/sim-onboard.yaml --domain $d
+sed 's/vehicles: \[1, 2, 3, 4, 5, 6\]/vehicles: [1]/' $onboard > "$run/one-camera.yaml"
+expect 2 "--vehicle 2: it carries no onboard camera in scenario onboard-3v3 (onboard_camera.vehicles: 1)" -- \
+  "$bin/swarm-perception" --vehicle 2 --scenario "$run/one-camera.yaml" --domain $d
+expect 1 "no frame from topic swarm/camera/image camera 103" -- \
+  "$bin/swarm-perception" --vehicle 3 --scenario $onboard --timeout 1 --domain $d
 
 # A folder: 5 synthetic frames (the accuracy test's renderer) and one 640x480 image.
 mkdir -p "$run/frames"

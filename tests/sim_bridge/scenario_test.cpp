@@ -171,7 +171,7 @@ TEST(Scenario, WallTagsAndOnboardCamerasAreReadAndChecked) {
   EXPECT_DOUBLE_EQ(s.wall_tags[0].facing_deg, 90);
   EXPECT_TRUE(s.onboard_camera.enabled);
   EXPECT_FALSE(s.camera.enabled);
-  EXPECT_EQ(s.onboard_camera.vehicles, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(s.onboard_camera.vehicles, (std::vector<int>{1, 2, 3, 4, 5, 6}));
   EXPECT_EQ(s.onboard_camera.camera_of(2), 102);
   EXPECT_EQ(std::filesystem::path(s.onboard_camera.config).lexically_normal(),
             std::filesystem::path(SWARM_SOURCE_DIR "/deploy/perception/sim-onboard.yaml").lexically_normal());
@@ -180,7 +180,7 @@ TEST(Scenario, WallTagsAndOnboardCamerasAreReadAndChecked) {
   EXPECT_DOUBLE_EQ(m.wall_tags[0].x_m, 22 - 1.5);
   EXPECT_DOUBLE_EQ(m.wall_tags[0].y_m, 15);
   EXPECT_DOUBLE_EQ(m.wall_tags[0].facing_deg, -90);
-  EXPECT_EQ(m.onboard_camera.vehicles, (std::vector<int>{4, 5, 6}));
+  EXPECT_EQ(m.onboard_camera.vehicles, (std::vector<int>{4, 5, 6, 1, 2, 3}));
 
   const std::string tags = "wall_tags:\n  tags:\n    - {id: 100, x_m: 0, y_m: 2, facing_deg: 0}\n";
   auto e = error_of(paper_text() + "wall_tags:\n  tags:\n    - {id: 600, x_m: 0, y_m: 2, facing_deg: 0}\n");

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace swarm::launch {
 
@@ -25,6 +26,8 @@ struct Manifest {
   TeamEntry red, blue{"ifelse", {}, {}};
   bool record = false;
   bool perception = false;  // `swarm perception` on the scenario's synthetic camera (issue #7)
+  // `swarm perception --vehicle N` for each: the scenario's onboard cameras (issue #18)
+  std::vector<int> onboard_perception;
 };
 
 // Throws swarm::Error naming the file, line and field.
