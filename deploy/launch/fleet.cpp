@@ -20,9 +20,10 @@ bool is_ipv4(const std::string& a) {
   return inet_pton(AF_INET, a.c_str(), &addr) == 1;
 }
 
-constexpr const char* kProcesses = "bridge, record, monitor, center red|blue, agent N, perception CAMERA";
+constexpr const char* kProcesses = "bridge, record, monitor, center red|blue, agent N, perception CAMERA [vehicle=N]";
 
-// "perception CAMERA [config=FILE] [calibration=FILE]": the rest of the entry after the word.
+// "perception CAMERA [config=FILE] [calibration=FILE] [vehicle=N]": the rest of the entry after
+// the word.
 void parse_perception(const yaml::Value& n, std::istringstream& ss, FleetProcess& p) {
   if (!(ss >> p.camera))
     n.fail("'perception CAMERA' needs a camera: a device (/dev/video0), a video file, folder:DIR, or topic (the "
@@ -30,9 +31,18 @@ void parse_perception(const yaml::Value& n, std::istringstream& ss, FleetProcess
   for (std::string word; ss >> word;) {
     const auto eq = word.find('=');
     const auto key = word.substr(0, eq), value = eq == std::string::npos ? "" : word.substr(eq + 1);
+    if (key == "vehicle" && eq != std::string::npos) {
+      std::istringstream v(value);
+      std::string rest;
+      if (p.vehicle) n.fail("'vehicle' given twice");
+      if (!(v >> p.vehicle) || p.vehicle < 1 || (v >> rest))
+        n.fail(fmt::format("'vehicle=' needs a vehicle id N >= 1, got '{}'", value));
+      continue;
+    }
     std::string* into = key == "config" ? &p.config : key == "calibration" ? &p.calibration : nullptr;
     if (!into || eq == std::string::npos)
-      n.fail(fmt::format("unexpected '{}' after 'perception {}' (config=FILE or calibration=FILE)", word, p.camera));
+      n.fail(fmt::format("unexpected '{}' after 'perception {}' (config=FILE, calibration=FILE or vehicle=N)", word,
+                         p.camera));
     if (value.empty()) n.fail(fmt::format("'{}=' needs a file", key));
     if (!into->empty()) n.fail(fmt::format("'{}' given twice", key));
     *into = value;
@@ -102,7 +112,7 @@ void read_partitions(yaml::Fields& root, Fleet& f) {
 
 void read_hosts(yaml::Fields& root, Fleet& f) {
   std::set<std::string> names, addresses;
-  std::set<int> agents;
+  std::set<int> agents, onboard;
   std::set<std::string> centers;
   int bridges = 0, perceptions = 0;
   for (const auto& item : root.get("hosts").items("a non-empty list of {name, address, run}", 1)) {
@@ -125,9 +135,12 @@ void read_hosts(yaml::Fields& root, Fleet& f) {
           r.fail(fmt::format("agent {} runs on two hosts", p.id));
         if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
           r.fail(fmt::format("team {}'s command center runs twice", p.team));
-        // One camera's poses per fleet (its security identity is "perception").
-        if (p.kind == FleetProcess::Kind::perception && ++perceptions > 1)
-          r.fail("perception runs twice: a fleet has one perception process");
+        // One fixed camera's poses per fleet (its security identity is "perception"), and one
+        // onboard camera's per vehicle ("perception-N").
+        if (p.kind == FleetProcess::Kind::perception && p.vehicle == 0 && ++perceptions > 1)
+          r.fail("perception runs twice: a fleet has one perception process on a fixed camera");
+        if (p.kind == FleetProcess::Kind::perception && p.vehicle > 0 && !onboard.insert(p.vehicle).second)
+          r.fail(fmt::format("perception of vehicle {}'s onboard camera runs twice", p.vehicle));
         h.processes.push_back(p);
       }
     }
@@ -186,7 +199,14 @@ const FleetHost* center_host(const Fleet& f, const std::string& team) {
 const FleetHost* perception_host(const Fleet& f) {
   for (const auto& h : f.hosts)
     for (const auto& p : h.processes)
-      if (p.kind == FleetProcess::Kind::perception) return &h;
+      if (p.kind == FleetProcess::Kind::perception && p.vehicle == 0) return &h;
+  return nullptr;
+}
+
+const FleetHost* onboard_perception_host(const Fleet& f, int vehicle) {
+  for (const auto& h : f.hosts)
+    for (const auto& p : h.processes)
+      if (p.kind == FleetProcess::Kind::perception && p.vehicle == vehicle) return &h;
   return nullptr;
 }
 

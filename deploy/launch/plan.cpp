@@ -1,5 +1,6 @@
 #include "swarm/launch/plan.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -15,6 +16,9 @@ using Args = std::vector<std::string>;
 
 const char* team_name(const Manifest& m, const TeamEntry* t) { return t == &m.red ? "red" : "blue"; }
 
+// The log's name: perception (a fixed camera) or perception-0N (vehicle N's onboard camera).
+std::string perception_name(int vehicle) { return vehicle ? fmt::format("perception-{:02}", vehicle) : "perception"; }
+
 // What a fleet host asks of the manifest: agents it has, a process a fleet can place, a
 // command center exactly for each team with a model. `manifest_path` names it in messages.
 void check_fleet(const Manifest& m, const Fleet& f, const FleetHost& h) {
@@ -22,9 +26,19 @@ void check_fleet(const Manifest& m, const Fleet& f, const FleetHost& h) {
     if (p.kind == Kind::agent && p.id > 2 * m.team_size)
       throw Error(fmt::format("{}: host {} runs agent {}, but manifest {} has {} vehicles", f.source, h.name, p.id,
                               f.manifest, 2 * m.team_size));
-  if (!m.onboard_perception.empty())
-    throw Error(fmt::format("{}: manifest {} runs onboard perception (onboard_perception), which a fleet cannot place yet",
-                            f.source, f.manifest));
+  // Each onboard camera's perception the manifest asks for is placed ('perception topic vehicle=N'), and no other.
+  for (int v : m.onboard_perception)
+    if (!onboard_perception_host(f, v))
+      throw Error(fmt::format("{}: manifest {} runs perception on vehicle {}'s onboard camera: place it on a host "
+                              "('perception topic vehicle={}' in its run list)",
+                              f.source, f.manifest, v, v));
+  for (const auto& host : f.hosts)
+    for (const auto& p : host.processes)
+      if (p.kind == Kind::perception && p.vehicle > 0 &&
+          std::find(m.onboard_perception.begin(), m.onboard_perception.end(), p.vehicle) == m.onboard_perception.end())
+        throw Error(fmt::format("{}: host {} runs perception on vehicle {}'s onboard camera, but manifest {} does not "
+                                "list it in onboard_perception",
+                                f.source, host.name, p.vehicle, f.manifest));
   // The manifest's perception process is placed by the fleet ('perception topic' on a host).
   if (m.perception && !perception_host(f))
     throw Error(fmt::format("{}: manifest {} runs the perception process: place it on a host ('perception topic' "
@@ -112,7 +126,7 @@ class Builder {
     if (!fleet_) {
       if (m_.perception) add("perception", with({"perception", "--camera", "topic"}, common_), false);
       for (int v : m_.onboard_perception)
-        add(fmt::format("perception-{:02}", v), with({"perception", "--vehicle", std::to_string(v)}, common_), false);
+        add(perception_name(v), with({"perception", "--vehicle", std::to_string(v)}, common_), false);
       return;
     }
     for (const auto& p : host_->processes) {
@@ -120,7 +134,9 @@ class Builder {
       Args args{"perception", "--camera", p.camera};
       if (!p.config.empty()) args = with(args, {"--config", p.config});
       if (!p.calibration.empty()) args = with(args, {"--calibration", p.calibration});
-      add("perception", secure(with(args, common_), "perception"), false);
+      if (p.vehicle > 0) args = with(args, {"--vehicle", std::to_string(p.vehicle)});
+      const auto identity = p.vehicle ? fmt::format("perception-{}", p.vehicle) : std::string("perception");
+      add(perception_name(p.vehicle), secure(with(args, common_), identity), false);
     }
   }
 

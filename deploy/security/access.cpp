@@ -51,6 +51,12 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
         out.push_back({"monitor", "", {}, {{{s(t::kAgentState)}, {f.red_partition, f.blue_partition}}}});
       } else if (p.kind == launch::FleetProcess::Kind::center) {
         continue;  // both teams' centers get their folder below, placed in the fleet or not
+      } else if (p.kind == launch::FleetProcess::Kind::perception && p.vehicle > 0) {
+        // an onboard camera's: writes its own vehicle's camera pose only, reads the frames
+        out.push_back({fmt::format("perception-{}", p.vehicle), "",
+                       {{{s(t::kPerceptionPose)}, {std::string(dds::find_topic(t::kMocapPose)->instance_partition) +
+                                                    std::to_string(p.vehicle)}}},
+                       {{{s(t::kCameraImage)}, {""}}}});
       } else if (p.kind == launch::FleetProcess::Kind::perception) {
         // writes the camera poses of every vehicle (each in its own partition), reads the frames
         out.push_back({"perception", "", {{{s(t::kPerceptionPose)}, {vehicles}}}, {{{s(t::kCameraImage)}, {""}}}});

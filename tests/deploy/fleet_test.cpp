@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "swarm/launch/fleet.hpp"
@@ -53,11 +54,11 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
                    "'agent N' needs a vehicle id N >= 1");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
-                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N, perception CAMERA)");
+                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N, perception CAMERA [vehicle=N])");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception]}\n", "f.yaml"),
                    "f.yaml:4:40: field 'hosts[1].run[0]': 'perception CAMERA' needs a camera");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic threads=2]}\n", "f.yaml"),
-                   "unexpected 'threads=2' after 'perception topic' (config=FILE or calibration=FILE)");
+                   "unexpected 'threads=2' after 'perception topic' (config=FILE, calibration=FILE or vehicle=N)");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic config=]}\n", "f.yaml"),
                    "'config=' needs a file");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic]}\n"
@@ -73,6 +74,25 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");
   EXPECT_ERROR_HAS(parse_fleet("name: f\n", "f.yaml"), "f.yaml:1:1: field 'hosts': missing");
   EXPECT_ERROR_HAS(load_fleet("/nonexistent.yaml"), "fleet /nonexistent.yaml: cannot open the file");
+}
+
+TEST(Fleet, OnboardPerceptionNamesItsVehicle) {
+  auto f = parse_fleet(kHead + "  - {name: v1, address: 10.0.0.3, run: [perception topic vehicle=1, perception topic]}\n"
+                               "  - {name: v2, address: 10.0.0.4, run: [perception /dev/video0 vehicle=2 config=c.yaml]}\n",
+                       "f.yaml");
+  ASSERT_NE(onboard_perception_host(f, 2), nullptr);
+  EXPECT_EQ(onboard_perception_host(f, 2)->name, "v2");
+  EXPECT_EQ(onboard_perception_host(f, 2)->processes.at(0).config, "c.yaml");
+  EXPECT_EQ(onboard_perception_host(f, 3), nullptr);
+  EXPECT_EQ(perception_host(f)->name, "v1");  // the fixed camera's, beside an onboard one
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic vehicle=x]}\n", "f.yaml"),
+                   "'vehicle=' needs a vehicle id N >= 1, got 'x'");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic vehicle=0]}\n", "f.yaml"),
+                   "'vehicle=' needs a vehicle id N >= 1, got '0'");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic vehicle=1]}\n"
+                                       "  - {name: c, address: 10.0.0.4, run: [perception topic vehicle=1]}\n",
+                               "f.yaml"),
+                   "field 'hosts[2].run[0]': perception of vehicle 1's onboard camera runs twice");
 }
 
 TEST(Fleet, PerceptionTakesItsCameraConfigAndCalibration) {
@@ -195,6 +215,17 @@ TEST(FleetSecurity, PerceptionPublishesOnlyCameraPoses) {
         if (t == "swarm/perception/pose") {
           EXPECT_EQ(p.name, "perception");
         }
+}
+
+TEST(FleetSecurity, OnboardPerceptionPublishesOnlyItsVehiclesPose) {
+  auto f = parse_fleet(kHead + "  - {name: v2, address: 10.0.0.3, run: [agent 2, perception topic vehicle=2]}\n", "f.yaml");
+  auto list = security::participants(f, 3);
+  auto it = std::find_if(list.begin(), list.end(), [](const auto& p) { return p.name == "perception-2"; });
+  ASSERT_NE(it, list.end());
+  ASSERT_EQ(it->publish.size(), 1u);
+  EXPECT_EQ(it->publish[0].topics, std::vector<std::string>{"swarm/perception/pose"});
+  EXPECT_EQ(it->publish[0].partitions, std::vector<std::string>{"vehicle/2"});
+  EXPECT_EQ(it->subscribe[0].topics, std::vector<std::string>{"swarm/camera/image"});
 }
 
 TEST(FleetSecurity, MissingFilesAreNamed) {

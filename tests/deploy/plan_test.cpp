@@ -7,6 +7,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "support/errors.hpp"
 #include "support/temp_files.hpp"
 #include "swarm/launch/plan.hpp"
@@ -269,7 +271,7 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
   EXPECT_ERROR_HAS(make_plan(camera, &fleet, fleet.host("sim"), options()),
                    "runs the perception process: place it on a host ('perception topic' in its run list");
   EXPECT_ERROR_HAS(make_plan(manifest("deploy/manifests/3v3-onboard.yaml"), &fleet, fleet.host("sim"), options()),
-                   "runs onboard perception (onboard_perception), which a fleet cannot place yet");
+                   "runs perception on vehicle 1's onboard camera: place it on a host ('perception topic vehicle=1' in its run list)");
 }
 
 TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {
@@ -290,6 +292,30 @@ TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {
   // Nowhere else: not on the sim host, although the manifest asks for perception.
   EXPECT_EQ(names(make_plan(m, &f, f.host("sim"), options())), (Args{"bridge"}));
   EXPECT_EQ(names(make_plan(m, &f, f.host("r1"), options())), (Args{"agent-01"}));
+}
+
+TEST(FleetPlanText, OnboardPerceptionRunsWhereTheFleetPlacesIt) {
+  std::string hosts = "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n";
+  for (int v = 1; v <= 6; ++v)
+    hosts += fmt::format("  - {{name: v{}, address: 10.0.0.{}, run: [agent {}, perception topic vehicle={}]}}\n", v, 2 + v, v, v);
+  const std::string head = "name: f\nmanifest: deploy/manifests/3v3-onboard.yaml\nsecurity: /sec\n";
+  auto f = parse_fleet(head + hosts, "f.yaml");
+  auto m = load_manifest(kSource + "/" + f.manifest);
+  auto v2 = make_plan(m, &f, f.host("v2"), options());
+  EXPECT_EQ(names(v2), (Args{"agent-02", "perception-02"}));
+  const auto& argv = v2.processes[1].argv;
+  EXPECT_EQ(Args(argv.begin(), argv.begin() + 5), (Args{kBin + "/swarm-perception", "--camera", "topic", "--vehicle", "2"}));
+  EXPECT_EQ(argv.back(), "/sec/perception-2");  // its own identity: it may write vehicle 2's pose only
+  // The manifest's list and the fleet's places must agree.
+  auto fewer = m;
+  fewer.onboard_perception = {1, 2, 3};
+  EXPECT_ERROR_HAS(make_plan(fewer, &f, f.host("v2"), options()),
+                   "host v4 runs perception on vehicle 4's onboard camera, but manifest deploy/manifests/3v3-onboard.yaml "
+                   "does not list it in onboard_perception");
+  auto missing = parse_fleet(head + "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge, perception topic vehicle=1]}\n",
+                             "f.yaml");
+  EXPECT_ERROR_HAS(make_plan(m, &missing, missing.host("sim"), options()),
+                   "runs perception on vehicle 2's onboard camera: place it on a host ('perception topic vehicle=2'");
 }
 
 TEST(FleetPlanText, DiscoveryServerFirstAndSecureParticipants) {

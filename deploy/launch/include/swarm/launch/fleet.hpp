@@ -22,6 +22,7 @@ struct FleetProcess {
   // perception: its --camera (a device, a video file, folder:DIR, or topic: the bridge's
   // synthetic camera) and, when given, its --config and --calibration
   std::string camera, config, calibration;
+  int vehicle = 0;   // perception: an onboard camera's vehicle (--vehicle; 0: a fixed camera)
 };
 
 struct FleetHost {
@@ -51,8 +52,10 @@ struct Fleet {
 
 // The host that runs team `team`'s command center, or nullptr.
 const FleetHost* center_host(const Fleet& f, const std::string& team);
-// The host that runs `swarm perception`, or nullptr.
+// The host that runs `swarm perception` on a fixed camera, or nullptr.
 const FleetHost* perception_host(const Fleet& f);
+// The host that runs `swarm perception` on vehicle `vehicle`'s onboard camera, or nullptr.
+const FleetHost* onboard_perception_host(const Fleet& f, int vehicle);
 
 // Throws swarm::Error ("fleet.yaml:12:5: field 'hosts[3].run': ...").
 Fleet load_fleet(const std::string& path);

@@ -16,7 +16,7 @@ struct Rule {
 };
 
 struct Participant {
-  std::string name;     // folder and certificate CN: bridge, record, monitor, perception, agent-N, center-red
+  std::string name;     // folder and certificate CN: bridge, record, monitor, perception[-N], agent-N, center-red
   std::string team;     // "red"/"blue" for agents and command centers
   std::vector<Rule> publish, subscribe;
 };
@@ -31,7 +31,8 @@ struct Participant {
 //  - the recorder reads every topic in every partition and writes nothing;
 //  - the monitor (`swarm alive`) reads both teams' agent states and writes nothing;
 //  - perception (where a host runs it) writes the camera poses, in every vehicle's partition,
-//    and reads the camera frames: nothing else.
+//    and reads the camera frames: nothing else; perception-N (vehicle N's onboard camera) the
+//    same, but only in vehicle N's partition.
 std::vector<Participant> participants(const launch::Fleet& f, int team_size);
 
 std::string subject_name(const std::string& participant);  // "CN=agent-1,O=swarm"
