@@ -7,14 +7,14 @@
 
 namespace swarm::mcap {
 
-FileSummary summarize(Reader& reader) {
+FileSummary summarize(Reader& reader, bool verify) {
   FileSummary s;
   s.path = reader.path();
   s.size_bytes = reader.file_size();
   s.library = reader.header().library;
   s.has_summary = reader.has_summary();
   std::map<std::uint16_t, std::uint64_t> counts;
-  if (reader.has_summary() && reader.statistics()) {
+  if (reader.has_summary() && reader.statistics() && !verify) {
     const auto& st = *reader.statistics();
     s.messages = st.message_count;
     s.start_ns = st.message_start_time_ns;
@@ -32,9 +32,12 @@ FileSummary summarize(Reader& reader) {
       return true;
     });
     s.messages = status.messages;
-    s.chunks = status.chunks;
+    s.chunks = status.chunks + status.skipped.size();
     s.complete = status.ok;
     s.warning = status.message;
+    s.verified = true;
+    s.bad_chunks = status.skipped;
+    if (reader.statistics()) s.summary_messages = reader.statistics()->message_count;
   }
   for (const auto& ci : reader.chunk_indexes()) s.compressions.insert(ci.compression.empty() ? "none" : ci.compression);
   s.duration_s = s.end_ns > s.start_ns ? static_cast<double>(s.end_ns - s.start_ns) * 1e-9 : 0;
@@ -72,7 +75,17 @@ std::string format_summary(const FileSummary& s) {
   std::string comp;
   for (const auto& c : s.compressions) comp += (comp.empty() ? "" : ", ") + c;
   out += fmt::format("compression: {} ({} chunks)\n", comp.empty() ? "-" : comp, s.chunks);
-  out += fmt::format("messages:    {}\n", s.messages);
+  out += fmt::format("messages:    {}{}\n", s.messages,
+                     s.verified && s.summary_messages && s.summary_messages != s.messages
+                         ? fmt::format(" readable (the summary says {})", s.summary_messages)
+                         : "");
+  if (s.verified) {
+    if (s.bad_chunks.empty()) out += fmt::format("verify:      every chunk's CRC checks out ({} chunks)\n", s.chunks);
+    else out += fmt::format("verify:      {} of {} chunks corrupt, their messages not counted:\n", s.bad_chunks.size(), s.chunks);
+    for (const auto& b : s.bad_chunks)
+      out += fmt::format("  chunk at byte {}, log time {:.6f} to {:.6f} s: {}\n", b.offset,
+                         static_cast<double>(b.start_ns) * 1e-9, static_cast<double>(b.end_ns) * 1e-9, b.why);
+  }
   if (s.messages > 0) {
     out += fmt::format("start:       {} ({:.6f} s)\n", format_utc(s.start_ns), static_cast<double>(s.start_ns) * 1e-9);
     out += fmt::format("end:         {} ({:.6f} s)\n", format_utc(s.end_ns), static_cast<double>(s.end_ns) * 1e-9);

@@ -318,14 +318,24 @@ const ReadStatus& Reader::index_status() const { return impl_->status; }
 // point into (a deque: its elements do not move as it grows).
 class Reader::Impl::MessagePass {
  public:
-  MessagePass(Impl& d, ReadOrder order, const std::function<bool(const MessageView&)>& on_message)
-      : d_(d), order_(order), on_message_(on_message) {}
+  MessagePass(Impl& d, ReadOrder order, const std::function<bool(const MessageView&)>& on_message, OnBadChunk on_bad)
+      : d_(d), order_(order), on_bad_(on_bad), on_message_(on_message) {}
 
   ReadStatus run(const std::vector<Entry>& entries) {
     for (const auto& e : entries) {
       if (stopped_) break;
       if (order_ == ReadOrder::log_time && !pending_.empty() && e.start_ns > group_end_ns_) flush_pending();
-      if (stopped_ || !read_entry(e)) break;
+      if (stopped_) break;
+      if (read_entry(e)) continue;
+      // A corrupt chunk that lies whole inside the file is passed over; anything else stops.
+      if (e.chunk && on_bad_ == OnBadChunk::skip && e.offset + e.length <= d_.size) {
+        auto why = error_why_;  // without the place, which the record has on its own
+        if (const auto place = fmt::format("Chunk at byte {}: ", e.offset); why.starts_with(place)) why.erase(0, place.size());
+        result_.skipped.push_back({e.offset, e.start_ns, e.end_ns, std::move(why)});
+        continue;
+      }
+      fail(error_at_, error_why_);
+      break;
     }
     if (!pending_.empty()) flush_pending();
     if (result_.ok && !stopped_ && !d_.status.ok) {
@@ -335,6 +345,16 @@ class Reader::Impl::MessagePass {
       result_.message = d_.status.message;
     } else if (result_.ok && !d_.status.message.empty()) {
       result_.message = d_.status.message;  // a note (e.g. an unusable summary), not an error
+    }
+    if (!result_.skipped.empty()) {
+      const auto& first = result_.skipped.front();
+      double lost_s = 0;
+      for (const auto& k : result_.skipped) lost_s += static_cast<double>(k.end_ns - std::min(k.start_ns, k.end_ns)) * 1e-9;
+      const auto note = fmt::format("{}: {} corrupt chunk(s) skipped, their messages lost ({:.3f} s of log time); the "
+                                    "first at byte {}: {}",
+                                    d_.path, result_.skipped.size(), lost_s, first.offset, first.why);
+      result_.message = result_.message.empty() ? note : note + "; and " + result_.message;
+      result_.ok = false;
     }
     return result_;
   }
@@ -368,6 +388,13 @@ class Reader::Impl::MessagePass {
     result_.message = fmt::format("{}: {}", d_.path, why);
   }
 
+  // Keeps what went wrong in the entry being read, for run() to skip it or stop; false.
+  bool error(std::uint64_t at, std::string why) {
+    error_at_ = at;
+    error_why_ = std::move(why);
+    return false;
+  }
+
   // One record (a Message, or a Schema/Channel inside a chunk); false on error.
   bool handle(std::uint8_t op, std::span<const std::uint8_t> content, std::uint64_t at, const std::string& where) {
     std::string why;
@@ -388,24 +415,17 @@ class Reader::Impl::MessagePass {
     } else if (op == static_cast<std::uint8_t>(Opcode::channel)) {
       why = d_.learn_channel(content, at);
     }
-    if (!why.empty()) {
-      fail(at, why);
-      return false;
-    }
+    if (!why.empty()) return error(at, why);
     return true;
   }
 
   // Reads entry `e` and handles what it holds; false ends the pass (the error is recorded).
   bool read_entry(const Entry& e) {
-    if (auto why = d_.read_at(e.offset, static_cast<std::size_t>(e.length), record_); !why.empty()) {
-      fail(e.offset, why);
-      return false;
-    }
+    if (auto why = d_.read_at(e.offset, static_cast<std::size_t>(e.length), record_); !why.empty()) return error(e.offset, why);
     if (record_[0] != static_cast<std::uint8_t>(e.chunk ? Opcode::chunk : Opcode::message) ||
         detail::get_u64(&record_[1]) != e.length - kRecordPrefixBytes) {
-      fail(e.offset, fmt::format("byte {}: expected a {} record of {} bytes (as the index says), found {}", e.offset,
-                                 e.chunk ? "Chunk" : "Message", e.length, opcode_name(record_[0])));
-      return false;
+      return error(e.offset, fmt::format("byte {}: expected a {} record of {} bytes (as the index says), found {}",
+                                         e.offset, e.chunk ? "Chunk" : "Message", e.length, opcode_name(record_[0])));
     }
     std::span<const std::uint8_t> content(record_.data() + kRecordPrefixBytes, record_.size() - kRecordPrefixBytes);
     if (e.chunk) {
@@ -425,22 +445,16 @@ class Reader::Impl::MessagePass {
   // The Chunk record at byte `at` (its content): decompressed, checked, its records handled.
   bool read_chunk(std::uint64_t at, std::span<const std::uint8_t> content) {
     detail::ChunkHeader h;
-    if (auto why = detail::parse_chunk_header(content, content.size(), at, h); !why.empty()) {
-      fail(at, why);
-      return false;
-    }
+    if (auto why = detail::parse_chunk_header(content, content.size(), at, h); !why.empty()) return error(at, why);
     auto compressed = content.subspan(static_cast<std::size_t>(h.records_offset_in_content));
-    if (auto why = detail::decompress(h.compression, compressed, h.uncompressed_size, records_); !why.empty()) {
-      fail(at, fmt::format("Chunk at byte {}: {}", at, why));
-      return false;
-    }
+    if (auto why = detail::decompress(h.compression, compressed, h.uncompressed_size, records_); !why.empty())
+      return error(at, fmt::format("Chunk at byte {}: {}", at, why));
     if (h.uncompressed_crc != 0) {
       auto crc = detail::crc32_of(records_);
-      if (crc != h.uncompressed_crc) {
-        fail(at, fmt::format("Chunk at byte {}: uncompressed_crc is 0x{:08x} but the records' CRC32 is 0x{:08x} "
-                             "(the chunk is corrupt)", at, h.uncompressed_crc, crc));
-        return false;
-      }
+      if (crc != h.uncompressed_crc)
+        return error(at, fmt::format("Chunk at byte {}: uncompressed_crc is 0x{:08x} but the records' CRC32 is 0x{:08x} "
+                                     "(the chunk is corrupt)",
+                                     at, h.uncompressed_crc, crc));
     }
     const Bytes* inner = &records_;
     if (order_ == ReadOrder::log_time) {
@@ -461,9 +475,9 @@ class Reader::Impl::MessagePass {
     while (pos < inner.size() && !stopped_) {
       if (inner.size() - pos < kRecordPrefixBytes ||
           detail::get_u64(inner.data() + pos + 1) > inner.size() - pos - kRecordPrefixBytes) {
-        fail(at, fmt::format("Chunk at byte {}: the record at byte {} of its uncompressed records runs past "
-                             "their end ({} bytes)", at, pos, inner.size()));
-        return false;
+        return error(at, fmt::format("Chunk at byte {}: the record at byte {} of its uncompressed records runs past "
+                                     "their end ({} bytes)",
+                                     at, pos, inner.size()));
       }
       const auto op = inner[pos];
       const auto len = detail::get_u64(inner.data() + pos + 1);
@@ -475,8 +489,11 @@ class Reader::Impl::MessagePass {
 
   Impl& d_;
   const ReadOrder order_;
+  const OnBadChunk on_bad_;
   const std::function<bool(const MessageView&)>& on_message_;
   ReadStatus result_;
+  std::uint64_t error_at_ = 0;  // the last error() of the entry being read
+  std::string error_why_;
   bool stopped_ = false;
   std::vector<Pending> pending_;
   std::deque<Bytes> kept_;
@@ -484,12 +501,13 @@ class Reader::Impl::MessagePass {
   Bytes record_, records_;  // reused between entries
 };
 
-ReadStatus Reader::read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message) {
+ReadStatus Reader::read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message,
+                                 OnBadChunk on_bad) {
   std::vector<Entry> entries = impl_->entries;
   if (order == ReadOrder::log_time)
     std::stable_sort(entries.begin(), entries.end(),
                      [](const Entry& a, const Entry& b) { return a.start_ns < b.start_ns; });
-  return Impl::MessagePass(*impl_, order, on_message).run(entries);
+  return Impl::MessagePass(*impl_, order, on_message, on_bad).run(entries);
 }
 
 }  // namespace swarm::mcap

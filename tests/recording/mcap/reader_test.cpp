@@ -152,7 +152,15 @@ TEST(mcap_reader, RefusesANonMcapFile) {
   EXPECT_THROW(Reader{path}, Error);
 }
 
-TEST(mcap_reader, RefusesAChunkWithABadCrc) {
+// The messages of `all` outside chunk `skip` (by its log-time range; the test files' chunks do not overlap).
+std::vector<test::Got> outside(const std::vector<test::Got>& all, const ChunkIndex& skip) {
+  std::vector<test::Got> out;
+  for (const auto& g : all)
+    if (g.log_time_ns < skip.message_start_time_ns || g.log_time_ns > skip.message_end_time_ns) out.push_back(g);
+  return out;
+}
+
+TEST(mcap_reader, AChunkWithABadCrcIsSkippedAndTheRestRead) {
   TempDir dir;
   const auto path = dir.file("f.mcap");
   WriterOptions o;
@@ -160,27 +168,52 @@ TEST(mcap_reader, RefusesAChunkWithABadCrc) {
   o.chunk_size_bytes = 300;
   test::write_pose_file(path, 40, o);
   Reader whole(path);
+  std::vector<test::Got> all;
+  ASSERT_TRUE(test::read_all_messages(whole, all).ok);
+  const auto n = whole.chunk_indexes().size();
+  ASSERT_GE(n, 4u);
   const auto second = whole.chunk_indexes().at(1);
   auto bytes = test::read_all(path);
   // Flip a byte of a message payload inside the second chunk (uncompressed: the CRC catches it).
   bytes[second.chunk_start_offset + second.chunk_length - 5] ^= 0x40;
   const auto bad = dir.file("bad.mcap");
   test::write_all(bad, bytes);
+  const std::string where = "Chunk at byte " + std::to_string(second.chunk_start_offset) + ": uncompressed_crc";
+  for (auto order : {ReadOrder::file, ReadOrder::log_time}) {
+    SCOPED_TRACE(order == ReadOrder::file ? "file order" : "log-time order");
+    Reader r(bad);
+    EXPECT_TRUE(r.has_summary());  // the summary itself is intact
+    std::vector<test::Got> got;
+    auto status = test::read_all_messages(r, got, order);
+    EXPECT_FALSE(status.ok);
+    EXPECT_FALSE(status.truncated);
+    EXPECT_EQ(status.chunks, n - 1);
+    ASSERT_EQ(status.skipped.size(), 1u);
+    EXPECT_EQ(status.skipped[0].offset, second.chunk_start_offset);
+    EXPECT_EQ(status.skipped[0].start_ns, second.message_start_time_ns);
+    EXPECT_EQ(status.skipped[0].why.find("uncompressed_crc is 0x"), 0u) << status.skipped[0].why;
+    EXPECT_NE(status.message.find("1 corrupt chunk(s) skipped"), std::string::npos) << status.message;
+    EXPECT_NE(status.message.find("the first at byte " + std::to_string(second.chunk_start_offset) + ": uncompressed_crc"),
+              std::string::npos)
+        << status.message;
+    // every message of every other chunk, in order
+    const auto expected = outside(all, second);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].sequence, expected[i].sequence);
+  }
+  // Asked to stop there, it does, after the first chunk's messages.
   Reader r(bad);
-  EXPECT_TRUE(r.has_summary());  // the summary itself is intact
   std::vector<test::Got> got;
-  auto status = test::read_all_messages(r, got);
+  auto status = r.read_messages(ReadOrder::file, [&](const MessageView&) { return got.emplace_back(), true; },
+                                OnBadChunk::stop);
   EXPECT_FALSE(status.ok);
-  EXPECT_FALSE(status.truncated);
   EXPECT_EQ(status.chunks, 1u);
-  EXPECT_EQ(got.size(), static_cast<std::size_t>(status.messages));
+  EXPECT_TRUE(status.skipped.empty());
   EXPECT_EQ(status.stop_offset, second.chunk_start_offset);
-  EXPECT_NE(status.message.find("Chunk at byte " + std::to_string(second.chunk_start_offset) + ": uncompressed_crc"),
-            std::string::npos)
-      << status.message;
+  EXPECT_NE(status.message.find(where), std::string::npos) << status.message;
 }
 
-TEST(mcap_reader, RefusesCorruptCompressedData) {
+TEST(mcap_reader, CorruptCompressedDataIsSkipped) {
   TempDir dir;
   for (auto c : {Compression::zstd, Compression::lz4}) {
     SCOPED_TRACE(std::string(to_string(c)));
@@ -190,6 +223,8 @@ TEST(mcap_reader, RefusesCorruptCompressedData) {
     o.chunk_size_bytes = 300;
     test::write_pose_file(path, 40, o);
     Reader whole(path);
+    std::vector<test::Got> all;
+    ASSERT_TRUE(test::read_all_messages(whole, all).ok);
     const auto first = whole.chunk_indexes().at(0);
     auto bytes = test::read_all(path);
     for (std::uint64_t i = first.chunk_length - first.compressed_size + 4; i < first.chunk_length; i += 3)
@@ -200,9 +235,11 @@ TEST(mcap_reader, RefusesCorruptCompressedData) {
     std::vector<test::Got> got;
     auto status = test::read_all_messages(r, got);
     EXPECT_FALSE(status.ok);
-    EXPECT_TRUE(got.empty());
-    EXPECT_NE(status.message.find("Chunk at byte " + std::to_string(first.chunk_start_offset)), std::string::npos)
+    ASSERT_EQ(status.skipped.size(), 1u);
+    EXPECT_EQ(status.skipped[0].offset, first.chunk_start_offset);
+    EXPECT_NE(status.message.find("the first at byte " + std::to_string(first.chunk_start_offset)), std::string::npos)
         << status.message;
+    EXPECT_EQ(got.size(), outside(all, first).size());
   }
 }
 

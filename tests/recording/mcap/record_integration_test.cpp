@@ -219,6 +219,38 @@ TEST(mcap_record_integration, FastRecordsCycloneTalkerAndReplays) {
   record_and_replay("fast", "cyclone", kDomainBase + 2);
 }
 
+// The commands on a closed file with one bit flipped in a middle chunk: `swarm info` alone
+// trusts the summary; `--verify` names the chunk and exits 1; `swarm record --recover` keeps
+// every other chunk and says which it dropped.
+TEST(mcap_record_integration, InfoVerifyAndRecoverOnABitFlip) {
+  TempDir dir;
+  const auto good = dir.file("good.mcap"), bad = dir.file("bad.mcap"), out = dir.file("fixed.mcap");
+  swarm::mcap::WriterOptions o;
+  o.chunk_size_bytes = 700;
+  swarm::mcap::test::write_pose_file(good, 300, o);
+  swarm::mcap::Reader whole(good);
+  ASSERT_GE(whole.chunk_indexes().size(), 6u);
+  const auto middle = whole.chunk_indexes().at(whole.chunk_indexes().size() / 2);
+  auto bytes = swarm::mcap::test::read_all(good);
+  bytes[middle.chunk_start_offset + middle.chunk_length - middle.compressed_size / 2] ^= 0x02;
+  swarm::mcap::test::write_all(bad, bytes);
+  const auto at = "chunk at byte " + std::to_string(middle.chunk_start_offset);
+
+  auto ok = spawn({bin("swarm-info"), "--verify", good}, dir.file("ok.log"));
+  EXPECT_EQ(wait_for(ok, 10s), 0) << text_of(ok.out);
+  EXPECT_NE(text_of(ok.out).find("every chunk's CRC checks out"), std::string::npos) << text_of(ok.out);
+  auto plain = spawn({bin("swarm-info"), bad}, dir.file("plain.log"));
+  EXPECT_EQ(wait_for(plain, 10s), 0) << text_of(plain.out);
+  auto verify = spawn({bin("swarm-info"), "--verify", bad}, dir.file("verify.log"));
+  EXPECT_EQ(wait_for(verify, 10s), 1) << text_of(verify.out);
+  EXPECT_NE(text_of(verify.out).find(at), std::string::npos) << text_of(verify.out);
+  auto rec = spawn({bin("swarm-record"), "--recover", bad, "-o", out}, dir.file("recover.log"));
+  EXPECT_EQ(wait_for(rec, 10s), 0) << text_of(rec.out);
+  EXPECT_NE(text_of(rec.out).find("dropped the corrupt " + at), std::string::npos) << text_of(rec.out);
+  auto after = spawn({bin("swarm-info"), "--verify", out}, dir.file("after.log"));
+  EXPECT_EQ(wait_for(after, 10s), 0) << text_of(after.out);
+}
+
 TEST(mcap_record_integration, KillDashNineKeepsEveryCompleteChunk) {
   TempDir dir;
   const int domain = kDomainBase + 4;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mcap_test_files.hpp"
+#include "swarm/mcap/file_summary.hpp"
 #include "swarm/core/error.hpp"
 
 namespace swarm::mcap {
@@ -65,6 +66,62 @@ TEST(mcap_recover, CutOffFileBecomesValidWithTheSurvivingMessages) {
       EXPECT_EQ(r.channels().at(got[i].channel).metadata, whole.channels().at(all[i].channel).metadata);
     }
   }
+}
+
+// A bit flipped in a middle chunk of a closed file (the case: chunk 5 of 18): recover
+// keeps every intact chunk, before and after it, and says what it dropped; info --verify
+// (summarize(reader, true)) finds the bad chunk that the summary alone does not show.
+TEST(mcap_recover, ABitFlipInAMiddleChunkLosesThatChunkOnly) {
+  TempDir dir;
+  const auto path = dir.file("f.mcap");
+  WriterOptions o;
+  o.compression = Compression::zstd;
+  o.chunk_size_bytes = 700;
+  test::write_pose_file(path, 400, o, 3);
+  Reader whole(path);
+  std::vector<test::Got> all;
+  ASSERT_TRUE(test::read_all_messages(whole, all).ok);
+  const auto& chunks = whole.chunk_indexes();
+  ASSERT_GE(chunks.size(), 10u);
+  const auto fifth = chunks.at(4);
+  std::size_t in_fifth = 0;
+  for (const auto& g : all) in_fifth += g.log_time_ns >= fifth.message_start_time_ns && g.log_time_ns <= fifth.message_end_time_ns;
+  auto bytes = test::read_all(path);
+  bytes[fifth.chunk_start_offset + fifth.chunk_length - fifth.compressed_size / 2] ^= 0x10;  // one bit
+  const auto bad = dir.file("bad.mcap");
+  test::write_all(bad, bytes);
+
+  Reader bad_reader(bad);
+  const auto quick = summarize(bad_reader);  // the summary's counts: it cannot know
+  EXPECT_EQ(quick.messages, all.size());
+  EXPECT_FALSE(quick.verified);
+  const auto checked = summarize(bad_reader, true);
+  EXPECT_TRUE(checked.verified);
+  ASSERT_EQ(checked.bad_chunks.size(), 1u);
+  EXPECT_EQ(checked.bad_chunks[0].offset, fifth.chunk_start_offset);
+  EXPECT_EQ(checked.messages, all.size() - in_fifth);
+  EXPECT_EQ(checked.summary_messages, all.size());
+  EXPECT_EQ(checked.chunks, chunks.size());
+  const auto text = format_summary(checked);
+  EXPECT_NE(text.find("verify:      1 of " + std::to_string(chunks.size()) + " chunks corrupt"), std::string::npos) << text;
+  EXPECT_NE(text.find("chunk at byte " + std::to_string(fifth.chunk_start_offset)), std::string::npos) << text;
+  EXPECT_NE(text.find("readable (the summary says " + std::to_string(all.size()) + ")"), std::string::npos) << text;
+  Reader good(path);
+  const auto clean = format_summary(summarize(good, true));
+  EXPECT_NE(clean.find("verify:      every chunk's CRC checks out (" + std::to_string(chunks.size()) + " chunks)"),
+            std::string::npos)
+      << clean;
+
+  const auto out = dir.file("recovered.mcap");
+  auto result = recover(bad, out);
+  EXPECT_EQ(result.messages, all.size() - in_fifth);
+  ASSERT_EQ(result.source.skipped.size(), 1u);
+  EXPECT_EQ(result.source.skipped[0].offset, fifth.chunk_start_offset);
+  Reader r(out);
+  std::vector<test::Got> got;
+  EXPECT_TRUE(test::read_all_messages(r, got).ok);
+  ASSERT_EQ(got.size(), all.size() - in_fifth);
+  EXPECT_EQ(got.back().sequence, all.back().sequence);  // the chunks after the bad one are there
 }
 
 TEST(mcap_recover, RefusesToOverwriteItsInputAndNonMcap) {

@@ -1,6 +1,8 @@
 // What `swarm info` shows about a file: time span, size, compression, per-channel counts,
 // types and rates. Uses the summary's Statistics when the file was closed, and reads every
 // message when it was cut off (then `complete` is false and `warning` says where it stops).
+// `verify` reads every message of a closed file too, checking every chunk's CRC: the counts
+// are then what can be read, and `bad_chunks` the chunks that cannot.
 #pragma once
 
 #include <cstdint>
@@ -35,9 +37,12 @@ struct FileSummary {
   std::uint64_t start_ns = 0, end_ns = 0;
   double duration_s = 0;
   std::vector<ChannelSummary> channels;
+  bool verified = false;                 // every chunk was read and checked (verify, or no summary)
+  std::vector<SkippedChunk> bad_chunks;  // corrupt chunks, skipped
+  std::uint64_t summary_messages = 0;    // verify of a closed file: what its Statistics say
 };
 
-FileSummary summarize(Reader& reader);
+FileSummary summarize(Reader& reader, bool verify = false);
 // The text `swarm info` prints.
 std::string format_summary(const FileSummary& s);
 // "2024-05-01T12:00:00.123456789Z".

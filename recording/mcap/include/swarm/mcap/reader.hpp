@@ -5,7 +5,9 @@
 //
 // read_messages() yields every message of every complete chunk, in file or log-time order,
 // verifying each chunk's CRC, and returns a status that says whether the whole file was
-// read and, if not, where and why it stopped. Bad input never throws from read_messages()
+// read and, if not, where and why it stopped. A corrupt chunk (its CRC, its compression, its
+// records) is skipped and reading goes on with the next one, as the MCAP reference readers do;
+// the status lists the chunks it skipped. Bad input never throws from read_messages()
 // and never crashes: every length is checked against the file's size.
 // Not thread-safe; one Reader per thread.
 #pragma once
@@ -22,13 +24,22 @@
 
 namespace swarm::mcap {
 
+// A chunk read_messages() passed over: where (the Chunk record's byte offset), its messages' log
+// times (as the index says) and why ("uncompressed_crc is ... (the chunk is corrupt)").
+struct SkippedChunk {
+  std::uint64_t offset = 0;
+  std::uint64_t start_ns = 0, end_ns = 0;
+  std::string why;
+};
+
 struct ReadStatus {
-  bool ok = true;            // everything read and verified
+  bool ok = true;            // everything read and verified (no chunk skipped)
   bool truncated = false;    // the file ends before its DataEnd record: it was cut off
   std::string message;       // "" when ok; otherwise where (byte offset) and why it stopped
   std::uint64_t stop_offset = 0;  // the byte offset of the first record not read
   std::uint64_t messages = 0;     // messages yielded (read_messages)
   std::uint64_t chunks = 0;       // chunks decoded (read_messages)
+  std::vector<SkippedChunk> skipped;  // corrupt chunks passed over (OnBadChunk::skip)
 };
 
 struct MessageView {
@@ -38,6 +49,8 @@ struct MessageView {
 };
 
 enum class ReadOrder { file, log_time };
+// What read_messages() does at a corrupt chunk: pass over it (the default), or stop there.
+enum class OnBadChunk { skip, stop };
 
 class Reader {
  public:
@@ -64,10 +77,13 @@ class Reader {
   // How the structure was read: ok, or what was cut off or did not check out.
   const ReadStatus& index_status() const;
 
-  // Calls `on_message` for each message until it returns false. Stops at the first chunk
-  // that is cut off, fails its CRC or does not decode, after yielding the messages before
-  // it (in log-time order: those of the chunks before it).
-  ReadStatus read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message);
+  // Calls `on_message` for each message until it returns false. A chunk that fails its CRC
+  // or does not decode is skipped (`on_bad` skip: none of its messages in log-time order; in
+  // file order those before its first bad record, when it has no CRC) or ends the pass
+  // (`on_bad` stop, after yielding the messages before it). A chunk cut off by the end of the
+  // file ends it either way.
+  ReadStatus read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message,
+                           OnBadChunk on_bad = OnBadChunk::skip);
 
  private:
   struct Impl;
