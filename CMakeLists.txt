@@ -13,6 +13,7 @@ option(SWARM_WITH_TORCH "Build the command center (libtorch)" ON)
 option(SWARM_WITH_OPENCV "Build perception, the synthetic camera and rendering (OpenCV)" ON)
 option(SWARM_WITH_APRILTAG "Build perception and the synthetic camera (AprilTag)" ON)
 option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARM_FUZZ "Build the libFuzzer targets (clang), everything with ASan and UBSan (the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,6 +42,15 @@ include(cmake/SwarmTarget.cmake)
 if(SWARM_SANITIZE)
   # Every target, generated vendor code included; the vendors' own libraries are not rebuilt.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SWARM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWARM_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # Coverage for libFuzzer in every target; the fuzz targets alone link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 set(SWARM_PERCEPTION OFF)

@@ -48,6 +48,10 @@ function(swarm_script_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+add_subdirectory(fuzz)
+if(SWARM_FUZZ)
+  return()  # the fuzz tree builds and runs the fuzz targets only
+endif()
 add_subdirectory(core)
 add_subdirectory(idl)
 add_subdirectory(dds)

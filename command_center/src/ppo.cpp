@@ -43,13 +43,25 @@ std::pair<NetworkConfig, bool> read_network(torch::serialize::InputArchive& ar) 
   return {n, read_scalar(ar, "linear") != 0};
 }
 
+// The first non-empty line of a libtorch message (they run on with source excerpts).
+std::string first_line(const std::string& msg) {
+  const auto start = msg.find_first_not_of(" \n");
+  if (start == std::string::npos) return "no reason given";
+  return msg.substr(start, msg.find('\n', start) - start);
+}
+
+// libtorch's failures as swarm::Error naming the file: c10::Error, and the others its readers
+// throw (torch::jit::ErrorReport for an unknown type in a damaged archive, found by fuzzing).
 template <class F>
 auto guarded(const std::string& path, const char* what, F&& f) {
   try {
     return f();
   } catch (const c10::Error& e) {
-    std::string msg = e.what_without_backtrace();
-    throw Error(fmt::format("{}: cannot {} ({})", path, what, msg.substr(0, msg.find('\n'))));
+    throw Error(fmt::format("{}: cannot {} ({})", path, what, first_line(e.what_without_backtrace())));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(fmt::format("{}: cannot {} ({})", path, what, first_line(e.what())));
   }
 }
 
