@@ -71,6 +71,7 @@ TrainConfig load_train_config(const std::string& path, TrainConfig c) {
                           {"loss", &r.loss}, {"draw", &r.draw}, {"step", &r.step}})
       maybe(g, key, *v, -1e3, 1e3);
   }
+  f.finish();
   return c;
 }
 

@@ -113,6 +113,12 @@ Fields::Fields(const YAML::Node& node, std::string source, std::string path, std
 
 Fields::~Fields() noexcept(false) {
   if (!check_unknown_ || std::uncaught_exceptions() > unwinding_at_start_) return;
+  finish();
+}
+
+void Fields::finish() {
+  if (!check_unknown_) return;
+  check_unknown_ = false;
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) Value(kv.first, source_, path_).fail("a key must be a single value");
     auto key = kv.first.Scalar();

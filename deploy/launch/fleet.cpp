@@ -174,6 +174,7 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
       marks.security->fail("a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
                            "its clients did not discover each other; docs/lan.md); use multicast or peers");
   }
+  root.finish();
   return f;
 }
 

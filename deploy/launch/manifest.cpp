@@ -22,6 +22,7 @@ TeamEntry team(yaml::Fields& root, const std::string& key, TeamEntry fallback) {
   t.policy = n.text_or("policy", "");
   t.model = n.text_or("model", "");
   if (!t.model.empty() && t.decider != "pfsm-drl") n.get("model").fail("only pfsm-drl takes P from a command center");
+  n.finish();
   return t;
 }
 
@@ -50,6 +51,7 @@ Manifest load_manifest(const std::string& path) {
     }
   m.red = team(f, "red", m.red);
   m.blue = team(f, "blue", m.blue);
+  f.finish();
   return m;
 }
 

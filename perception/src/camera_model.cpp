@@ -60,6 +60,7 @@ Intrinsics read_yaml(const std::string& path) {
     m.text("dt");  // any element type: read as doubles
     constexpr double kAny = std::numeric_limits<double>::infinity();
     auto data = m.get("data").numbers(static_cast<std::size_t>(rows * cols), -kAny, kAny);
+    m.finish();
     return cv::Mat(data, true).reshape(1, rows);
   };
   int width_px = f.integer("image_width", 1, 65535), height_px = f.integer("image_height", 1, 65535);

@@ -62,6 +62,7 @@ PerceptionConfig load_perception_config(const std::string& path) {
     if (c.onboard && c.method != PoseMethod::pnp)
       s.get("method").fail("an onboard camera (camera_to_vehicle) localises from wall tags: the method is pnp");
   }
+  top.finish();
   return c;
 }
 

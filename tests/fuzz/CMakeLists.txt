@@ -3,8 +3,8 @@
 # perception config, calibration, training config), the linear policy and the model file.
 # Every build makes fuzz_NAME_replay (the target on its seeds and deterministic mutations of
 # them: the test fuzz_NAME_corpus); with SWARM_FUZZ (the `fuzz` preset: clang, libFuzzer,
-# ASan and UBSan) also fuzz_NAME, run for a bounded time by the test fuzz_NAME.
-set(SWARM_FUZZ_SECONDS 5 CACHE STRING "seconds each libFuzzer target runs in its test (fuzz preset)")
+# ASan and UBSan) also fuzz_NAME, run for a fixed number of runs by the test fuzz_NAME.
+set(SWARM_FUZZ_BUDGET "" CACHE STRING "each libFuzzer test's budget instead of its own runs: a number of runs, or Ns seconds")
 set(SWARM_FUZZ_MUTATIONS 300 CACHE STRING "mutations of each seed in the corpus-replay tests")
 
 add_executable(fuzz_seeds seeds_main.cpp)
@@ -17,11 +17,17 @@ if(SWARM_FUZZ)
   add_custom_target(fuzz)
 endif()
 
-# swarm_fuzz(NAME SOURCES ... LIBS ... SEEDS dir-or-file ... [MUTATIONS N] [DEFINES ...])
+# swarm_fuzz(NAME SOURCES ... LIBS ... SEEDS dir-or-file ... [MUTATIONS N] [RUNS N] [DEFINES ...])
+# RUNS: the libFuzzer test's runs (about 5 s of this target on the project's machine).
 function(swarm_fuzz name)
-  cmake_parse_arguments(ARG "" "MUTATIONS" "SOURCES;LIBS;SEEDS;DEFINES" ${ARGN})
+  cmake_parse_arguments(ARG "" "MUTATIONS;RUNS" "SOURCES;LIBS;SEEDS;DEFINES" ${ARGN})
   if(NOT ARG_MUTATIONS)
     set(ARG_MUTATIONS ${SWARM_FUZZ_MUTATIONS})
+  endif()
+  if(SWARM_FUZZ_BUDGET)
+    set(ARG_RUNS ${SWARM_FUZZ_BUDGET})
+  elseif(NOT ARG_RUNS)
+    set(ARG_RUNS 20000)
   endif()
   foreach(kind replay fuzzer)
     if(kind STREQUAL "fuzzer" AND NOT SWARM_FUZZ)
@@ -44,27 +50,29 @@ function(swarm_fuzz name)
   add_test(NAME fuzz_${name}_corpus COMMAND fuzz_${name}_replay --mutations ${ARG_MUTATIONS} ${ARG_SEEDS})
   set_tests_properties(fuzz_${name}_corpus PROPERTIES FIXTURES_REQUIRED fuzz_seeds LABELS unit TIMEOUT 120)
   if(SWARM_FUZZ)
-    add_test(NAME fuzz_${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${name}>
-                                       ${SWARM_FUZZ_SECONDS} ${CMAKE_BINARY_DIR}/fuzz-artifacts/${name} ${ARG_SEEDS})
+    add_test(NAME fuzz_${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${name}> ${ARG_RUNS}
+                                       ${CMAKE_BINARY_DIR}/fuzz-artifacts/${name} ${ARG_SEEDS})
     set_tests_properties(fuzz_${name} PROPERTIES FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 300)
   endif()
 endfunction()
 
 set(d ${PROJECT_SOURCE_DIR}/deploy)
-swarm_fuzz(cdr SOURCES cdr.cpp LIBS swarm::msg SEEDS ${seeds}/cdr)
-swarm_fuzz(mcap SOURCES mcap.cpp LIBS swarm::mcap SEEDS ${seeds}/mcap)
+swarm_fuzz(cdr SOURCES cdr.cpp LIBS swarm::msg SEEDS ${seeds}/cdr RUNS 300000)
+swarm_fuzz(mcap SOURCES mcap.cpp LIBS swarm::mcap SEEDS ${seeds}/mcap RUNS 1500)
 swarm_fuzz(scenario SOURCES yaml_loaders.cpp LIBS swarm::scenario DEFINES SWARM_FUZZ_LOADER_scenario=1
-           SEEDS ${d}/scenarios)
+           SEEDS ${d}/scenarios RUNS 10000)
 swarm_fuzz(manifest SOURCES yaml_loaders.cpp LIBS swarm::launch DEFINES SWARM_FUZZ_LOADER_manifest=1
-           SEEDS ${d}/manifests)
-swarm_fuzz(fleet SOURCES yaml_loaders.cpp LIBS swarm::launch DEFINES SWARM_FUZZ_LOADER_fleet=1 SEEDS ${d}/fleets)
-swarm_fuzz(policy SOURCES policy.cpp LIBS swarm::agent SEEDS ${d}/models/pfsm-rl.txt)
+           SEEDS ${d}/manifests RUNS 14000)
+swarm_fuzz(fleet SOURCES yaml_loaders.cpp LIBS swarm::launch DEFINES SWARM_FUZZ_LOADER_fleet=1 SEEDS ${d}/fleets
+           RUNS 20000)
+swarm_fuzz(policy SOURCES policy.cpp LIBS swarm::agent SEEDS ${d}/models/pfsm-rl.txt RUNS 20000)
 if(SWARM_PERCEPTION)
   swarm_fuzz(perception_config SOURCES yaml_loaders.cpp LIBS swarm::perception
              DEFINES SWARM_FUZZ_LOADER_perception_config=1
-             SEEDS ${d}/perception/sim-overhead.yaml ${d}/perception/sim-onboard.yaml)
+             SEEDS ${d}/perception/sim-overhead.yaml ${d}/perception/sim-onboard.yaml RUNS 10000)
   swarm_fuzz(calibration SOURCES yaml_loaders.cpp LIBS swarm::perception DEFINES SWARM_FUZZ_LOADER_calibration=1
-             SEEDS ${d}/perception/sim-overhead-calibration.yaml ${d}/perception/sim-onboard-calibration.yaml)
+             SEEDS ${d}/perception/sim-overhead-calibration.yaml ${d}/perception/sim-onboard-calibration.yaml
+             RUNS 15000)
 endif()
 if(SWARM_WITH_TORCH)
   find_package(Torch REQUIRED)  # its imported targets are local to each folder

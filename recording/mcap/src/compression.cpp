@@ -38,7 +38,8 @@ std::string decompress(std::string_view name, std::span<const std::uint8_t> in, 
                        std::vector<std::uint8_t>& out) {
   if (uncompressed_size > kMaxChunkBytes)
     return fmt::format("uncompressed_size {} exceeds the {} byte limit", uncompressed_size, kMaxChunkBytes);
-  out.resize(static_cast<std::size_t>(uncompressed_size));
+  // What the compressed bytes can hold at most is checked before the output is allocated: a
+  // small damaged file must not make the reader allocate and clear gigabytes (found by fuzzing).
   if (name.empty()) {
     if (in.size() != uncompressed_size)
       return fmt::format("uncompressed chunk holds {} bytes but uncompressed_size says {}", in.size(),
@@ -46,6 +47,22 @@ std::string decompress(std::string_view name, std::span<const std::uint8_t> in, 
     out.assign(in.begin(), in.end());
     return "";
   }
+  if (name == "zstd") {
+    // The frame says its size (our writer and the reference ones write it); a frame that
+    // does not is held to 1024 bytes out per byte in.
+    const auto declared = ZSTD_getFrameContentSize(in.data(), in.size());
+    if (declared == ZSTD_CONTENTSIZE_ERROR) return "zstd decompression failed: the data does not start with a zstd frame";
+    if (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != uncompressed_size)
+      return fmt::format("the zstd frame holds {} bytes but uncompressed_size says {}", declared, uncompressed_size);
+    if (declared == ZSTD_CONTENTSIZE_UNKNOWN && uncompressed_size > 1024 * in.size() + (1u << 20))
+      return fmt::format("uncompressed_size {} is more than {} bytes of zstd data are taken to hold", uncompressed_size,
+                         in.size());
+  } else if (name == "lz4") {
+    constexpr std::uint64_t kLz4MaxRatio = 255;  // LZ4's densest encoding: 255 bytes out per byte in
+    if (uncompressed_size > kLz4MaxRatio * in.size() + 64)
+      return fmt::format("uncompressed_size {} is more than {} bytes of lz4 data can hold", uncompressed_size, in.size());
+  }
+  out.resize(static_cast<std::size_t>(uncompressed_size));
   if (name == "zstd") {
     std::size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
     if (ZSTD_isError(n)) return fmt::format("zstd decompression failed: {}", ZSTD_getErrorName(n));

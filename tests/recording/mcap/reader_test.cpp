@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 
 #include "mcap_test_files.hpp"
 #include "swarm/core/error.hpp"
@@ -240,6 +241,34 @@ TEST(mcap_reader, CorruptCompressedDataIsSkipped) {
     EXPECT_NE(status.message.find("the first at byte " + std::to_string(first.chunk_start_offset)), std::string::npos)
         << status.message;
     EXPECT_EQ(got.size(), outside(all, first).size());
+  }
+}
+
+// A chunk that claims a gigabyte of records in a few hundred compressed bytes is refused before
+// anything is allocated (the fuzzer's case: a 5 KB file that made the reader clear 2 GB).
+TEST(mcap_reader, AnOverstatedUncompressedSizeIsRefusedUpFront) {
+  TempDir dir;
+  for (auto c : {Compression::zstd, Compression::lz4}) {
+    SCOPED_TRACE(std::string(to_string(c)));
+    const auto path = dir.file("f.mcap");
+    WriterOptions o;
+    o.compression = c;
+    o.chunk_size_bytes = 300;
+    test::write_pose_file(path, 40, o);
+    Reader whole(path);
+    const auto first = whole.chunk_indexes().at(0);
+    auto bytes = test::read_all(path);
+    const std::uint64_t huge = 1ull << 30;  // the Chunk's uncompressed_size: after the opcode, length and two times
+    std::memcpy(&bytes[first.chunk_start_offset + 1 + 8 + 16], &huge, 8);
+    const auto bad = dir.file("bad.mcap");
+    test::write_all(bad, bytes);
+    Reader r(bad);
+    std::vector<test::Got> got;
+    auto status = test::read_all_messages(r, got);
+    ASSERT_EQ(status.skipped.size(), 1u) << status.message;
+    EXPECT_NE(status.skipped[0].why.find(c == Compression::zstd ? "the zstd frame holds" : "bytes of lz4 data can hold"),
+              std::string::npos)
+        << status.skipped[0].why;
   }
 }
 

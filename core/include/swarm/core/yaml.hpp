@@ -52,14 +52,19 @@ class Value {
   std::string source_, path_;
 };
 
-// One mapping: each key asked for becomes known; at destruction a key never asked for is
-// refused ("field 'ppo.gama': unknown field (known: ...)"), unless an exception is unwinding.
+// One mapping: each key asked for becomes known; at destruction (or at finish()) a key never
+// asked for is refused ("field 'ppo.gama': unknown field (known: ...)"), unless an exception
+// is unwinding. A function that returns a value built from its Fields calls finish() first:
+// a destructor that throws after the return value is made leaks that value (CWG 2176; GCC 12
+// and clang 14 do not destroy it; the fuzzers' leak checker found it).
 class Fields {
  public:
   Fields(const YAML::Node& node, std::string source, std::string path = {}, std::string_view like = {});
   Fields(const Fields&) = delete;
   Fields& operator=(const Fields&) = delete;
   ~Fields() noexcept(false);
+  // Refuses the unknown keys now; the destructor then checks nothing.
+  void finish();
 
   bool has(const std::string& key);  // marks the key known
   Value get(const std::string& key);  // "field 'a.b': missing" when absent
