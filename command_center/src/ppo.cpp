@@ -237,7 +237,8 @@ int Ppo::load(const std::string& path, std::mt19937_64& rng) {
 }
 
 LoadedModel load_model(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such model file", path));
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: no such model file", path));
   return guarded(path, "read the model", [&] {
     torch::serialize::InputArchive ar, net;
     ar.load_from(path);

@@ -50,7 +50,8 @@ YAML::Node parse(const std::string& text, const std::string& source) {
 
 YAML::Node load_file(const std::string& path, const std::string& what) {
   std::ifstream in(path);
-  if (!in || !std::filesystem::is_regular_file(path)) throw Error(fmt::format("{} {}: cannot open the file", what, path));
+  std::error_code ec;  // (a name too long for the system is an error code, not an exception)
+  if (!in || !std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{} {}: cannot open the file", what, path));
   std::stringstream ss;
   ss << in.rdbuf();
   return parse(ss.str(), path);

@@ -97,7 +97,8 @@ NetworkProfile load_profile(const std::string& name_or_path,
   } else {
     for (const auto& d : search_dirs) {
       auto candidate = std::filesystem::path(d) / (name_or_path + ".yaml");
-      if (std::filesystem::exists(candidate)) {
+      std::error_code ec;
+      if (std::filesystem::exists(candidate, ec)) {
         path = candidate;
         break;
       }

@@ -72,7 +72,8 @@ Intrinsics read_yaml(const std::string& path) {
 
 // XML and JSON through cv::FileStorage.
 Intrinsics read_opencv(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("calibration {}: cannot open the file", path));
+  std::error_code ec;  // (a name too long for the system is an error code, not an exception)
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("calibration {}: cannot open the file", path));
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) throw Error(fmt::format("calibration {}: cannot read the file", path));

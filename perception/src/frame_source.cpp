@@ -27,7 +27,8 @@ class CaptureSource : public FrameSource {
   explicit CaptureSource(const std::string& what) : what_(what) {
     bool index = !what.empty() && std::all_of(what.begin(), what.end(), [](char c) { return c >= '0' && c <= '9'; });
     bool device = index || what.rfind("/dev/", 0) == 0;
-    if (!index && !fs::exists(what)) throw Error(fmt::format("camera {}: no such device or file", what));
+    std::error_code ec;
+    if (!index && !fs::exists(what, ec)) throw Error(fmt::format("camera {}: no such device or file", what));
     bool opened = index ? cap_.open(std::stoi(what), cv::CAP_V4L2) : cap_.open(what, device ? cv::CAP_V4L2 : cv::CAP_FFMPEG);
     if (!opened || !cap_.isOpened()) throw Error(fmt::format("camera {}: OpenCV cannot open it", what));
   }
@@ -54,7 +55,8 @@ class CaptureSource : public FrameSource {
 class FolderSource : public FrameSource {
  public:
   FolderSource(const std::string& dir, double rate_hz) : dir_(dir), period_ns_(static_cast<std::int64_t>(1e9 / rate_hz)) {
-    if (!fs::is_directory(dir)) throw Error(fmt::format("camera folder {}: not a folder", dir));
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw Error(fmt::format("camera folder {}: not a folder", dir));
     for (const auto& e : fs::directory_iterator(dir)) {
       auto ext = e.path().extension().string();
       std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -152,7 +154,8 @@ std::unique_ptr<FrameSource> open_source(const std::string& spec, dds::Participa
   }
   if (spec.rfind("folder:", 0) == 0) return open_folder(spec.substr(7), folder_rate_hz);
   if (spec.rfind("device:", 0) == 0) return open_capture(spec.substr(7));
-  if (fs::is_directory(spec)) return open_folder(spec, folder_rate_hz);
+  std::error_code ec;
+  if (fs::is_directory(spec, ec)) return open_folder(spec, folder_rate_hz);
   return open_capture(spec);
 }
 

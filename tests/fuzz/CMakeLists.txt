@@ -58,7 +58,7 @@ endfunction()
 
 set(d ${PROJECT_SOURCE_DIR}/deploy)
 swarm_fuzz(cdr SOURCES cdr.cpp LIBS swarm::msg SEEDS ${seeds}/cdr RUNS 300000)
-swarm_fuzz(mcap SOURCES mcap.cpp LIBS swarm::mcap SEEDS ${seeds}/mcap RUNS 1500)
+swarm_fuzz(mcap SOURCES mcap.cpp LIBS swarm::mcap SEEDS ${seeds}/mcap RUNS 6000)
 swarm_fuzz(scenario SOURCES yaml_loaders.cpp LIBS swarm::scenario DEFINES SWARM_FUZZ_LOADER_scenario=1
            SEEDS ${d}/scenarios RUNS 10000)
 swarm_fuzz(manifest SOURCES yaml_loaders.cpp LIBS swarm::launch DEFINES SWARM_FUZZ_LOADER_manifest=1

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target on its seeds (ctest's fuzz_NAME in the fuzz preset) and prints one
 # line of figures: executions, executions per second, coverage (edges) and features, corpus
-# size. BUDGET is a number of runs (with a fixed -seed: the same inputs every time, so a run
-# that passed here passes in CI) or Ns, seconds (longer runs by hand). A crash, leak, timeout
+# size. BUDGET is a number of runs (with a fixed -seed: close to the same inputs every time,
+# not exactly) or Ns, seconds (longer runs by hand). A crash, leak, timeout
 # or sanitizer report fails it; the input that did it is kept under ARTIFACT_DIR.
 # Usage: run_fuzzer.sh FUZZER BUDGET ARTIFACT_DIR SEED...
 set -u

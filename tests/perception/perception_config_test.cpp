@@ -133,6 +133,19 @@ TEST(PerceptionConfig, OnboardErrorsAreNamed) {
   EXPECT_NE(e.find("camera_to_arena"), std::string::npos) << e;
 }
 
+// A calibration path too long for the system is a named error, not a filesystem exception
+// (found by fuzzing).
+TEST(PerceptionConfig, AnOverlongCalibrationPathIsANamedError) {
+  swarm::test::TempDir d;
+  const std::string name(300, 'c');
+  auto e = error_of([&] {
+    sp::load_perception_config(write(d, "long.yaml", "calibration: " + name + ".xml\ncamera_to_arena: {position_m: [1, 2, 3], "
+                                                     "rpy_deg: [180, 0, 0]}\n"));
+  });
+  EXPECT_NE(e.find("long.yaml:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot open the file"), std::string::npos) << e;
+}
+
 TEST(PerceptionConfig, ErrorsNameFileLineAndField) {
   swarm::test::TempDir d;
   write(d, "cal.yaml", kCalibration);
