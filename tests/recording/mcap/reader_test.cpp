@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <functional>
 
 #include "mcap_test_files.hpp"
 #include "swarm/core/error.hpp"
@@ -161,24 +162,42 @@ std::vector<test::Got> outside(const std::vector<test::Got>& all, const ChunkInd
   return out;
 }
 
-TEST(mcap_reader, AChunkWithABadCrcIsSkippedAndTheRestRead) {
-  TempDir dir;
+// A small recording (40 messages in chunks of 300 bytes, compression `c`) and `bad.mcap`, a
+// copy with `damage` done to its bytes at chunk `chunk` (its index entry given).
+struct Damaged {
+  std::string path;               // the damaged copy
+  std::vector<test::Got> all;     // the intact file's messages
+  std::size_t chunks = 0;         // the intact file's chunk count
+  ChunkIndex chunk;               // the damaged chunk
+};
+
+Damaged damaged_copy(const TempDir& dir, Compression c, std::size_t chunk,
+                     const std::function<void(std::vector<std::uint8_t>&, const ChunkIndex&)>& damage) {
   const auto path = dir.file("f.mcap");
   WriterOptions o;
-  o.compression = Compression::none;
+  o.compression = c;
   o.chunk_size_bytes = 300;
   test::write_pose_file(path, 40, o);
   Reader whole(path);
-  std::vector<test::Got> all;
-  ASSERT_TRUE(test::read_all_messages(whole, all).ok);
-  const auto n = whole.chunk_indexes().size();
-  ASSERT_GE(n, 4u);
-  const auto second = whole.chunk_indexes().at(1);
+  Damaged d{dir.file("bad.mcap"), {}, whole.chunk_indexes().size(), whole.chunk_indexes().at(chunk)};
+  EXPECT_TRUE(test::read_all_messages(whole, d.all).ok);
   auto bytes = test::read_all(path);
+  damage(bytes, d.chunk);
+  test::write_all(d.path, bytes);
+  return d;
+}
+
+TEST(mcap_reader, AChunkWithABadCrcIsSkippedAndTheRestRead) {
+  TempDir dir;
   // Flip a byte of a message payload inside the second chunk (uncompressed: the CRC catches it).
-  bytes[second.chunk_start_offset + second.chunk_length - 5] ^= 0x40;
-  const auto bad = dir.file("bad.mcap");
-  test::write_all(bad, bytes);
+  const auto d = damaged_copy(dir, Compression::none, 1, [](auto& bytes, const ChunkIndex& ci) {
+    bytes[ci.chunk_start_offset + ci.chunk_length - 5] ^= 0x40;
+  });
+  const auto& all = d.all;
+  const auto& second = d.chunk;
+  const auto& bad = d.path;
+  const auto n = d.chunks;
+  ASSERT_GE(n, 4u);
   const std::string where = "Chunk at byte " + std::to_string(second.chunk_start_offset) + ": uncompressed_crc";
   for (auto order : {ReadOrder::file, ReadOrder::log_time}) {
     SCOPED_TRACE(order == ReadOrder::file ? "file order" : "log-time order");
@@ -218,29 +237,19 @@ TEST(mcap_reader, CorruptCompressedDataIsSkipped) {
   TempDir dir;
   for (auto c : {Compression::zstd, Compression::lz4}) {
     SCOPED_TRACE(std::string(to_string(c)));
-    const auto path = dir.file("f.mcap");
-    WriterOptions o;
-    o.compression = c;
-    o.chunk_size_bytes = 300;
-    test::write_pose_file(path, 40, o);
-    Reader whole(path);
-    std::vector<test::Got> all;
-    ASSERT_TRUE(test::read_all_messages(whole, all).ok);
-    const auto first = whole.chunk_indexes().at(0);
-    auto bytes = test::read_all(path);
-    for (std::uint64_t i = first.chunk_length - first.compressed_size + 4; i < first.chunk_length; i += 3)
-      bytes[first.chunk_start_offset + i] ^= 0x5A;
-    const auto bad = dir.file("bad.mcap");
-    test::write_all(bad, bytes);
-    Reader r(bad);
+    const auto d = damaged_copy(dir, c, 0, [](auto& bytes, const ChunkIndex& ci) {
+      for (std::uint64_t i = ci.chunk_length - ci.compressed_size + 4; i < ci.chunk_length; i += 3)
+        bytes[ci.chunk_start_offset + i] ^= 0x5A;
+    });
+    Reader r(d.path);
     std::vector<test::Got> got;
     auto status = test::read_all_messages(r, got);
     EXPECT_FALSE(status.ok);
     ASSERT_EQ(status.skipped.size(), 1u);
-    EXPECT_EQ(status.skipped[0].offset, first.chunk_start_offset);
-    EXPECT_NE(status.message.find("the first at byte " + std::to_string(first.chunk_start_offset)), std::string::npos)
+    EXPECT_EQ(status.skipped[0].offset, d.chunk.chunk_start_offset);
+    EXPECT_NE(status.message.find("the first at byte " + std::to_string(d.chunk.chunk_start_offset)), std::string::npos)
         << status.message;
-    EXPECT_EQ(got.size(), outside(all, first).size());
+    EXPECT_EQ(got.size(), outside(d.all, d.chunk).size());
   }
 }
 
@@ -250,19 +259,11 @@ TEST(mcap_reader, AnOverstatedUncompressedSizeIsRefusedUpFront) {
   TempDir dir;
   for (auto c : {Compression::zstd, Compression::lz4}) {
     SCOPED_TRACE(std::string(to_string(c)));
-    const auto path = dir.file("f.mcap");
-    WriterOptions o;
-    o.compression = c;
-    o.chunk_size_bytes = 300;
-    test::write_pose_file(path, 40, o);
-    Reader whole(path);
-    const auto first = whole.chunk_indexes().at(0);
-    auto bytes = test::read_all(path);
-    const std::uint64_t huge = 1ull << 30;  // the Chunk's uncompressed_size: after the opcode, length and two times
-    std::memcpy(&bytes[first.chunk_start_offset + 1 + 8 + 16], &huge, 8);
-    const auto bad = dir.file("bad.mcap");
-    test::write_all(bad, bytes);
-    Reader r(bad);
+    const auto d = damaged_copy(dir, c, 0, [](auto& bytes, const ChunkIndex& ci) {
+      const std::uint64_t huge = 1ull << 30;  // the Chunk's uncompressed_size: after the opcode, length and two times
+      std::memcpy(&bytes[ci.chunk_start_offset + 1 + 8 + 16], &huge, 8);
+    });
+    Reader r(d.path);
     std::vector<test::Got> got;
     auto status = test::read_all_messages(r, got);
     ASSERT_EQ(status.skipped.size(), 1u) << status.message;
