@@ -1,6 +1,7 @@
 # tests/fuzz/: fuzz targets (issue #17) for what reads outside input: the CDR codec of every
 # type, the MCAP reader, summary and recover, the YAML loaders (scenario, manifest, fleet,
-# perception config, calibration, training config), the linear policy and the model file.
+# network profile, perception config, calibration, training config), the linear policy and
+# the model file.
 # Every build makes fuzz_NAME_replay (the target on its seeds and deterministic mutations of
 # them: the test fuzz_NAME_corpus); with SWARM_FUZZ (the `fuzz` preset: clang, libFuzzer,
 # ASan and UBSan) also fuzz_NAME, run for a fixed number of runs by the test fuzz_NAME.
@@ -65,6 +66,8 @@ swarm_fuzz(manifest SOURCES yaml_loaders.cpp LIBS swarm::launch DEFINES SWARM_FU
            SEEDS ${d}/manifests RUNS 14000)
 swarm_fuzz(fleet SOURCES yaml_loaders.cpp LIBS swarm::launch DEFINES SWARM_FUZZ_LOADER_fleet=1 SEEDS ${d}/fleets
            RUNS 20000)
+swarm_fuzz(network_profile SOURCES yaml_loaders.cpp LIBS swarm::dds DEFINES SWARM_FUZZ_LOADER_network_profile=1
+           SEEDS ${d}/profiles RUNS 20000)
 swarm_fuzz(policy SOURCES policy.cpp LIBS swarm::agent SEEDS ${d}/models/pfsm-rl.txt RUNS 20000)
 if(SWARM_PERCEPTION)
   swarm_fuzz(perception_config SOURCES yaml_loaders.cpp LIBS swarm::perception

@@ -1,6 +1,6 @@
 // The YAML loaders, one per build of this file (SWARM_FUZZ_LOADER names it): scenario,
-// manifest, fleet, perception config (the calibrations it may name sit beside it), camera
-// calibration, training config.
+// manifest, fleet, network profile, perception config (the calibrations it may name sit beside
+// it), camera calibration, training config.
 #include "fuzz_target.hpp"
 #include "swarm/core/error.hpp"
 
@@ -9,6 +9,8 @@
 #elif SWARM_FUZZ_LOADER_manifest || SWARM_FUZZ_LOADER_fleet
 #include "swarm/launch/fleet.hpp"
 #include "swarm/launch/manifest.hpp"
+#elif SWARM_FUZZ_LOADER_network_profile
+#include "swarm/dds/network_profile.hpp"
 #elif SWARM_FUZZ_LOADER_perception_config || SWARM_FUZZ_LOADER_calibration
 #include "swarm/perception/perception_config.hpp"
 #elif SWARM_FUZZ_LOADER_train_config
@@ -23,6 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)swarm::launch::load_manifest(swarm::fuzz::write_input(data, size, "manifest.yaml"));
 #elif SWARM_FUZZ_LOADER_fleet
     (void)swarm::launch::parse_fleet(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
+#elif SWARM_FUZZ_LOADER_network_profile
+    (void)swarm::dds::parse_profile(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
 #elif SWARM_FUZZ_LOADER_perception_config
     for (const char* cal : {"sim-overhead-calibration.yaml", "sim-onboard-calibration.yaml"})
       swarm::fuzz::provide(std::string(SWARM_SOURCE_DIR "/deploy/perception/") + cal, cal);
