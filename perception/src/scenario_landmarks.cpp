@@ -10,4 +10,13 @@ std::vector<Landmark> landmarks_of(const sim::Scenario& s) {
   return out;
 }
 
+std::vector<std::vector<cv::Point2d>> obstacle_outlines(const sim::Scenario& s) {
+  std::vector<std::vector<cv::Point2d>> out;
+  for (const auto& o : s.obstacles) {
+    out.emplace_back();
+    for (const auto& v : o.vertices()) out.back().emplace_back(v.x, v.y);
+  }
+  return out;
+}
+
 }  // namespace swarm::perception

@@ -64,9 +64,7 @@ int recover(const Options& o) {
               static_cast<unsigned long long>(r.channels), out.c_str());
   if (!r.source.message.empty()) std::printf("source: %s\n", r.source.message.c_str());
   for (const auto& b : r.source.skipped)
-    std::printf("dropped the corrupt chunk at byte %llu, log time %.6f to %.6f s: %s\n",
-                static_cast<unsigned long long>(b.offset), static_cast<double>(b.start_ns) * 1e-9,
-                static_cast<double>(b.end_ns) * 1e-9, b.why.c_str());
+    std::printf("dropped the corrupt %s\n", swarm::mcap::describe(b).c_str());
   return swarm::cli::kExitOk;
 }
 

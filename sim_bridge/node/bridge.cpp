@@ -87,11 +87,7 @@ struct Bridge::Impl {
                               "(configured with SWARM_WITH_OPENCV or SWARM_WITH_APRILTAG off)",
                               scenario.name));
 #else
-      std::vector<std::vector<cv::Point2d>> obstacles;
-      for (const auto& poly : scenario.obstacles) {
-        obstacles.emplace_back();
-        for (const auto& v : poly.vertices()) obstacles.back().emplace_back(v.x, v.y);
-      }
+      const auto obstacles = perception::obstacle_outlines(scenario);
       auto imaging = [&](const SyntheticCameraSpec& cs, std::uint64_t seed) {
         return perception::ImagingOptions{cs.exposure, cs.blur_sigma_px, cs.noise_sigma, seed};
       };

@@ -138,14 +138,9 @@ TEST(Accuracy, HeavyBlurLosesDetectionsNotPoses) {
 Errors run_onboard(const sc::ImagingOptions& imaging, int frames, std::uint32_t seed) {
   auto config = sp::load_perception_config(SWARM_SOURCE_DIR "/deploy/perception/sim-onboard.yaml");
   auto scenario = swarm::sim::load_scenario(SWARM_SOURCE_DIR "/deploy/scenarios/onboard-3v3.yaml");
-  std::vector<std::vector<cv::Point2d>> obstacles;
-  for (const auto& o : scenario.obstacles) {
-    obstacles.emplace_back();
-    for (auto v : o.vertices()) obstacles.back().emplace_back(v.x, v.y);
-  }
   sc::ImagingOptions im = imaging;
   im.floor = false;
-  sc::SyntheticCamera cam(config.camera, config.tag, im, obstacles);
+  sc::SyntheticCamera cam(config.camera, config.tag, im, sp::obstacle_outlines(scenario));
   const auto landmarks = sp::landmarks_of(scenario);
   sp::Localiser loc(config, landmarks, 1);
   std::mt19937 rng(seed);

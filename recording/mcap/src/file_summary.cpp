@@ -83,8 +83,7 @@ std::string format_summary(const FileSummary& s) {
     if (s.bad_chunks.empty()) out += fmt::format("verify:      every chunk's CRC checks out ({} chunks)\n", s.chunks);
     else out += fmt::format("verify:      {} of {} chunks corrupt, their messages not counted:\n", s.bad_chunks.size(), s.chunks);
     for (const auto& b : s.bad_chunks)
-      out += fmt::format("  chunk at byte {}, log time {:.6f} to {:.6f} s: {}\n", b.offset,
-                         static_cast<double>(b.start_ns) * 1e-9, static_cast<double>(b.end_ns) * 1e-9, b.why);
+      out += "  " + describe(b) + "\n";
   }
   if (s.messages > 0) {
     out += fmt::format("start:       {} ({:.6f} s)\n", format_utc(s.start_ns), static_cast<double>(s.start_ns) * 1e-9);

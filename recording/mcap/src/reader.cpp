@@ -501,6 +501,11 @@ class Reader::Impl::MessagePass {
   Bytes record_, records_;  // reused between entries
 };
 
+std::string describe(const SkippedChunk& c) {
+  return fmt::format("chunk at byte {}, log time {:.6f} to {:.6f} s: {}", c.offset, static_cast<double>(c.start_ns) * 1e-9,
+                     static_cast<double>(c.end_ns) * 1e-9, c.why);
+}
+
 ReadStatus Reader::read_messages(ReadOrder order, const std::function<bool(const MessageView&)>& on_message,
                                  OnBadChunk on_bad) {
   std::vector<Entry> entries = impl_->entries;

@@ -1,5 +1,6 @@
-// The scenario's wall tags as the landmarks an onboard camera sees and localises from: one
-// conversion for the bridge's synthetic cameras, `swarm perception` and the tests.
+// The scenario as the synthetic cameras and the onboard localiser see it: its wall tags as
+// landmarks, its obstacles as outlines. One conversion for the bridge, `swarm perception` and
+// the tests.
 #pragma once
 
 #include <vector>
@@ -10,5 +11,7 @@
 namespace swarm::perception {
 
 std::vector<Landmark> landmarks_of(const sim::Scenario& s);
+// Each obstacle's vertices (what SyntheticCamera draws on the floor and sees wall tags past).
+std::vector<std::vector<cv::Point2d>> obstacle_outlines(const sim::Scenario& s);
 
 }  // namespace swarm::perception

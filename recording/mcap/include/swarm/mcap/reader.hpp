@@ -32,6 +32,9 @@ struct SkippedChunk {
   std::string why;
 };
 
+// "chunk at byte 245699, log time 1797878388.374348 to 1797878388.551295 s: uncompressed_crc ...".
+std::string describe(const SkippedChunk& c);
+
 struct ReadStatus {
   bool ok = true;            // everything read and verified (no chunk skipped)
   bool truncated = false;    // the file ends before its DataEnd record: it was cut off
