@@ -194,8 +194,14 @@ Action act(const sim::Scenario& s, State state, const Perception& p, const Condi
       a.goal = search_goal(s, p, memory.map);
       break;
     case State::track: {
+      // It faces its target, or, holding, the nearest enemy a teammate reports: a vehicle
+      // turns only by moving, and one that must turn first fires second.
       const Contact* t = find(p.seen, c.shot_ready ? c.shot_target : c.nearest_enemy);
       a.goal = t ? approach(p.p, t->p + t->v * 0.3, standoff) : p.p;
+      if (!t)
+        for (const auto& k : p.known)
+          if (!t || sim::norm(k.p - p.p) < sim::norm(t->p - p.p)) t = &k;
+      if (t) a.face = t->p;
       break;
     }
     case State::escape:
@@ -214,6 +220,7 @@ Action act(const sim::Scenario& s, State state, const Perception& p, const Condi
       // The request may be gone before the next decision (the caller was destroyed or left
       // Cooperate): then it searches on, rather than heading for a stale point.
       const Contact* threat = find(p.seen, c.help_threat);
+      if (threat) a.face = threat->p;
       a.goal = threat              ? approach(p.p, threat->p, standoff)
                : c.help_requested ? approach(p.p, c.help_at, 1.0)
                                   : search_goal(s, p, memory.map);

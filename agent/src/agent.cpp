@@ -40,6 +40,8 @@ AgentOutput AgentCore::tick(const sim::Scenario& s, const Perception& p, double 
   in.v = p.v;
   in.goal = a.goal;
   in.neighbours = near;
+  in.face = a.face;
+  in.yaw_rad = p.yaw_rad;
   auto cmd = dwa(s, config_.dwa, in).command;
   // Rounded to float as a VelocityCommand carries it (through volatile: GCC 12 at -O2
   // folds a plain cast away), so the in-process runner moves exactly as over DDS.

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 namespace swarm::agent {
 namespace {
@@ -158,8 +160,28 @@ DwaResult dwa(const Scenario& s, const DwaParams& params, const DwaInput& in) {
 
   DwaResult out;
   out.aim = in.goal;
+  // Facing (see the header): the heading a candidate leaves, and the creep that turns round.
+  Vec2 face_dir;
+  const bool face = in.face && sim::norm(*in.face - p) > kEps;
+  if (face) face_dir = (*in.face - p) * (1 / sim::norm(*in.face - p));
+  const double face_cos = std::cos(s.attack_sector_deg * std::numbers::pi / 720);
+  const Vec2 yaw_dir{std::cos(in.yaw_rad), std::sin(in.yaw_rad)};
+  auto faces = [&](Vec2 vc) {
+    const double sp = sim::norm(vc);
+    return sim::dot(sp > 1e-6 ? vc * (1 / sp) : yaw_dir, face_dir) >= face_cos;
+  };
+  auto creep = [&]() -> std::optional<Vec2> {
+    const Vec2 vc = face_dir * kCreepMps, q = p + vc * dt;
+    if (sim::norm(vc - in.v) > dv_max + kEps || q.x < r || q.y < r || q.x > s.width_m - r || q.y > s.height_m - r ||
+        !segment_clear(s, p, p + vc * horizon, need))
+      return std::nullopt;
+    return vc;
+  };
   if (sim::norm(in.goal - p) <= in.stop_radius_m) {
-    out.command = to_command(brake_command(in.v, dv_max));
+    Vec2 stop = brake_command(in.v, dv_max);
+    if (face && !faces(stop))
+      if (auto c = creep()) stop = *c;
+    out.command = to_command(stop);
     return out;
   }
   const Aim aim = guide(s, params, p, in.goal);
@@ -174,8 +196,8 @@ DwaResult dwa(const Scenario& s, const DwaParams& params, const DwaInput& in) {
   // Wall distances now (left, right, bottom, top), for the keep-but-not-reduce rule.
   const double wall_now[4] = {p.x, s.width_m - p.x, p.y, s.height_m - p.y};
 
-  double best_score = -kInf;
-  Vec2 best_v;
+  double best_score = -kInf, best_facing_score = -kInf;
+  Vec2 best_v, best_facing_v;
   auto consider = [&](Vec2 vc) {
     double sp = sim::norm(vc);
     if (sp > vmax) vc = vc * (vmax / sp), sp = vmax;
@@ -210,6 +232,10 @@ DwaResult dwa(const Scenario& s, const DwaParams& params, const DwaInput& in) {
       best_score = score;
       best_v = vc;
     }
+    if (face && score > best_facing_score && faces(vc)) {
+      best_facing_score = score;
+      best_facing_v = vc;
+    }
   };
 
   const int n = std::max(1, params.samples_per_axis);
@@ -227,6 +253,16 @@ DwaResult dwa(const Scenario& s, const DwaParams& params, const DwaInput& in) {
   if (n % 2 == 0) consider(in.v);
   consider(brake_command(in.v, dv_max));
 
+  if (face && best_facing_score > -kInf) {
+    out.command = to_command(best_facing_v);
+    out.score = best_facing_score;
+    return out;
+  }
+  if (face)
+    if (auto c = creep()) {
+      out.command = to_command(*c);
+      return out;
+    }
   if (best_score == -kInf) {
     out.command = to_command(brake_command(in.v, dv_max));
     out.blocked = true;

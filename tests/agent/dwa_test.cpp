@@ -272,6 +272,48 @@ TEST(Dwa, IsDeterministicAndIgnoresFarNeighbours) {
   EXPECT_EQ(alone.score, crowd.score);
 }
 
+// The angle between a command's direction and the direction from `p` to `q`, in degrees.
+double off_deg(const DwaResult& r, Vec2 p, Vec2 q) {
+  Vec2 c{r.command.vx_mps, r.command.vy_mps}, d = q - p;
+  return std::acos(std::clamp(sim::dot(c, d) / (sim::norm(c) * sim::norm(d)), -1.0, 1.0)) * 180 / M_PI;
+}
+
+// A vehicle at rest, holding, with an enemy coming at it from 47 degrees off its heading
+// (seed 500087 of the validation set): DWA's neighbour prediction rules out every velocity
+// toward the enemy, so without `face` it steps aside and is shot before it has turned.
+TEST(Dwa, FacesAnApproachingEnemyInsteadOfSidesteppingIt) {
+  const auto s = paper();
+  const Vec2 me{4.48, 10.34}, enemy{5.76, 11.70};
+  Neighbour nb[1] = {{enemy, {-1.0, -1.1}}};
+  DwaInput in{me, {}, me + Vec2{0.255, 0.268}, 0.1, nb};  // Track's approach point
+  in.yaw_rad = std::atan2(enemy.y - me.y, enemy.x - me.x) - 47 * M_PI / 180;
+  auto aside = dwa(s, {}, in);
+  EXPECT_GT(off_deg(aside, me, enemy), 20);
+  in.face = enemy;
+  auto facing = dwa(s, {}, in);
+  EXPECT_LE(off_deg(facing, me, enemy), 20);  // a quarter of the 80 degree sector
+  EXPECT_LE(std::hypot(facing.command.vx_mps, facing.command.vy_mps), s.max_accel_mps2 * s.dt_s + 1e-9);
+}
+
+// At its goal a vehicle stops; one that must face a point behind it creeps toward it instead,
+// and one too fast to turn in a step brakes as it would have (the creep is out of reach).
+TEST(Dwa, TurnsRoundByCreepingWhenStoppedAndOnlyWithinReach) {
+  const auto s = paper();
+  DwaInput in{{4, 4}, {}, {4, 4}, 0.1, {}};
+  in.face = Vec2{3, 4};
+  auto turn = dwa(s, {}, in);
+  EXPECT_DOUBLE_EQ(turn.command.vx_mps, -kCreepMps);
+  EXPECT_DOUBLE_EQ(turn.command.vy_mps, 0);
+  in.face = Vec2{5, 4};  // already facing it (yaw 0): it stays
+  auto stay = dwa(s, {}, in);
+  EXPECT_EQ(stay.command.vx_mps, 0);
+  EXPECT_EQ(stay.command.vy_mps, 0);
+  in.v = {1.5, 0};
+  in.face = Vec2{3, 4};
+  auto brake = dwa(s, {}, in);
+  EXPECT_NEAR(brake.command.vx_mps, 1.5 - s.max_accel_mps2 * s.dt_s, 1e-9);
+}
+
 TEST(Dwa, AllocatesNothing) {
   const auto s = paper();
   Neighbour nb[20];

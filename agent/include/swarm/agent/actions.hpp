@@ -57,6 +57,7 @@ struct Action {
   sim::Vec2 goal;
   std::optional<std::uint16_t> fire_at;      // a target inside the sector, to fire at now
   std::optional<HelpRequest> ask_for_help;   // Cooperate: the request to send
+  std::optional<sim::Vec2> face;             // a point to turn toward (DwaInput::face)
 };
 
 // `memory.map` must have seen this tick's poses (AgentCore::tick does it).

@@ -15,12 +15,20 @@
 // the best one is returned; when none survives, the result is maximum braking and
 // `blocked`. Inside stop_radius_m of the goal the vehicle brakes to a stop.
 //
+// Facing: the sim turns a vehicle to its velocity, and a shot needs its target inside the
+// sector of the heading before the move. With `face` set, every candidate whose heading after
+// the step (its direction; the present yaw when it stops) lies within a quarter of the attack
+// sector of the face point beats every one that does not; when none does, a creep toward the
+// point (kCreepMps, if reachable in one step and clear of walls and obstacles) turns the
+// vehicle round without moving it to speak of.
+//
 // Guidance: plain DWA stalls in front of an obstacle between the vehicle and its goal (a
 // local minimum), so when the straight line to the goal is not clear, the planner aims at
 // the first corner of the shortest path over the obstacles' offset convex corners (a
 // visibility graph, at most kMaxGuideCorners corners; further corners are ignored).
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "swarm/sim/geometry.hpp"
@@ -30,6 +38,7 @@
 namespace swarm::agent {
 
 inline constexpr int kMaxGuideCorners = 62;
+inline constexpr double kCreepMps = 0.05;  // the turning-round speed of `DwaInput::face`
 
 struct DwaParams {
   int samples_per_axis = 7;     // acceleration grid per axis (values < 1 count as 1)
@@ -57,6 +66,8 @@ struct DwaInput {
   sim::Vec2 goal;
   double stop_radius_m = 0.1;
   std::span<const Neighbour> neighbours = {};  // not copied; may be empty
+  std::optional<sim::Vec2> face = std::nullopt;  // a point to keep inside the attack sector (see above)
+  double yaw_rad = 0;             // the present heading, kept by a vehicle that stops
 };
 
 struct DwaResult {
