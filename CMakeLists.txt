@@ -87,6 +87,7 @@ if(SWARM_WITH_TORCH)
   add_subdirectory(command_center)  # the network, PPO, train/center/eval
 endif()
 add_subdirectory(recording)       # MCAP record/replay/info, rendering
+add_subdirectory(view)            # the live view: Foxglove WebSocket server, scene, page
 add_subdirectory(deploy)          # launch, fleets, security
 if(SWARM_BUILD_BENCH)
   add_subdirectory(bench)

@@ -2,6 +2,4 @@
 # no DDS), the recorder and player on DDS (swarm::recorder) and record/replay/info;
 # render/: recordings drawn as video, PNG frames and state timelines (OpenCV).
 add_subdirectory(mcap)
-if(SWARM_WITH_OPENCV)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)  # swarm::replay always; the drawing with OpenCV

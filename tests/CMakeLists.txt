@@ -65,6 +65,7 @@ if(SWARM_WITH_TORCH)
   add_subdirectory(command_center)
 endif()
 add_subdirectory(recording)
+add_subdirectory(view)
 add_subdirectory(deploy)
 
 # The folders' layering, from the sources' #include lines (tests/layering/layering_test.py).

@@ -34,6 +34,7 @@ constexpr Verb kVerbs[] = {
     {"replay", "publish an MCAP recording with its recorded timing"},
     {"info", "describe an MCAP file: time span, topics, types, counts, rates"},
     {"render", "draw a recording as video or PNG frames, and PFSM state timelines"},
+    {"view", "watch live: every topic over the Foxglove WebSocket protocol, a scene, a browser page"},
     {"bridge", "the sim bridge: a simulated world on DDS in place of the hardware"},
     {"sim", "headless matches in process with scripted vehicles (quick checks)"},
     {"scripted", "scripted vehicles over DDS, answering the bridge's clock"},

@@ -53,6 +53,17 @@ const TopicInfo* find_topic(std::string_view name) {
   return nullptr;
 }
 
+std::vector<TopicChannel> topic_channels(std::span<const TopicInfo* const> topics,
+                                         std::span<const std::string> partitions) {
+  std::vector<TopicChannel> out;
+  for (const auto* t : topics) {
+    if (!t->per_team) out.push_back({t, ""});
+    if (t->per_team || t->also_in_team_partitions)
+      for (const auto& p : partitions) out.push_back({t, p});
+  }
+  return out;
+}
+
 std::string instance_partition(const TopicInfo& t, const msg::KeyHash& key) {
   // The key stream is big-endian XCDR1 (swarm/msg/type_support.hpp); per-instance topics
   // have one integer key of at most 8 bytes (checked by topics_test).

@@ -34,7 +34,7 @@ def unit_of_include(inc: str):
         return "scenario" if parts[2] in SCENARIO_HEADERS else "sim_bridge"
     return {"core": "core", "msg": "idl", "dds": "dds", "cli": "cli", "perception": "perception",
             "agent": "agent", "cc": "command_center", "mcap": "recording", "render": "recording",
-            "launch": "deploy", "security": "deploy"}.get(area)
+            "launch": "deploy", "security": "deploy", "view": "view"}.get(area)
 
 def pure(rel: str) -> bool:
     if rel.startswith(("sim_bridge/src/", "sim_bridge/include/", "sim_bridge/scenario/", "agent/src/", "agent/include/")):

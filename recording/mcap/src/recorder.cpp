@@ -32,10 +32,7 @@ struct Sample {
   std::vector<std::uint8_t> data;
 };
 
-struct ChannelDef {
-  const dds::TopicInfo* topic;
-  std::string partition;
-};
+using ChannelDef = dds::TopicChannel;
 
 // What the vendor threads and the writer thread share; owned jointly so that a callback
 // that races with the readers' deletion still finds it alive.
@@ -177,11 +174,7 @@ Recorder::Recorder(dds::Participant participant, RecorderOptions options) : impl
   auto& d = *impl_;
   d.participant = std::move(participant);
   d.options = std::move(options);
-  for (const auto* t : d.options.topics) {
-    if (!t->per_team) d.defs.push_back({t, ""});
-    if (t->per_team || t->also_in_team_partitions)
-      for (const auto& p : d.options.partitions) d.defs.push_back({t, p});
-  }
+  d.defs = dds::topic_channels(d.options.topics, d.options.partitions);
   if (d.defs.empty()) throw Error("record: nothing to record (no topics, or per-team topics with no partition)");
   if (d.defs.size() > 0xFFFF) throw Error("record: too many channels");
   // Output naming.

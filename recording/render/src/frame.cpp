@@ -57,28 +57,6 @@ cv::Scalar state_colour(msg::PfsmState s) {
   return {0, 0, 0};
 }
 
-std::string_view state_short_name(msg::PfsmState s) {
-  switch (s) {
-    case msg::PfsmState::search: return "SRCH";
-    case msg::PfsmState::track: return "TRCK";
-    case msg::PfsmState::escape: return "ESC";
-    case msg::PfsmState::cooperate: return "COOP";
-    case msg::PfsmState::support: return "SUPP";
-  }
-  return "?";
-}
-
-std::string_view state_name(msg::PfsmState s) {
-  switch (s) {
-    case msg::PfsmState::search: return "search";
-    case msg::PfsmState::track: return "track";
-    case msg::PfsmState::escape: return "escape";
-    case msg::PfsmState::cooperate: return "cooperate";
-    case msg::PfsmState::support: return "support";
-  }
-  return "?";
-}
-
 ArenaView::ArenaView(double width_m, double height_m, const FrameStyle& style)
     : height_m_(height_m), left_px_(style.margin_px), top_px_(style.header_px + style.margin_px) {
   int w = std::max(style.width_px, 2 * style.margin_px + 16);

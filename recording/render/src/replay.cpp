@@ -236,6 +236,28 @@ Replay load_replay(const std::string& path, const LoadOptions& options) {
   return r;
 }
 
+std::string_view state_short_name(msg::PfsmState s) {
+  switch (s) {
+    case msg::PfsmState::search: return "SRCH";
+    case msg::PfsmState::track: return "TRCK";
+    case msg::PfsmState::escape: return "ESC";
+    case msg::PfsmState::cooperate: return "COOP";
+    case msg::PfsmState::support: return "SUPP";
+  }
+  return "?";
+}
+
+std::string_view state_name(msg::PfsmState s) {
+  switch (s) {
+    case msg::PfsmState::search: return "search";
+    case msg::PfsmState::track: return "track";
+    case msg::PfsmState::escape: return "escape";
+    case msg::PfsmState::cooperate: return "cooperate";
+    case msg::PfsmState::support: return "support";
+  }
+  return "?";
+}
+
 Snapshot snapshot_at(const Replay& replay, std::uint64_t t_ns, double shot_fade_s) {
   Snapshot s;
   s.recording_time_s = t_ns >= replay.start_ns ? static_cast<double>(t_ns - replay.start_ns) * 1e-9

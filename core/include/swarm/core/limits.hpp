@@ -37,6 +37,9 @@ inline constexpr Range<double> kSpeed{0.01, 1000.0};            // real time: si
 inline constexpr Range<double> kDurationS{0.0, 1e7};            // a run's limit in seconds (0: none)
 inline constexpr Range<int> kThreads{1, 64};                    // worker threads (libtorch, rollouts)
 inline constexpr Range<int> kSamples{1, 100'000'000};           // benchmark samples and warm-up rounds
+inline constexpr Range<int> kPort{0, 65535};                     // a TCP port (0: any free one)
+inline constexpr Range<double> kRateHz{0.01, 10000.0};          // a message rate, per second
+inline constexpr Range<int> kQueueMessages{1, 100000};         // a bounded queue's length
 inline constexpr Range<int> kDomainId{0, 230};                  // DDS domain (dds::kMaxDomainId: the RTPS port mapping)
 }  // namespace limits
 

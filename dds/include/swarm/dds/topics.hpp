@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "swarm/dds/qos.hpp"
 #include "swarm/msg/type_support.hpp"
@@ -44,6 +45,17 @@ inline constexpr std::string_view kCameraImage = "swarm/camera/image";
 
 std::span<const TopicInfo> topics();
 const TopicInfo* find_topic(std::string_view name);
+
+// Where a tool that reads every sample of some topics (the recorder, the live view) reads
+// each one: a per-team topic in each of `partitions`; a topic agents also publish in their
+// team's partition in the default one and in each of `partitions`; a per-instance topic with
+// one reader of every instance (partition ""); the others in the default partition ("").
+struct TopicChannel {
+  const TopicInfo* topic;
+  std::string partition;
+};
+std::vector<TopicChannel> topic_channels(std::span<const TopicInfo* const> topics,
+                                         std::span<const std::string> partitions);
 
 // The partition of one instance of a per-instance topic ("vehicle/3": the key read as a
 // big-endian unsigned number), and the pattern that matches every instance ("vehicle/*").

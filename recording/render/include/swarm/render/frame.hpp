@@ -36,11 +36,8 @@ struct FrameStyle {
 };
 
 cv::Scalar team_colour(const FrameStyle& style, msg::Team team);
-// The colour of PFSM state s (also the timeline's) and its short label ("SRCH", "TRCK", ...).
+// The colour of PFSM state s (also the timeline's); its names are in replay.hpp.
 cv::Scalar state_colour(msg::PfsmState s);
-std::string_view state_short_name(msg::PfsmState s);
-// "search", "track", "escape", "cooperate", "support".
-std::string_view state_name(msg::PfsmState s);
 
 // Arena metres to frame pixels: x to the right, y up in the arena (down in the image); the
 // arena fills the frame's width less the margins, below the header.

@@ -60,6 +60,11 @@ struct LoadOptions {
 // that decodes. Topics this renderer does not draw are ignored.
 Replay load_replay(const std::string& path, const LoadOptions& options = {});
 
+// PFSM state s's short label ("SRCH", "TRCK", ...) and its name ("search", "track", "escape",
+// "cooperate", "support").
+std::string_view state_short_name(msg::PfsmState s);
+std::string_view state_name(msg::PfsmState s);
+
 // One vehicle as drawn at an instant.
 struct VehicleView {
   std::uint16_t id = 0;
