@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <utility>  // before Asio: its awaitable.hpp uses std::exchange
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
