@@ -1,7 +1,6 @@
 // A second, independent reader of our MCAP files: Foxglove's own TypeScript libraries (the
 // code Foxglove Studio uses), installed for tooling only, never a build dependency:
-//   npm install --prefix build/npm @mcap/core@2 @mcap/support@1 @mcap/nodejs@1 \
-//       @foxglove/omgidl-parser@1 @foxglove/omgidl-serialization@1
+//   (deploy/setup.sh installs them: npm ci in deploy/npm, from deploy/npm/package-lock.json)
 //   node bench/mcap_check.mjs FILE.mcap...
 // For each file: the indexed reader (summary, chunk indexes, message indexes, statistics)
 // and the streaming reader with CRC checks must both read it; every message of every
@@ -12,8 +11,11 @@
 import { createRequire } from "node:module";
 import { open, readFile } from "node:fs/promises";
 import path from "node:path";
+import { existsSync } from "node:fs";
 
-const require = createRequire(path.resolve("build/npm/package.json"));
+// deploy/setup.sh installs them in deploy/npm (npm ci); an older manual install in build/npm also works.
+const npmDir = existsSync("deploy/npm/node_modules") ? "deploy/npm" : "build/npm";
+const require = createRequire(path.resolve(npmDir, "package.json"));
 const { McapIndexedReader, McapStreamReader } = require("@mcap/core");
 const { FileHandleReadable } = require("@mcap/nodejs");
 const { loadDecompressHandlers } = require("@mcap/support");

@@ -3,6 +3,8 @@
 # subscribes to poses, a team's agent states, combat events, the scene and the metrics; every
 # cdr message decodes with our codec under the advertised omgidl schema, the scene shows the
 # six vehicles; the page answers on the same port; bad flags are refused with the flag named.
+# With deploy/setup.sh's tooling (deploy/npm) also: Foxglove's own client (@foxglove/ws-protocol)
+# and CDR reader decode every channel, and the page draws the match in Debian's Chromium.
 # Usage: view_match_test.sh BIN_DIR SOURCE_DIR
 set -u
 source "$2/tests/support/checks.sh"
@@ -29,6 +31,20 @@ check "the probe got and decoded every channel it asked for" $?
 cat "$run/probe.out"
 grep -q "^scene: 6 vehicles" "$run/probe.out"
 check "the scene shows the six vehicles" $?
+
+if command -v node > /dev/null && [[ -d deploy/npm/node_modules/@foxglove/ws-protocol ]]; then
+  timeout 60 node tests/view/view_check.mjs ws://127.0.0.1:$port 5 > "$run/foxglove.out" 2>&1
+  check "Foxglove's client and CDR reader decode every channel" $?
+  grep -E "^ws:|messages, " "$run/foxglove.out"
+  if [[ -x /usr/bin/chromium ]]; then
+    timeout 90 node tests/view/view_browser.mjs "http://127.0.0.1:$port/" "$run/view.png" 40
+    check "the page draws the match in Chromium" $?
+  else
+    echo "skipped: the browser check (no /usr/bin/chromium; deploy/setup.sh installs it)"
+  fi
+else
+  echo "skipped: Foxglove's client and the browser (no node, or no deploy/npm/node_modules: deploy/setup.sh)"
+fi
 
 page=$(timeout 10 curl -s "http://127.0.0.1:$port/" 2>/dev/null || python3 -c "
 import urllib.request; print(urllib.request.urlopen('http://127.0.0.1:$port/', timeout=5).read().decode())")

@@ -254,6 +254,7 @@ int run_view(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   auto next_frame = start, next_status = start + 1s;
   std::uint64_t last_dropped = 0;
+  std::string last_metrics;
   while (!swarm::cli::g_stop) {
     const auto now = std::chrono::steady_clock::now();
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) break;
@@ -262,6 +263,7 @@ int run_view(const Options& o) {
       auto [scene, metrics] = arena.frame(t);
       server.publish(scene_id, t, scene);
       server.publish(metrics_id, t, metrics);
+      last_metrics = metrics;
       server.broadcast_time(t);
       next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
       if (next_frame < now) next_frame = now;
@@ -290,6 +292,7 @@ int run_view(const Options& o) {
       std::printf("%-44s %10llu %10llu %10llu %10llu\n", c.topic.c_str(), static_cast<unsigned long long>(c.published),
                   static_cast<unsigned long long>(c.throttled), static_cast<unsigned long long>(c.sent),
                   static_cast<unsigned long long>(c.dropped));
+  if (!last_metrics.empty()) std::printf("last metrics: %s\n", last_metrics.c_str());
   std::printf("%llu WebSocket clients, %llu page requests\n", static_cast<unsigned long long>(st.connections),
               static_cast<unsigned long long>(st.http_requests));
   return swarm::cli::kExitOk;
