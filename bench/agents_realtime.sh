@@ -13,7 +13,9 @@
 # The match starts when every agent has answered the first tick (bridge --start-together)
 # and ends by itself at --max-steps, before the processes are stopped: nothing of the start
 # or of the stop is counted.
-# Usage: bench/agents_realtime.sh [BIN_DIR] [SIZES...]   (from the repository root; DDS on
+# With VIEW=N: `swarm view` runs beside the match with N clients (view_probe, every channel):
+# its CPU over the same window, and the latency from publication to the socket it reports.
+# Usage: [VIEW=N] bench/agents_realtime.sh [BIN_DIR] [SIZES...]   (from the repository root; DDS on
 # loopback: run it in a network namespace of your own when others use the machine)
 set -u
 bin=${1:-build/bin}
@@ -30,6 +32,14 @@ for n in $sizes; do
     --scenario tests/agent/no-hits.yaml --max-steps $steps --domain $domain --run-dir "$run" --log-level info \
     --timeout 120 > "$run/launch.out" 2>&1 &
   launch=$!
+  view_pid=""
+  if [[ -n ${VIEW:-} ]]; then
+    port=$((21000 + n))
+    "$bin/swarm-view" --domain $domain --port $port --duration 90 > "$run/view.out" 2>&1 &
+    view_pid=$!
+    for _ in $(seq 100); do grep -q "channels on ws" "$run/view.out" 2>/dev/null && break; sleep 0.1; done
+    for _ in $(seq "$VIEW"); do "$bin/view_probe" $port 30 1 '*' > /dev/null 2>&1 & done
+  fi
   for _ in $(seq 600); do  # the first tick (up to 60 s: agents start and discover each other)
     grep -q "real time from now\|starting anyway" "$run/bridge.log" 2>/dev/null && break
     sleep 0.1
@@ -38,7 +48,8 @@ for n in $sizes; do
   sleep 2
   agents=$(awk '$1 ~ /^agent/ {print $2}' "$run/pids.txt")
   bridge=$(awk '$1 == "bridge" {print $2}' "$run/pids.txt")
-  a0=$(ticks $agents); b0=$(ticks $bridge); sleep 10; a1=$(ticks $agents); b1=$(ticks $bridge)
+  a0=$(ticks $agents); b0=$(ticks $bridge); v0=$(ticks $view_pid); sleep 10
+  a1=$(ticks $agents); b1=$(ticks $bridge); v1=$(ticks $view_pid)
   gone=0
   for p in $agents $bridge; do [ -e "/proc/$p" ] || gone=$((gone + 1)); done
   pss=$(for p in $agents; do awk '/^Pss:/ {print $2}' "/proc/$p/smaps_rollup" 2>/dev/null; done |
@@ -53,5 +64,11 @@ for n in $sizes; do
   echo "${n}v${n}: $pss; $cpu; match: $(field ticks) ticks, $(field late_commands) of $(field commands_due) commands late," \
        "$(field deadline_missed) velocity deadlines missed; first tick: ${started:-never}; launch exit $rc; load $load"
   [ $gone -gt 0 ] && echo "  (CPU and PSS figures invalid: $gone processes had ended before the window closed)"
+  if [[ -n $view_pid ]]; then
+    kill -INT "$view_pid"
+    wait "$view_pid"
+    echo "  swarm view with $VIEW clients: CPU $(awk -v a="$v0" -v b="$v1" -v hz="$hz" 'BEGIN {printf "%.1f%%", 100 * (b - a) / hz / 10}') of a core;" \
+         "$(grep -h "^latency" "$run/view.out"); $(grep -h "clients (" "$run/view.out")"
+  fi
   rm -rf "$run"
 done

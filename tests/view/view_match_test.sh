@@ -21,7 +21,7 @@ port=$((20000 + RANDOM % 20000))
 view=$!
 wait_for 20 "the view to listen" -- log_has "$run/view.out" "channels on ws://127.0.0.1:$port/"
 check "swarm view listens on 127.0.0.1" $?
-"$bin/swarm-launch" tests/agent/pfsm-template.yaml --realtime --speed 2 --matches 1 --seed 3 --run-dir "$run/m" \
+"$bin/swarm-launch" tests/agent/pfsm-template.yaml --realtime --matches 3 --seed 3 --run-dir "$run/m" \
   --domain $d --log-level warn > "$run/launch.out" 2>&1 &
 launch=$!
 
@@ -33,12 +33,23 @@ grep -q "^scene: 6 vehicles" "$run/probe.out"
 check "the scene shows the six vehicles" $?
 
 if command -v node > /dev/null && [[ -d deploy/npm/node_modules/@foxglove/ws-protocol ]]; then
-  timeout 60 node tests/view/view_check.mjs ws://127.0.0.1:$port 5 > "$run/foxglove.out" 2>&1
-  check "Foxglove's client and CDR reader decode every channel" $?
+  timeout 60 node tests/view/view_check.mjs ws://127.0.0.1:$port 12 100 > "$run/foxglove.out" 2>&1
+  check "Foxglove's client and CDR reader decode 100 messages of every active channel" $?
   grep -E "^ws:|messages, " "$run/foxglove.out"
   if [[ -x /usr/bin/chromium ]]; then
-    timeout 90 node tests/view/view_browser.mjs "http://127.0.0.1:$port/" "$run/view.png" 40
+    timeout 120 node tests/view/view_browser.mjs "http://127.0.0.1:$port/" "$run/view.png" 40 reconnect \
+      > "$run/browser.out" 2>&1 &
+    browser=$!
+    wait_for 60 "the page to draw" -- log_has "$run/browser.out" "^drawn"
     check "the page draws the match in Chromium" $?
+    # The server goes and comes back on the same port: the open page reconnects by itself.
+    kill -INT "$view"
+    wait "$view"
+    "$bin/swarm-view" --domain $d --port $port --duration 120 > "$run/view2.out" 2>&1 &
+    view=$!
+    wait "$browser"
+    check "the page reconnects to a restarted server" $?
+    cat "$run/browser.out"
   else
     echo "skipped: the browser check (no /usr/bin/chromium; deploy/setup.sh installs it)"
   fi
@@ -57,7 +68,7 @@ check "Ctrl-C stops the view" $?
 wait "$view"
 check "and it exits 0" $?
 view=
-grep -q "^swarm/view/scene" "$run/view.out"
+grep -q "^swarm/view/scene" "$run/view.out" || grep -q "^swarm/view/scene" "$run/view2.out"
 check "its summary lists the channels it sent" $?
 
 expect 2 "--max-rate swarm/nothing=3: no topic swarm/nothing" -- "$bin/swarm-view" --max-rate swarm/nothing=3

@@ -1,5 +1,5 @@
 // view_probe PORT SECONDS MIN TOPIC...: a Foxglove WebSocket client of `swarm view` for the
-// integration test. Subscribes to the named channels, decodes every cdr message with our
+// integration test and the benchmark (TOPIC "*": every advertised channel). Subscribes to the named channels, decodes every cdr message with our
 // codec by the advertised schema name (and checks the advertised omgidl schema is the type's)
 // and every json one as JSON, until each channel has MIN messages or SECONDS pass. Prints a
 // line per channel and the vehicles of the last scene; exit 0 when every channel got MIN
@@ -28,7 +28,12 @@ int main(int argc, char** argv) {
     std::string first_error;
   };
   std::map<std::string, Seen> want;
-  for (int i = 4; i < argc; ++i) want[argv[i]] = {};
+  bool every = false;
+  for (int i = 4; i < argc; ++i)
+    if (std::string(argv[i]) == "*")
+      every = true;
+    else
+      want[argv[i]] = {};
   try {
     swarm::view::testing::Client c(port);
     auto adv = c.next_op("advertise");
@@ -38,7 +43,7 @@ int main(int argc, char** argv) {
     std::uint32_t next = 1;
     int bad_schema = 0;
     for (const auto& ch : (*adv)["channels"]) {
-      auto it = want.find(ch["topic"].get<std::string>());
+      auto it = every ? want.try_emplace(ch["topic"].get<std::string>()).first : want.find(ch["topic"].get<std::string>());
       if (it == want.end()) continue;
       auto& s = it->second;
       s.channel = ch["id"];
@@ -60,6 +65,7 @@ int main(int argc, char** argv) {
     nlohmann::json last_scene;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     auto done = [&] {
+      if (every) return false;  // until SECONDS
       for (const auto& [t, s] : want)
         if (s.messages < min) return false;
       return true;
@@ -88,7 +94,7 @@ int main(int argc, char** argv) {
     for (const auto& [t, s] : want) {
       std::printf("%-40s channel %3u %-5s %-28s %6d messages %d undecodable%s%s\n", t.c_str(), s.channel,
                   s.encoding.c_str(), s.schema_name.c_str(), s.messages, s.bad, s.bad ? ": " : "", s.first_error.c_str());
-      ok = ok && s.channel != 0 && s.messages >= min && s.bad == 0;
+      ok = ok && s.channel != 0 && (every || s.messages >= min) && s.bad == 0;
     }
     if (last_scene.is_object()) {
       int vehicles = 0;

@@ -186,6 +186,54 @@ TEST(WsServer, FullQueuesDropTheOldestAndSmallMessagesOvertakeLargeOnes) {
   EXPECT_LT(small_after, static_cast<int>(got.size())) << "the pose did not wait for the queued frames";
 }
 
+// A client that never reads is disconnected once its socket has taken nothing for the stall
+// timeout; a client beside it goes on receiving; 100 clients that come and go change nothing.
+TEST(WsServer, AClientThatNeverReadsIsDroppedAndOthersAreNotHeldUp) {
+  auto o = local();
+  o.stall_timeout_s = 0.5;
+  WsServer server(o);
+  const auto big = server.add_channel({"frames", "cdr", "x", "", "omgidl"});
+  Client stuck(server.port()), reader(server.port());
+  const nlohmann::json sub{{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", big}}}}};
+  stuck.send(sub);
+  reader.send(sub);
+  ASSERT_TRUE(eventually(server, [&](const ServerStats& s) { return subscribers(s, big) == 2; }));
+  std::string frame(1 << 20, 'f');
+  int got = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (server.stats().stalled == 0 && std::chrono::steady_clock::now() < deadline) {
+    server.publish(big, 1, frame);
+    if (reader.next_message(20ms)) ++got;  // the reader keeps up, one frame at a time
+  }
+  ASSERT_EQ(server.stats().stalled, 1u) << "the client that reads nothing is let go";
+  EXPECT_TRUE(eventually(server, [&](const ServerStats& s) { return s.clients == 1; }));
+  server.publish(big, 2, "after");
+  bool after = false;
+  while (auto m = reader.next_message(2s))
+    if (m->payload() == "after") {
+      after = true;
+      break;
+    }
+  EXPECT_TRUE(after);
+  EXPECT_GT(got, 0);
+
+  for (int i = 0; i < 100; ++i) {
+    Client c(server.port());
+    ASSERT_TRUE(c.next_op("advertise")) << "cycle " << i;
+  }
+  EXPECT_TRUE(eventually(server, [&](const ServerStats& s) { return s.clients == 1; }));
+  server.publish(big, 3, "still");
+  bool still = false;
+  while (auto m = reader.next_message(2s))
+    if (m->payload() == "still") {
+      still = true;
+      break;
+    }
+  EXPECT_TRUE(still);
+  EXPECT_EQ(server.stats().connections, 102u);
+  EXPECT_GT(server.stats().latency_samples, 0u);
+}
+
 TEST(WsServer, ServesThePageAndRefusesOtherSubprotocols) {
   WsServer server(local());
   namespace http = boost::beast::http;

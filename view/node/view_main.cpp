@@ -195,6 +195,9 @@ std::string status_json(const view::ServerStats& s, std::uint64_t undecodable) {
                         {"dropped", c.dropped}, {"subscribers", c.subscribers}});
   return nlohmann::json{{"clients", s.clients},
                         {"connections", s.connections},
+                        {"stalled", s.stalled},
+                        {"latency_p50_ms", s.latency_p50_ms},
+                        {"latency_p99_ms", s.latency_p99_ms},
                         {"undecodable", undecodable},
                         {"channels", channels}}
       .dump();
@@ -240,8 +243,8 @@ int run_view(const Options& o) {
     readers.push_back(participant.raw_reader(
         defs[i].topic->name, *defs[i].topic->type, eo,
         [&server, &arena, id = ids[i], name = defs[i].topic->name, for_scene](std::span<const std::uint8_t> cdr,
-                                                                               const dds::SampleInfo&) -> std::string {
-          server.publish(id, now_ns(), cdr);
+                                                                               const dds::SampleInfo& info) -> std::string {
+          server.publish(id, now_ns(), cdr, static_cast<std::uint64_t>(std::max<std::int64_t>(0, info.source_timestamp_ns)));
           if (for_scene) arena.add(name, cdr);
           return "";
         }));
@@ -293,8 +296,12 @@ int run_view(const Options& o) {
                   static_cast<unsigned long long>(c.throttled), static_cast<unsigned long long>(c.sent),
                   static_cast<unsigned long long>(c.dropped));
   if (!last_metrics.empty()) std::printf("last metrics: %s\n", last_metrics.c_str());
-  std::printf("%llu WebSocket clients, %llu page requests\n", static_cast<unsigned long long>(st.connections),
+  std::printf("%llu WebSocket clients (%llu disconnected for reading nothing), %llu page requests\n",
+              static_cast<unsigned long long>(st.connections), static_cast<unsigned long long>(st.stalled),
               static_cast<unsigned long long>(st.http_requests));
+  if (st.latency_samples > 0)
+    std::printf("latency from publication to the socket: median %.3f ms, p99 %.3f ms (%llu messages)\n",
+                st.latency_p50_ms, st.latency_p99_ms, static_cast<unsigned long long>(st.latency_samples));
   return swarm::cli::kExitOk;
 }
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <utility>  // before Asio: its awaitable.hpp uses std::exchange
@@ -41,6 +42,7 @@ constexpr std::string_view kSubprotocol = "foxglove.websocket.v1";
 
 struct Payload {
   std::uint64_t time_ns = 0;
+  std::uint64_t source_ns = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> bytes;
 };
 
@@ -90,8 +92,23 @@ struct WsServer::Impl {
   std::map<std::uint32_t, Channel> channels;
   std::uint32_t next_channel = 1;
   std::vector<std::shared_ptr<WsSession>> sessions;
-  std::uint64_t connections = 0, http_requests = 0;
+  std::uint64_t connections = 0, http_requests = 0, stalled = 0;
+  std::vector<float> latency_ms;  // a ring of the last kLatencySamples
+  std::uint64_t latency_count = 0;
   bool stopped = false;
+  static constexpr std::size_t kLatencySamples = 100'000;
+
+  void add_latency(std::uint64_t source_ns) {  // under m
+    const auto now = static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                    std::chrono::system_clock::now().time_since_epoch())
+                                                    .count());
+    const float ms = now > source_ns ? static_cast<float>(static_cast<double>(now - source_ns) * 1e-6f) : 0.0f;
+    if (latency_ms.size() < kLatencySamples)
+      latency_ms.push_back(ms);
+    else
+      latency_ms[latency_count % kLatencySamples] = ms;
+    ++latency_count;
+  }
 
   void accept();
   void remove(const WsSession* s);
@@ -101,7 +118,8 @@ struct WsServer::Impl {
 // server's single thread.
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(beast::tcp_stream stream, WsServer::Impl* server) : ws_(std::move(stream)), server_(server) {}
+  WsSession(beast::tcp_stream stream, WsServer::Impl* server)
+      : ws_(std::move(stream)), server_(server), watch_(ws_.get_executor()) {}
 
   void start(http::request<http::string_body> req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
@@ -171,8 +189,30 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       control_.push_back({true, Json{{"op", "advertise"}, {"channels", channels}}.dump()});
       kick();
     }
-    spdlog::info("view: a client connected from {}", peer());
+    peer_ = peer();
+    spdlog::info("view: a client connected from {}", peer_);
     read();
+    watch();
+  }
+
+  // Every half second: a write pending for longer than the stall timeout ends the session.
+  void watch() {
+    watch_.expires_after(std::chrono::milliseconds(500));
+    watch_.async_wait([self = shared_from_this()](beast::error_code ec) {
+      if (ec) return;
+      bool stalled = false;
+      {
+        std::lock_guard lock(self->server_->m);
+        if (self->gone_) return;
+        stalled = self->writing_ && Clock::now() - self->write_started_ >
+                                        std::chrono::duration<double>(self->server_->options.stall_timeout_s);
+        if (stalled) ++self->server_->stalled;
+      }
+      if (!stalled) return self->watch();
+      spdlog::warn("view: the client at {} took nothing for {} s: disconnected (its queues dropped)", self->peer_,
+                   self->server_->options.stall_timeout_s);
+      self->shutdown();
+    });
   }
 
   std::string peer() {
@@ -257,6 +297,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       current_control_ = std::move(control_.front());
       control_.pop_front();
       writing_ = true;
+      write_started_ = Clock::now();
       lock.unlock();
       ws_.text(current_control_.text);
       ws_.async_write(asio::buffer(current_control_.data),
@@ -282,7 +323,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     header_[0] = 0x01;
     put_le(&header_[1], pick_id, 4);
     put_le(&header_[5], current_.time_ns, 8);
+    server_->add_latency(current_.source_ns ? current_.source_ns : current_.time_ns);
     writing_ = true;
+    write_started_ = Clock::now();
     lock.unlock();
     ws_.binary(true);
     std::array<asio::const_buffer, 2> frame{asio::buffer(header_), asio::buffer(*current_.bytes)};
@@ -310,6 +353,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       by_channel_.clear();
       control_.clear();
     }
+    watch_.cancel();
     if (ec != websocket::error::closed && ec != asio::error::operation_aborted && ec != asio::error::eof)
       spdlog::debug("view: a client left: {}", ec.message());
     spdlog::info("view: a client disconnected");
@@ -325,6 +369,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   std::deque<Control> control_;
   std::uint32_t last_sub_ = 0;
   bool writing_ = false, gone_ = false, kicked_ = false;
+  Clock::time_point write_started_{};
+  asio::steady_timer watch_;
+  std::string peer_;
   // The frame being written (I/O thread).
   Control current_control_;
   Payload current_;
@@ -487,24 +534,31 @@ std::uint32_t WsServer::add_channel(ChannelSpec spec) {
   return id;
 }
 
-void WsServer::publish(std::uint32_t channel, std::uint64_t time_ns, std::span<const std::uint8_t> payload) {
+void WsServer::publish(std::uint32_t channel, std::uint64_t time_ns, std::span<const std::uint8_t> payload,
+                       std::uint64_t source_ns) {
   auto& d = *impl_;
-  std::lock_guard lock(d.m);
-  auto it = d.channels.find(channel);
-  if (it == d.channels.end() || d.stopped) return;
-  auto& c = it->second;
-  ++c.stats.published;
-  const auto now = Clock::now();
-  if (c.spec.max_rate_hz > 0 && c.any_sent && now - c.last_sent < std::chrono::duration<double>(1.0 / c.spec.max_rate_hz)) {
-    ++c.stats.throttled;
-    return;
+  {
+    std::lock_guard lock(d.m);
+    auto it = d.channels.find(channel);
+    if (it == d.channels.end() || d.stopped) return;
+    auto& c = it->second;
+    ++c.stats.published;
+    const auto now = Clock::now();
+    if (c.spec.max_rate_hz > 0 && c.any_sent &&
+        now - c.last_sent < std::chrono::duration<double>(1.0 / c.spec.max_rate_hz)) {
+      ++c.stats.throttled;
+      return;
+    }
+    c.any_sent = true;
+    c.last_sent = now;
+    bool anyone = false;
+    for (auto& s : d.sessions) anyone = anyone || s->subscribed_to(channel);
+    if (!anyone) return;
   }
-  c.any_sent = true;
-  c.last_sent = now;
-  bool anyone = false;
-  for (auto& s : d.sessions) anyone = anyone || s->subscribed_to(channel);
-  if (!anyone) return;
-  Payload p{time_ns, std::make_shared<const std::vector<std::uint8_t>>(payload.begin(), payload.end())};
+  // The one copy, made outside the lock (the I/O thread needs it to send).
+  Payload p{time_ns, source_ns, std::make_shared<const std::vector<std::uint8_t>>(payload.begin(), payload.end())};
+  std::lock_guard lock(d.m);
+  auto& c = d.channels.at(channel);  // channels are never removed
   for (auto& s : d.sessions) s->queue_message(c, p);
 }
 
@@ -541,6 +595,18 @@ ServerStats WsServer::stats() const {
   s.clients = static_cast<int>(d.sessions.size());
   s.connections = d.connections;
   s.http_requests = d.http_requests;
+  s.stalled = d.stalled;
+  s.latency_samples = d.latency_count;
+  if (!d.latency_ms.empty()) {
+    auto v = d.latency_ms;
+    auto at = [&v](double q) {
+      auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+      return static_cast<double>(v[k]);
+    };
+    s.latency_p50_ms = at(0.5);
+    s.latency_p99_ms = at(0.99);
+  }
   for (const auto& [id, c] : d.channels) s.channels.push_back(c.stats);
   return s;
 }

@@ -38,6 +38,9 @@ struct ServerOptions {
   std::size_t queue_large = 2;        // per client and channel, large messages
   std::size_t large_bytes = 64 * 1024;
   std::string page;                   // the HTML answered to GET / ("" : 404)
+  // A client whose socket takes nothing for this long while a frame waits is disconnected
+  // (a client that never reads); its queues go with it, the others are not held up.
+  double stall_timeout_s = 10;
 };
 
 struct ChannelStats {
@@ -52,6 +55,11 @@ struct ChannelStats {
 
 struct ServerStats {
   int clients = 0;
+  std::uint64_t stalled = 0;       // clients disconnected for taking nothing (stall_timeout_s)
+  // Latency from publication (publish()'s source time) to the frame handed to the socket,
+  // over the last 100,000 messages sent.
+  std::uint64_t latency_samples = 0;
+  double latency_p50_ms = 0, latency_p99_ms = 0;
   std::uint64_t connections = 0;   // since start, WebSocket clients
   std::uint64_t http_requests = 0;
   std::vector<ChannelStats> channels;
@@ -74,7 +82,10 @@ class WsServer {
   // A new channel, advertised to the clients connected now and to every later one.
   std::uint32_t add_channel(ChannelSpec spec);
   // One message on `channel` (log time in ns since the epoch); copied once, shared by clients.
-  void publish(std::uint32_t channel, std::uint64_t time_ns, std::span<const std::uint8_t> payload);
+  // `source_ns`: when it was published (a DDS source timestamp, system clock), for the
+  // latency figures; 0: time_ns.
+  void publish(std::uint32_t channel, std::uint64_t time_ns, std::span<const std::uint8_t> payload,
+               std::uint64_t source_ns = 0);
   void publish(std::uint32_t channel, std::uint64_t time_ns, std::string_view text);
   // Binary Time to every client (the `time` capability).
   void broadcast_time(std::uint64_t time_ns);
