@@ -456,6 +456,8 @@ std::string bind_address(const std::string& text, const std::string& flag) {
 void WsServer::Impl::accept() {
   acceptor.async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
     if (ec) return;  // closed by stop()
+    beast::error_code ignored;
+    socket.set_option(tcp::no_delay(true), ignored);  // small frames go at once (no Nagle)
     std::make_shared<HttpSession>(std::move(socket), this)->start();
     accept();
   });
