@@ -20,7 +20,7 @@ bool is_ipv4(const std::string& a) {
   return inet_pton(AF_INET, a.c_str(), &addr) == 1;
 }
 
-constexpr const char* kProcesses = "bridge, record, monitor, center red|blue, agent N, perception CAMERA [vehicle=N]";
+constexpr const char* kProcesses = "bridge, record, monitor, view [PORT], center red|blue, agent N, perception CAMERA [vehicle=N]";
 
 // "perception CAMERA [config=FILE] [calibration=FILE] [vehicle=N]": the rest of the entry after
 // the word.
@@ -60,6 +60,19 @@ FleetProcess parse_process(const yaml::Value& n) {
     p.kind = word == "bridge" ? FleetProcess::Kind::bridge : FleetProcess::Kind::record;
   } else if (word == "monitor") {
     p.kind = FleetProcess::Kind::monitor;
+  } else if (word == "view") {
+    p.kind = FleetProcess::Kind::view;  // its port in `id` (0: 8765)
+    std::string port;
+    if (ss >> port) {
+      std::size_t used = 0;
+      try {
+        p.id = std::stoi(port, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != port.size() || !limits::kPort.contains(p.id) || p.id == 0)
+        n.fail(fmt::format("'view PORT' needs a TCP port from 1 to 65535, got '{}'", text));
+    }
   } else if (word == "center") {
     p.kind = FleetProcess::Kind::center;
     if (!(ss >> p.team) || (p.team != "red" && p.team != "blue"))
@@ -174,6 +187,13 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
       marks.security->fail("a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
                            "its clients did not discover each other; docs/lan.md); use multicast or peers");
   }
+  if (!f.security.empty())
+    for (const auto& h : f.hosts)
+      for (const auto& p : h.processes)
+        if (p.kind == FleetProcess::Kind::view)
+          marks.security->fail(fmt::format("host {} runs 'view', which has no identity of its own in a secure fleet "
+                                           "yet (issue #20); run `swarm view --security FOLDER` by hand",
+                                           h.name));
   root.finish();
   return f;
 }

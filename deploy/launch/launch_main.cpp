@@ -88,6 +88,16 @@ int run_plan(const launch::Plan& plan, const std::string& run_dir, const launch:
   auto children = launch::start_all(plan.processes, (fs::path(run_dir) / "pids.txt").string());
   spdlog::info("launch {}: {} process(es) ({} vs {}), {} match(es) from seed {} on {} domain {}; logs in {}", m.name,
                children.size(), m.red.decider, m.blue.decider, m.matches, m.seed, m.backend, plan.domain, run_dir);
+  for (const auto& p : plan.processes)
+    if (p.name == "view") {
+      const auto flag = [&](const std::string& f) {
+        for (std::size_t i = 0; i + 1 < p.argv.size(); ++i)
+          if (p.argv[i] == f) return p.argv[i + 1];
+        return std::string("127.0.0.1");
+      };
+      spdlog::info("launch: watch it at http://{}:{}/ (or ws://{}:{} in Foxglove)", flag("--address"), flag("--port"),
+                   flag("--address"), flag("--port"));
+    }
   int rc = launch::supervise(children, watch, swarm::cli::g_stop);
   launch::stop_all(children);
   if (!plan.has_bridge) {
@@ -145,6 +155,10 @@ int main(int argc, char** argv) {
   app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)")
       ->check(swarm::cli::in_range(swarm::limits::kSpeed));
   app.add_flag("--record", overrides.record, "record every topic into the run folder (swarm record -a)");
+  bool view = false;
+  app.add_flag("--view", view, "watch live: swarm view beside the match, http://127.0.0.1:8765/ (docs/view.md)");
+  app.add_option("--view-port", overrides.view_port, "the port of --view (implies --view)")
+      ->check(swarm::cli::in_range(swarm::Range<int>{1, 65535}));
   app.add_flag("--keep-going", watch.keep_going, "an agent that dies is reported, and the matches go on (its vehicle brakes)");
   app.add_option("--timeout", watch.timeout_s, "stop everything after this many seconds")
       ->capture_default_str()
@@ -160,6 +174,7 @@ int main(int argc, char** argv) {
       manifest_path = fleet->manifest;
     }
     auto manifest = launch::load_manifest(manifest_path);
+    if (view && overrides.view_port == 0) overrides.view_port = 8765;
     launch::apply_overrides(manifest, overrides);
     if (run_dir.empty()) run_dir = default_run_dir(launch::run_name(manifest, fleet ? &*fleet : nullptr, host));
     std::error_code ec;

@@ -114,6 +114,21 @@ class Builder {
     add("record", secure(with(args, net_), "record"), false);
   }
 
+  // The live view: on a manifest's port, or where a fleet places it ("view [PORT]").
+  void viewer() {
+    int port = m_.view_port;
+    if (fleet_) {
+      port = 0;
+      for (const auto& p : host_->processes)
+        if (p.kind == Kind::view) port = p.id > 0 ? p.id : 8765;
+    }
+    if (port <= 0) return;
+    Args args{"view", "--port", std::to_string(port), "--scenario", m_.scenario, "--backend", m_.backend, "--domain",
+              domain(), "--log-level", o_.log_level};
+    if (fleet_) args = with(args, {"--address", host_->address, "--partition", fleet_->red_partition, fleet_->blue_partition});
+    add("view", with(args, net_), false);
+  }
+
   void monitor() {
     if (!fleet_ || !runs_here(Kind::monitor)) return;
     Args args{"alive", "--period", "1", "--red-partition", fleet_->red_partition, "--blue-partition",
@@ -201,6 +216,7 @@ void apply_overrides(Manifest& m, const Overrides& o) {
   if (o.decision_period_s > 0) m.decision_period_s = o.decision_period_s;
   if (o.seed >= 0) m.seed = static_cast<std::uint64_t>(o.seed);
   if (o.record) m.record = true;
+  if (o.view_port > 0) m.view_port = o.view_port;
   if (o.realtime) m.lockstep = false;
   if (o.speed > 0) m.speed = o.speed;
 }
@@ -226,6 +242,7 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
   b.centers();
   b.agents();
   b.recorder();
+  b.viewer();
   b.monitor();
   b.perception();
   b.bridge();

@@ -114,6 +114,20 @@ TEST(Plan, RecordRunsTheRecorderIntoTheRunFolderBeforeTheBridge) {
   EXPECT_EQ(p.processes[8].name, "bridge");
 }
 
+TEST(Plan, ViewRunsSwarmViewOnItsPortBeforeTheBridge) {
+  auto m = manifest("deploy/manifests/3v3.yaml");
+  Overrides o;
+  o.view_port = 9000;
+  apply_overrides(m, o);
+  auto p = plan_of(m);
+  ASSERT_EQ(names(p).size(), 8u);
+  EXPECT_EQ(p.processes[6].name, "view");
+  EXPECT_FALSE(p.processes[6].essential);
+  EXPECT_EQ(p.processes[6].argv, (Args{kBin + "/swarm-view", "--port", "9000", "--scenario", "deploy/scenarios/paper-3v3.yaml",
+                                       "--backend", "cyclone", "--domain", "0", "--log-level", "info"}));
+  EXPECT_EQ(p.processes[7].name, "bridge");
+}
+
 TEST(Plan, OverridesChangeOnlyWhatTheyName) {
   auto m = manifest("deploy/manifests/3v3.yaml");
   auto same = m;
@@ -272,6 +286,26 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
                    "runs the perception process: place it on a host ('perception topic' in its run list");
   EXPECT_ERROR_HAS(make_plan(manifest("deploy/manifests/3v3-onboard.yaml"), &fleet, fleet.host("sim"), options()),
                    "runs perception on vehicle 1's onboard camera: place it on a host ('perception topic vehicle=1' in its run list)");
+}
+
+TEST(FleetPlanText, TheViewRunsOnTheBaseStationOnItsLanAddress) {
+  const std::string text =
+      "name: f\nmanifest: deploy/manifests/3v3.yaml\n"
+      "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
+      "  - {name: base, address: 10.0.0.3, run: [record, view 9001]}\n";
+  auto f = parse_fleet(text, "f.yaml");
+  auto m = load_manifest(kSource + "/" + f.manifest);
+  auto base = make_plan(m, &f, f.host("base"), options());
+  EXPECT_EQ(names(base), (Args{"record", "view"}));
+  EXPECT_EQ(flag(base.processes[1], "--port"), "9001");
+  EXPECT_EQ(flag(base.processes[1], "--address"), "10.0.0.3");
+  EXPECT_TRUE(has(base.processes[1], "--network"));
+  EXPECT_ERROR_HAS(parse_fleet("name: f\nmanifest: m.yaml\nhosts:\n  - {name: b, address: 10.0.0.3, run: [view x]}\n", "g.yaml"),
+                   "'view PORT' needs a TCP port from 1 to 65535, got 'view x'");
+  EXPECT_ERROR_HAS(parse_fleet("name: f\nmanifest: m.yaml\nsecurity: /sec\nhosts:\n  - {name: s, address: 10.0.0.2, run: [bridge]}\n"
+                               "  - {name: b, address: 10.0.0.3, run: [view]}\n",
+                               "h.yaml"),
+                   "host b runs 'view', which has no identity of its own in a secure fleet");
 }
 
 TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {

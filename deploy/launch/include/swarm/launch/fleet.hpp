@@ -15,7 +15,7 @@ namespace swarm::launch {
 
 struct FleetProcess {
   // monitor: `swarm alive`; center: `swarm center`; perception: `swarm perception` (camera poses)
-  enum class Kind { bridge, agent, record, monitor, center, perception };
+  enum class Kind { bridge, agent, record, monitor, center, perception, view };
   Kind kind = Kind::agent;
   int id = 0;        // agent: the vehicle id (1..2 * team_size, red first)
   std::string team;  // center: red or blue (a pfsm-drl team with a model in the manifest)

@@ -25,6 +25,7 @@ struct Manifest {
   double decision_period_s = 0.2;
   TeamEntry red, blue{"ifelse", {}, {}};
   bool record = false;
+  int view_port = 0;        // > 0: `swarm view` on this port (127.0.0.1) beside the match (issue #20)
   bool perception = false;  // `swarm perception` on the scenario's synthetic camera (issue #7)
   // `swarm perception --vehicle N` for each: the scenario's onboard cameras (issue #18)
   std::vector<int> onboard_perception;

@@ -24,6 +24,7 @@ struct Overrides {
   double decision_period_s = 0;
   std::int64_t seed = -1;
   bool record = false;    // true: record every topic
+  int view_port = 0;      // > 0: swarm view on this port
   bool realtime = false;  // true: real time instead of lockstep
   double speed = 0;       // real time: sim seconds per wall second
 };
