@@ -187,13 +187,6 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
       marks.security->fail("a secure fleet cannot use 'discovery: server' (with Fast DDS 2.9 "
                            "its clients did not discover each other; docs/lan.md); use multicast or peers");
   }
-  if (!f.security.empty())
-    for (const auto& h : f.hosts)
-      for (const auto& p : h.processes)
-        if (p.kind == FleetProcess::Kind::view)
-          marks.security->fail(fmt::format("host {} runs 'view', which has no identity of its own in a secure fleet "
-                                           "yet (issue #20); run `swarm view --security FOLDER` by hand",
-                                           h.name));
   root.finish();
   return f;
 }

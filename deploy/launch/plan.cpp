@@ -126,7 +126,7 @@ class Builder {
     Args args{"view", "--port", std::to_string(port), "--scenario", m_.scenario, "--backend", m_.backend, "--domain",
               domain(), "--log-level", o_.log_level};
     if (fleet_) args = with(args, {"--address", host_->address, "--partition", fleet_->red_partition, fleet_->blue_partition});
-    add("view", with(args, net_), false);
+    add("view", secure(with(args, net_), "view"), false);
   }
 
   void monitor() {

@@ -47,6 +47,9 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
                        {{commands, {"", f.red_partition, f.blue_partition}}}});
       } else if (p.kind == launch::FleetProcess::Kind::record) {
         out.push_back({"record", "", {}, {{{"*"}, {"", f.red_partition, f.blue_partition, vehicles}}}});
+      } else if (p.kind == launch::FleetProcess::Kind::view) {
+        // the live view: reads every topic, as the recorder does, and may write none
+        out.push_back({"view", "", {}, {{{"*"}, {"", f.red_partition, f.blue_partition, vehicles}}}});
       } else if (p.kind == launch::FleetProcess::Kind::monitor) {
         out.push_back({"monitor", "", {}, {{{s(t::kAgentState)}, {f.red_partition, f.blue_partition}}}});
       } else if (p.kind == launch::FleetProcess::Kind::center) {

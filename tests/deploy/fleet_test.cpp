@@ -54,7 +54,7 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
                    "'agent N' needs a vehicle id N >= 1");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
-                   "unknown process 'rocket' (bridge, record, monitor, center red|blue, agent N, perception CAMERA [vehicle=N])");
+                   "unknown process 'rocket' (bridge, record, monitor, view [PORT], center red|blue, agent N, perception CAMERA [vehicle=N])");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception]}\n", "f.yaml"),
                    "f.yaml:4:40: field 'hosts[1].run[0]': 'perception CAMERA' needs a camera");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic threads=2]}\n", "f.yaml"),
@@ -215,6 +215,26 @@ TEST(FleetSecurity, PerceptionPublishesOnlyCameraPoses) {
         if (t == "swarm/perception/pose") {
           EXPECT_EQ(p.name, "perception");
         }
+}
+
+TEST(FleetSecurity, TheViewReadsEverythingAndWritesNothing) {
+  auto f = parse_fleet(kHead + "  - {name: base, address: 10.0.0.3, run: [view 9000]}\n", "f.yaml");
+  auto list = security::participants(f, 3);
+  const security::Participant* view = nullptr;
+  for (const auto& p : list) {
+    if (p.name == "view") view = &p;
+    EXPECT_NE(p.name, "agent-9000");  // the view's port is not read as an agent's id
+  }
+  ASSERT_NE(view, nullptr);
+  EXPECT_TRUE(view->publish.empty());
+  ASSERT_EQ(view->subscribe.size(), 1u);
+  EXPECT_EQ(view->subscribe[0].topics, std::vector<std::string>{"*"});
+  EXPECT_EQ(view->subscribe[0].partitions, (std::vector<std::string>{"", "red", "blue", "vehicle/*"}));
+  const auto xml = security::permissions_xml(*view, 42, "2026-01-01T00:00:00", "2027-01-01T00:00:00");
+  EXPECT_NE(xml.find("<subject_name>CN=view,O=swarm</subject_name>"), std::string::npos);
+  EXPECT_EQ(xml.find("<publish>"), std::string::npos);
+  EXPECT_NE(xml.find("<subscribe>"), std::string::npos);
+  EXPECT_NE(xml.find("<default>DENY</default>"), std::string::npos);
 }
 
 TEST(FleetSecurity, OnboardPerceptionPublishesOnlyItsVehiclesPose) {

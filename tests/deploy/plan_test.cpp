@@ -302,10 +302,9 @@ TEST(FleetPlanText, TheViewRunsOnTheBaseStationOnItsLanAddress) {
   EXPECT_TRUE(has(base.processes[1], "--network"));
   EXPECT_ERROR_HAS(parse_fleet("name: f\nmanifest: m.yaml\nhosts:\n  - {name: b, address: 10.0.0.3, run: [view x]}\n", "g.yaml"),
                    "'view PORT' needs a TCP port from 1 to 65535, got 'view x'");
-  EXPECT_ERROR_HAS(parse_fleet("name: f\nmanifest: m.yaml\nsecurity: /sec\nhosts:\n  - {name: s, address: 10.0.0.2, run: [bridge]}\n"
-                               "  - {name: b, address: 10.0.0.3, run: [view]}\n",
-                               "h.yaml"),
-                   "host b runs 'view', which has no identity of its own in a secure fleet");
+  // In a secure fleet it has a participant folder of its own (read-only permissions: access_test).
+  auto secure = parse_fleet(text + "security: /sec\n", "s.yaml");
+  EXPECT_EQ(flag(make_plan(m, &secure, secure.host("base"), options()).processes[1], "--security"), "/sec/view");
 }
 
 TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {
