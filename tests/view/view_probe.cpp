@@ -1,9 +1,8 @@
 // view_probe PORT SECONDS MIN TOPIC...: a Foxglove WebSocket client of `swarm view` for the
-// integration test and the benchmark (TOPIC "*": every advertised channel). Subscribes to the named channels, decodes every cdr message with our
-// codec by the advertised schema name (and checks the advertised omgidl schema is the type's)
-// and every json one as JSON, until each channel has MIN messages or SECONDS pass. Prints a
-// line per channel and the vehicles of the last scene; exit 0 when every channel got MIN
-// messages and all decoded, 1 otherwise.
+// integration test and the benchmark (TOPIC "*": every advertised channel). Subscribes to the named channels, decodes
+// every cdr message with our codec by the advertised schema name (and checks the advertised omgidl schema is the
+// type's) and every json one as JSON, until each channel has MIN messages or SECONDS pass. Prints a line per channel
+// and the vehicles of the last scene; exit 0 when every channel got MIN messages and all decoded, 1 otherwise.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -43,7 +42,8 @@ int main(int argc, char** argv) {
     std::uint32_t next = 1;
     int bad_schema = 0;
     for (const auto& ch : (*adv)["channels"]) {
-      auto it = every ? want.try_emplace(ch["topic"].get<std::string>()).first : want.find(ch["topic"].get<std::string>());
+      auto it =
+          every ? want.try_emplace(ch["topic"].get<std::string>()).first : want.find(ch["topic"].get<std::string>());
       if (it == want.end()) continue;
       auto& s = it->second;
       s.channel = ch["id"];
@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
     bool ok = bad_schema == 0;
     for (const auto& [t, s] : want) {
       std::printf("%-40s channel %3u %-5s %-28s %6d messages %d undecodable%s%s\n", t.c_str(), s.channel,
-                  s.encoding.c_str(), s.schema_name.c_str(), s.messages, s.bad, s.bad ? ": " : "", s.first_error.c_str());
+                  s.encoding.c_str(), s.schema_name.c_str(), s.messages, s.bad, s.bad ? ": " : "",
+                  s.first_error.c_str());
       ok = ok && s.channel != 0 && (every || s.messages >= min) && s.bad == 0;
     }
     if (last_scene.is_object()) {

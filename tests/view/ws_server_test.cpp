@@ -43,6 +43,13 @@ int subscribers(const ServerStats& s, std::uint32_t channel) {
   return -1;
 }
 
+// True when `c` receives a message with this payload within a few seconds.
+bool receives(Client& c, const std::string& payload) {
+  while (auto m = c.next_message(2s))
+    if (m->payload() == payload) return true;
+  return false;
+}
+
 const ChannelStats& channel(const ServerStats& s, std::uint32_t id) {
   for (const auto& c : s.channels)
     if (c.id == id) return c;
@@ -51,7 +58,8 @@ const ChannelStats& channel(const ServerStats& s, std::uint32_t id) {
 
 TEST(WsServer, AdvertisesSubscribesAndSendsMessageData) {
   WsServer server(local());
-  const auto a = server.add_channel({"red/swarm/agent/state", "cdr", "swarm_idl::AgentState", "module x {};", "omgidl"});
+  const auto a =
+      server.add_channel({"red/swarm/agent/state", "cdr", "swarm_idl::AgentState", "module x {};", "omgidl"});
   const auto b = server.add_channel({"swarm/view/scene", "json", "foxglove.SceneUpdate", "{}", "jsonschema"});
   Client c(server.port());
   auto info = c.next_op("serverInfo");
@@ -81,7 +89,8 @@ TEST(WsServer, AdvertisesSubscribesAndSendsMessageData) {
   // Moved from a to b: a's messages stop, b's come under the new subscription id.
   c.send({{"op", "unsubscribe"}, {"subscriptionIds", {7}}});
   c.send({{"op", "subscribe"}, {"subscriptions", {{{"id", 8}, {"channelId", b}}}}});
-  ASSERT_TRUE(eventually(server, [&](const ServerStats& s) { return subscribers(s, a) == 0 && subscribers(s, b) == 1; }));
+  ASSERT_TRUE(
+      eventually(server, [&](const ServerStats& s) { return subscribers(s, a) == 0 && subscribers(s, b) == 1; }));
   server.publish(a, 114, "after unsubscribe");
   server.publish(b, 115, "{\"scene\":1}");
   auto m3 = c.next_message();
@@ -108,7 +117,8 @@ TEST(WsServer, BadRequestsGetAnErrorStatusAndTheConnectionStays) {
   ASSERT_TRUE(c.next_op("advertise"));
   auto status = [&] {
     auto s = c.next_op("status");
-    return s ? std::make_pair((*s)["level"].get<int>(), (*s)["message"].get<std::string>()) : std::make_pair(-1, std::string());
+    return s ? std::make_pair((*s)["level"].get<int>(), (*s)["message"].get<std::string>())
+             : std::make_pair(-1, std::string());
   };
   c.send(nlohmann::json("not an object"));
   auto s1 = status();
@@ -155,8 +165,10 @@ TEST(WsServer, FullQueuesDropTheOldestAndSmallMessagesOvertakeLargeOnes) {
   const auto big = server.add_channel({"frames", "cdr", "x", "", "omgidl"});
   const auto small = server.add_channel({"poses", "cdr", "x", "", "omgidl"});
   Client c(server.port());
-  c.send({{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", big}}, {{"id", 2}, {"channelId", small}}}}});
-  ASSERT_TRUE(eventually(server, [&](const ServerStats& s) { return subscribers(s, big) == 1 && subscribers(s, small) == 1; }));
+  c.send(
+      {{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", big}}, {{"id", 2}, {"channelId", small}}}}});
+  ASSERT_TRUE(
+      eventually(server, [&](const ServerStats& s) { return subscribers(s, big) == 1 && subscribers(s, small) == 1; }));
   // The client reads nothing while 60 frames of 1 MiB come: the socket fills, the queue too.
   constexpr int kFrames = 60;
   std::string frame(1 << 20, 'f');
@@ -208,13 +220,7 @@ TEST(WsServer, AClientThatNeverReadsIsDroppedAndOthersAreNotHeldUp) {
   ASSERT_EQ(server.stats().stalled, 1u) << "the client that reads nothing is let go";
   EXPECT_TRUE(eventually(server, [&](const ServerStats& s) { return s.clients == 1; }));
   server.publish(big, 2, "after");
-  bool after = false;
-  while (auto m = reader.next_message(2s))
-    if (m->payload() == "after") {
-      after = true;
-      break;
-    }
-  EXPECT_TRUE(after);
+  EXPECT_TRUE(receives(reader, "after"));
   EXPECT_GT(got, 0);
 
   for (int i = 0; i < 100; ++i) {
@@ -223,13 +229,7 @@ TEST(WsServer, AClientThatNeverReadsIsDroppedAndOthersAreNotHeldUp) {
   }
   EXPECT_TRUE(eventually(server, [&](const ServerStats& s) { return s.clients == 1; }));
   server.publish(big, 3, "still");
-  bool still = false;
-  while (auto m = reader.next_message(2s))
-    if (m->payload() == "still") {
-      still = true;
-      break;
-    }
-  EXPECT_TRUE(still);
+  EXPECT_TRUE(receives(reader, "still"));
   EXPECT_EQ(server.stats().connections, 102u);
   EXPECT_GT(server.stats().latency_samples, 0u);
 }

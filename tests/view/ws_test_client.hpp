@@ -2,18 +2,21 @@
 // send JSON, take the next frame or the next JSON op within a time limit.
 #pragma once
 
+// clang-format off: <utility> before Asio (Boost 1.74's awaitable.hpp uses std::exchange unincluded)
 #include <array>
-#include <utility>  // before Asio: its awaitable.hpp uses std::exchange
-#include <boost/asio.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/websocket.hpp>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+#include <nlohmann/json.hpp>
+// clang-format on
 
 namespace swarm::view::testing {
 
@@ -73,7 +76,8 @@ class Client {
   }
 
   // Frames until a JSON one with this op (the others are kept in `skipped`).
-  std::optional<nlohmann::json> next_op(const std::string& op, std::chrono::milliseconds timeout = std::chrono::milliseconds(5000)) {
+  std::optional<nlohmann::json> next_op(const std::string& op,
+                                        std::chrono::milliseconds timeout = std::chrono::milliseconds(5000)) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
       auto f = next(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));

@@ -3,9 +3,8 @@
 // the same omgidl schemas and cdr encoding as our MCAP files, plus a scene of the arena
 // (foxglove.SceneUpdate), match metrics and the server's own counters; the same port serves
 // a page that draws the arena in any browser.
-#include <spdlog/spdlog.h>
-
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
@@ -16,6 +15,7 @@
 
 #include "swarm/cli/cli.hpp"
 #include "swarm/cli/scenario_flags.hpp"
+#include "swarm/core/clock.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/core/limits.hpp"
 #include "swarm/dds/topics.hpp"
@@ -30,12 +30,6 @@ namespace msg = swarm::msg;
 namespace view = swarm::view;
 
 namespace {
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
-}
 
 struct Options {
   swarm::cli::DdsFlags dds;
@@ -85,7 +79,7 @@ class Arena {
 
   // On a vendor thread: the bytes of a sample on a topic the scene uses.
   void add(std::string_view topic, std::span<const std::uint8_t> cdr) {
-    const auto t = now_ns();
+    const auto t = swarm::system_now_ns();
     std::lock_guard lock(m_);
     if (topic == dds::topic::kMocapPose) {
       msg::VehiclePose p;
@@ -125,7 +119,8 @@ class Arena {
     if (snap.sim_time_s) {
       int alive = 0;
       for (const auto& v : snap.vehicles) alive += v.alive && v.state ? 1 : 0;
-      if (last_sim_s_ && *snap.sim_time_s > *last_sim_s_) counts_.agent_minutes += alive * (*snap.sim_time_s - *last_sim_s_) / 60;
+      if (last_sim_s_ && *snap.sim_time_s > *last_sim_s_)
+        counts_.agent_minutes += alive * (*snap.sim_time_s - *last_sim_s_) / 60;
       last_sim_s_ = snap.sim_time_s;
     }
     return {view::scene_update_json(scenario_, snap, t), view::metrics_json(snap, counts_)};
@@ -191,8 +186,12 @@ bool scene_topic(std::string_view t) {
 std::string status_json(const view::ServerStats& s, std::uint64_t undecodable) {
   nlohmann::json channels = nlohmann::json::array();
   for (const auto& c : s.channels)
-    channels.push_back({{"topic", c.topic}, {"published", c.published}, {"throttled", c.throttled}, {"sent", c.sent},
-                        {"dropped", c.dropped}, {"subscribers", c.subscribers}});
+    channels.push_back({{"topic", c.topic},
+                        {"published", c.published},
+                        {"throttled", c.throttled},
+                        {"sent", c.sent},
+                        {"dropped", c.dropped},
+                        {"subscribers", c.subscribers}});
   return nlohmann::json{{"clients", s.clients},
                         {"connections", s.connections},
                         {"stalled", s.stalled},
@@ -229,9 +228,8 @@ int run_view(const Options& o) {
                                             view::scene_update_schema(), "jsonschema", rate_of(view::kSceneTopic)});
   const auto metrics_id = server.add_channel({std::string(view::kMetricsTopic), "json", "swarm.ViewMetrics",
                                               view::metrics_schema(), "jsonschema", rate_of(view::kMetricsTopic)});
-  const auto status_id =
-      server.add_channel({std::string(view::kStatusTopic), "json", "swarm.ViewStatus", "{\"type\":\"object\"}",
-                          "jsonschema", 0});
+  const auto status_id = server.add_channel(
+      {std::string(view::kStatusTopic), "json", "swarm.ViewStatus", "{\"type\":\"object\"}", "jsonschema", 0});
 
   Arena arena(scenario);
   auto participant = dds::Participant::create(o.dds.options("swarm-view"));
@@ -242,16 +240,18 @@ int run_view(const Options& o) {
     const bool for_scene = scene_topic(defs[i].topic->name);
     readers.push_back(participant.raw_reader(
         defs[i].topic->name, *defs[i].topic->type, eo,
-        [&server, &arena, id = ids[i], name = defs[i].topic->name, for_scene](std::span<const std::uint8_t> cdr,
-                                                                               const dds::SampleInfo& info) -> std::string {
-          server.publish(id, now_ns(), cdr, static_cast<std::uint64_t>(std::max<std::int64_t>(0, info.source_timestamp_ns)));
+        [&server, &arena, id = ids[i], name = defs[i].topic->name, for_scene](
+            std::span<const std::uint8_t> cdr, const dds::SampleInfo& info) -> std::string {
+          server.publish(id, swarm::system_now_ns(), cdr,
+                         static_cast<std::uint64_t>(std::max<std::int64_t>(0, info.source_timestamp_ns)));
           if (for_scene) arena.add(name, cdr);
           return "";
         }));
   }
-  spdlog::info("view: {} channels on ws://{}:{}/ (open it in a browser, or in Foxglove as a Foxglove WebSocket "
-               "connection); {} on {}",
-               defs.size() + 3, so.address, server.port(), scenario.name, participant.describe());
+  spdlog::info(
+      "view: {} channels on ws://{}:{}/ (open it in a browser, or in Foxglove as a Foxglove WebSocket "
+      "connection); {} on {}",
+      defs.size() + 3, so.address, server.port(), scenario.name, participant.describe());
 
   const auto period = std::chrono::duration<double>(1.0 / o.scene_rate_hz);
   const auto start = std::chrono::steady_clock::now();
@@ -262,7 +262,7 @@ int run_view(const Options& o) {
     const auto now = std::chrono::steady_clock::now();
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) break;
     if (now >= next_frame) {
-      const auto t = now_ns();
+      const auto t = swarm::system_now_ns();
       auto [scene, metrics] = arena.frame(t);
       server.publish(scene_id, t, scene);
       server.publish(metrics_id, t, metrics);
@@ -273,7 +273,7 @@ int run_view(const Options& o) {
     }
     if (now >= next_status) {
       auto st = server.stats();
-      server.publish(status_id, now_ns(), status_json(st, arena.undecodable()));
+      server.publish(status_id, swarm::system_now_ns(), status_json(st, arena.undecodable()));
       std::uint64_t dropped = 0;
       for (const auto& c : st.channels) dropped += c.dropped;
       if (dropped != last_dropped) {
@@ -308,11 +308,12 @@ int run_view(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Watch the swarm live: every topic over the Foxglove WebSocket protocol (foxglove.websocket.v1; "
-               "cdr messages, omgidl schemas, as in our MCAP files), a scene of the arena (foxglove.SceneUpdate), "
-               "match metrics, and a page on the same port that draws the arena in a browser. Binds 127.0.0.1 "
-               "unless --address says otherwise. Works as well on `swarm replay` of a recording.",
-               "swarm view"};
+  CLI::App app{
+      "Watch the swarm live: every topic over the Foxglove WebSocket protocol (foxglove.websocket.v1; "
+      "cdr messages, omgidl schemas, as in our MCAP files), a scene of the arena (foxglove.SceneUpdate), "
+      "match metrics, and a page on the same port that draws the arena in a browser. Binds 127.0.0.1 "
+      "unless --address says otherwise. Works as well on `swarm replay` of a recording.",
+      "swarm view"};
   Options o;
   app.add_option("--port", o.port, "TCP port of the WebSocket server and the page (0: any free one)")
       ->check(swarm::cli::in_range(swarm::limits::kPort))
@@ -333,7 +334,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--duration", o.duration_s, "stop after this many seconds (0: until Ctrl-C)")
       ->check(swarm::cli::in_range(swarm::limits::kDurationS));
-  app.add_option("--scenario", o.scenario.file, "the arena drawn in the scene (default: deploy/scenarios/paper-3v3.yaml)");
+  app.add_option("--scenario", o.scenario.file,
+                 "the arena drawn in the scene (default: deploy/scenarios/paper-3v3.yaml)");
   swarm::cli::add_dds_flags(app, o.dds);
   swarm::cli::add_log_flag(app, o.log_level);
   return swarm::cli::run(app, argc, argv, [&]() -> int {

@@ -36,15 +36,25 @@ Json line(int type, Json points, Rgba c, double thickness = 0.04, double alpha_s
 }
 
 Json text(double x, double y, double z, const std::string& s, double size = 0.35) {
-  return {{"pose", pose(x, y, z)}, {"billboard", true}, {"font_size", size}, {"scale_invariant", false},
-          {"color", colour(kText)}, {"text", s}};
+  return {{"pose", pose(x, y, z)},    {"billboard", true},      {"font_size", size},
+          {"scale_invariant", false}, {"color", colour(kText)}, {"text", s}};
 }
 
 Json entity(const std::string& id, std::uint64_t time_ns) {
-  return {{"timestamp", stamp(time_ns)}, {"frame_id", "arena"}, {"id", id}, {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-          {"frame_locked", false}, {"metadata", Json::array()}, {"arrows", Json::array()}, {"cubes", Json::array()},
-          {"spheres", Json::array()}, {"cylinders", Json::array()}, {"lines", Json::array()},
-          {"triangles", Json::array()}, {"texts", Json::array()}, {"models", Json::array()}};
+  return {{"timestamp", stamp(time_ns)},
+          {"frame_id", "arena"},
+          {"id", id},
+          {"lifetime", {{"sec", 0}, {"nsec", 0}}},
+          {"frame_locked", false},
+          {"metadata", Json::array()},
+          {"arrows", Json::array()},
+          {"cubes", Json::array()},
+          {"spheres", Json::array()},
+          {"cylinders", Json::array()},
+          {"lines", Json::array()},
+          {"triangles", Json::array()},
+          {"texts", Json::array()},
+          {"models", Json::array()}};
 }
 
 Json circle(double x, double y, double r) {
@@ -75,9 +85,9 @@ Json schema_object(Json properties) { return {{"type", "object"}, {"properties",
 std::string scene_update_json(const sim::Scenario& s, const render::Snapshot& snap, std::uint64_t time_ns) {
   Json entities = Json::array();
   auto arena = entity("arena", time_ns);
-  arena["lines"].push_back(line(1, Json::array({point(0, 0), point(s.width_m, 0), point(s.width_m, s.height_m),
-                                                point(0, s.height_m)}),
-                                kWall, 0.06));
+  arena["lines"].push_back(
+      line(1, Json::array({point(0, 0), point(s.width_m, 0), point(s.width_m, s.height_m), point(0, s.height_m)}),
+           kWall, 0.06));
   for (const auto& o : s.obstacles) {
     Json pts = Json::array();
     for (const auto& v : o.vertices()) pts.push_back(point(v.x, v.y));
@@ -106,7 +116,8 @@ std::string scene_update_json(const sim::Scenario& s, const render::Snapshot& sn
                              {"head_diameter", 0.15},
                              {"color", colour(c)}});
       e["lines"].push_back(line(1, circle(v.x_m, v.y_m, s.detection_radius_m), c, 0.02, 0.35));
-      e["lines"].push_back(line(1, sector(v.x_m, v.y_m, v.yaw_rad, s.attack_radius_m, s.attack_sector_deg), c, 0.03, 0.7));
+      e["lines"].push_back(
+          line(1, sector(v.x_m, v.y_m, v.yaw_rad, s.attack_radius_m, s.attack_sector_deg), c, 0.03, 0.7));
     }
     std::string label = (red ? "R" : "B") + std::to_string(v.id);
     if (!v.alive)
@@ -149,7 +160,8 @@ std::string metrics_json(const render::Snapshot& snap, const MatchCounts& counts
          {"blue_alive", blue},
          {"shots", counts.shots},
          {"kills", counts.kills},
-         {"switches_per_min", counts.agent_minutes > 0 ? static_cast<double>(counts.switches) / counts.agent_minutes : 0.0}};
+         {"switches_per_min",
+          counts.agent_minutes > 0 ? static_cast<double>(counts.switches) / counts.agent_minutes : 0.0}};
   return j.dump();
 }
 
@@ -161,20 +173,39 @@ std::string scene_update_schema() {
   const Json color = schema_object({{"r", num}, {"g", num}, {"b", num}, {"a", num}});
   const Json time = schema_object({{"sec", {{"type", "integer"}}}, {"nsec", {{"type", "integer"}}}});
   auto array_of = [](Json item) { return Json{{"type", "array"}, {"items", std::move(item)}}; };
-  const Json line_s = schema_object({{"type", {{"type", "integer"}}}, {"pose", pose_s}, {"thickness", num},
-                                     {"scale_invariant", boolean}, {"points", array_of(vec3)}, {"color", color},
-                                     {"colors", array_of(color)}, {"indices", array_of({{"type", "integer"}})}});
-  const Json arrow_s = schema_object({{"pose", pose_s}, {"shaft_length", num}, {"shaft_diameter", num},
-                                      {"head_length", num}, {"head_diameter", num}, {"color", color}});
-  const Json cyl_s = schema_object(
-      {{"pose", pose_s}, {"size", vec3}, {"bottom_scale", num}, {"top_scale", num}, {"color", color}});
-  const Json text_s = schema_object({{"pose", pose_s}, {"billboard", boolean}, {"font_size", num},
-                                     {"scale_invariant", boolean}, {"color", color}, {"text", str}});
+  const Json line_s = schema_object({{"type", {{"type", "integer"}}},
+                                     {"pose", pose_s},
+                                     {"thickness", num},
+                                     {"scale_invariant", boolean},
+                                     {"points", array_of(vec3)},
+                                     {"color", color},
+                                     {"colors", array_of(color)},
+                                     {"indices", array_of({{"type", "integer"}})}});
+  const Json arrow_s = schema_object({{"pose", pose_s},
+                                      {"shaft_length", num},
+                                      {"shaft_diameter", num},
+                                      {"head_length", num},
+                                      {"head_diameter", num},
+                                      {"color", color}});
+  const Json cyl_s =
+      schema_object({{"pose", pose_s}, {"size", vec3}, {"bottom_scale", num}, {"top_scale", num}, {"color", color}});
+  const Json text_s = schema_object({{"pose", pose_s},
+                                     {"billboard", boolean},
+                                     {"font_size", num},
+                                     {"scale_invariant", boolean},
+                                     {"color", color},
+                                     {"text", str}});
   const Json kv = schema_object({{"key", str}, {"value", str}});
-  const Json entity_s = schema_object({{"timestamp", time}, {"frame_id", str}, {"id", str}, {"lifetime", time},
-                                       {"frame_locked", boolean}, {"metadata", array_of(kv)},
-                                       {"arrows", array_of(arrow_s)}, {"cylinders", array_of(cyl_s)},
-                                       {"lines", array_of(line_s)}, {"texts", array_of(text_s)}});
+  const Json entity_s = schema_object({{"timestamp", time},
+                                       {"frame_id", str},
+                                       {"id", str},
+                                       {"lifetime", time},
+                                       {"frame_locked", boolean},
+                                       {"metadata", array_of(kv)},
+                                       {"arrows", array_of(arrow_s)},
+                                       {"cylinders", array_of(cyl_s)},
+                                       {"lines", array_of(line_s)},
+                                       {"texts", array_of(text_s)}});
   const Json deletion = schema_object({{"timestamp", time}, {"type", {{"type", "integer"}}}, {"id", str}});
   Json s = schema_object({{"deletions", array_of(deletion)}, {"entities", array_of(entity_s)}});
   s["title"] = "foxglove.SceneUpdate";
@@ -184,8 +215,13 @@ std::string scene_update_schema() {
 
 std::string metrics_schema() {
   const Json num{{"type", "number"}};
-  Json s = schema_object({{"tick", num}, {"sim_time_s", num}, {"red_alive", num}, {"blue_alive", num},
-                          {"shots", num}, {"kills", num}, {"switches_per_min", num}});
+  Json s = schema_object({{"tick", num},
+                          {"sim_time_s", num},
+                          {"red_alive", num},
+                          {"blue_alive", num},
+                          {"shots", num},
+                          {"kills", num},
+                          {"switches_per_min", num}});
   s["title"] = "swarm.ViewMetrics";
   return s.dump();
 }

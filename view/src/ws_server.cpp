@@ -1,30 +1,32 @@
 #include "swarm/view/ws_server.hpp"
 
-#include <spdlog/spdlog.h>
-
-#include <fmt/format.h>
-
+// clang-format off: <utility> before Asio (Boost 1.74's awaitable.hpp uses std::exchange unincluded)
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <utility>  // before Asio: its awaitable.hpp uses std::exchange
-#include <boost/asio.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
 #include <chrono>
 #include <cstring>
 #include <deque>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <thread>
-
-#include "swarm/core/error.hpp"
+#include <utility>
 
 #include <arpa/inet.h>
 #include <ifaddrs.h>
 #include <netinet/in.h>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+// clang-format on
+
+#include "swarm/core/clock.hpp"
+#include "swarm/core/error.hpp"
 
 namespace swarm::view {
 
@@ -99,9 +101,7 @@ struct WsServer::Impl {
   static constexpr std::size_t kLatencySamples = 100'000;
 
   void add_latency(std::uint64_t source_ns) {  // under m
-    const auto now = static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                    std::chrono::system_clock::now().time_since_epoch())
-                                                    .count());
+    const auto now = system_now_ns();
     const float ms = now > source_ns ? static_cast<float>(static_cast<double>(now - source_ns) * 1e-6f) : 0.0f;
     if (latency_ms.size() < kLatencySamples)
       latency_ms.push_back(ms);
@@ -144,7 +144,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     if (it == by_channel_.end()) return;
     auto& q = subs_[it->second].queue;
     const bool large = p.bytes->size() >= server_->options.large_bytes;
-    const std::size_t bound = std::max<std::size_t>(1, large ? server_->options.queue_large : server_->options.queue_messages);
+    const std::size_t bound =
+        std::max<std::size_t>(1, large ? server_->options.queue_large : server_->options.queue_messages);
     while (q.size() >= bound) {
       q.pop_front();
       ++channel.stats.dropped;
@@ -406,10 +407,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       ++server_->http_requests;
     }
     const auto target = std::string(req_.target());
-    if (req_.method() == http::verb::get && (target == "/" || target == "/index.html") && !server_->options.page.empty())
+    if (req_.method() == http::verb::get && (target == "/" || target == "/index.html") &&
+        !server_->options.page.empty())
       return answer(http::status::ok, "text/html; charset=utf-8", server_->options.page);
-    answer(http::status::not_found, "text/plain", "not found (the view is at /; WebSocket clients use the "
-                                                  "foxglove.websocket.v1 subprotocol on this port)\n");
+    answer(http::status::not_found, "text/plain",
+           "not found (the view is at /; WebSocket clients use the "
+           "foxglove.websocket.v1 subprotocol on this port)\n");
   }
 
   void answer(http::status status, const char* type, std::string body) {

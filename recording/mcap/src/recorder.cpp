@@ -13,17 +13,12 @@
 #include <mutex>
 #include <thread>
 
+#include "swarm/core/clock.hpp"
 #include "swarm/core/error.hpp"
 
 namespace swarm::mcap {
 
 namespace {
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
-}
 
 struct Sample {
   std::size_t channel;
@@ -211,7 +206,7 @@ Recorder::Recorder(dds::Participant participant, RecorderOptions options) : impl
       d.readers.push_back(d.participant.raw_reader(
           d.defs[i].topic->name, *d.defs[i].topic->type, eo,
           [shared = d.shared, i](std::span<const std::uint8_t> cdr, const dds::SampleInfo& info) -> std::string {
-            const auto log_ns = now_ns();
+            const auto log_ns = system_now_ns();
             ++shared->received[i];
             std::lock_guard lock(shared->m);
             if (shared->closing) return "";

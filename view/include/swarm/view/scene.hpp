@@ -20,8 +20,8 @@ inline constexpr std::string_view kStatusTopic = "swarm/view/status";
 // Counts over the current match, kept by the caller from the streams.
 struct MatchCounts {
   std::uint64_t shots = 0, kills = 0;
-  std::uint64_t switches = 0;      // PFSM state changes, every agent
-  double agent_minutes = 0;        // agents' sim time seen, for switches per agent-minute
+  std::uint64_t switches = 0;  // PFSM state changes, every agent
+  double agent_minutes = 0;    // agents' sim time seen, for switches per agent-minute
 };
 
 // A foxglove.SceneUpdate: deletes everything, then sends every entity (frame "arena").

@@ -23,9 +23,9 @@ class HttpSession;
 
 struct ChannelSpec {
   std::string topic;
-  std::string encoding;        // "cdr", "json"
+  std::string encoding;  // "cdr", "json"
   std::string schema_name;
-  std::string schema;          // the schema text (omgidl, JSON Schema)
+  std::string schema;           // the schema text (omgidl, JSON Schema)
   std::string schema_encoding;  // "omgidl", "jsonschema"
   double max_rate_hz = 0;       // 0: every message
 };
@@ -37,7 +37,7 @@ struct ServerOptions {
   std::size_t queue_messages = 32;    // per client and channel, small messages
   std::size_t queue_large = 2;        // per client and channel, large messages
   std::size_t large_bytes = 64 * 1024;
-  std::string page;                   // the HTML answered to GET / ("" : 404)
+  std::string page;  // the HTML answered to GET / ("" : 404)
   // A client whose socket takes nothing for this long while a frame waits is disconnected
   // (a client that never reads); its queues go with it, the others are not held up.
   double stall_timeout_s = 10;
@@ -46,21 +46,21 @@ struct ServerOptions {
 struct ChannelStats {
   std::uint32_t id = 0;
   std::string topic;
-  std::uint64_t published = 0;   // handed to publish()
-  std::uint64_t throttled = 0;   // not sent to anyone: within 1 / max_rate_hz of the last one
-  std::uint64_t sent = 0;        // messages written to clients (summed over clients)
-  std::uint64_t dropped = 0;     // pushed out of a full client queue (summed over clients)
+  std::uint64_t published = 0;  // handed to publish()
+  std::uint64_t throttled = 0;  // not sent to anyone: within 1 / max_rate_hz of the last one
+  std::uint64_t sent = 0;       // messages written to clients (summed over clients)
+  std::uint64_t dropped = 0;    // pushed out of a full client queue (summed over clients)
   int subscribers = 0;
 };
 
 struct ServerStats {
   int clients = 0;
-  std::uint64_t stalled = 0;       // clients disconnected for taking nothing (stall_timeout_s)
+  std::uint64_t stalled = 0;  // clients disconnected for taking nothing (stall_timeout_s)
   // Latency from publication (publish()'s source time) to the frame handed to the socket,
   // over the last 100,000 messages sent.
   std::uint64_t latency_samples = 0;
   double latency_p50_ms = 0, latency_p99_ms = 0;
-  std::uint64_t connections = 0;   // since start, WebSocket clients
+  std::uint64_t connections = 0;  // since start, WebSocket clients
   std::uint64_t http_requests = 0;
   std::vector<ChannelStats> channels;
 };
