@@ -2,7 +2,8 @@
 // send JSON, take the next frame or the next JSON op within a time limit.
 #pragma once
 
-// clang-format off: <utility> before Asio (Boost 1.74's awaitable.hpp uses std::exchange unincluded)
+// <utility> before Asio: Boost 1.74's awaitable.hpp uses std::exchange without including it.
+// clang-format off
 #include <array>
 #include <chrono>
 #include <cstdint>

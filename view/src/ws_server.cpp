@@ -1,6 +1,7 @@
 #include "swarm/view/ws_server.hpp"
 
-// clang-format off: <utility> before Asio (Boost 1.74's awaitable.hpp uses std::exchange unincluded)
+// <utility> before Asio: Boost 1.74's awaitable.hpp uses std::exchange without including it.
+// clang-format off
 #include <algorithm>
 #include <array>
 #include <atomic>
