@@ -40,6 +40,7 @@
 #include "perception_bench.hpp"
 #include "replay_compare.hpp"
 #include "sim_bench.hpp"
+#include "throughput.hpp"
 
 extern char** environ;
 
@@ -472,7 +473,10 @@ int run_pong(const std::string& kind, int arg, const std::string& backend) {
 // The subcommands and their flags.
 struct Commands {
   std::string log_level = "warn";
-  CLI::App *latency = nullptr, *sim = nullptr, *perception = nullptr, *compare = nullptr, *pong = nullptr;
+  CLI::App *latency = nullptr, *sim = nullptr, *perception = nullptr, *compare = nullptr, *pong = nullptr,
+           *throughput = nullptr;
+  int throughput_samples = 20000, throughput_domain = 212, sink_size = 16, sink_expected = 0;
+  std::string sink_result;
   int samples = 10000, warmup = 500, domain = 200;
   std::string scenario_file = SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml";
   int sim_steps = 20000, lockstep_ticks = 2000;
@@ -492,6 +496,13 @@ struct Commands {
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kSamples.hi}));
     latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
+    throughput = app.add_subcommand("throughput", "reliable keep-all bursts of 16-byte and 1 KiB samples per vendor pair, beside Cyclone's ddsperf");
+    throughput->add_option("--samples", throughput_samples, "samples per pair and size")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kSamples));
+    throughput->add_option("--domain", throughput_domain, "first DDS domain id used (one per pair, 10 in all)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 10}));
     sim = app.add_subcommand("sim", "simulation core steps/s (3v3, 10v10, 50v50) and lockstep ticks/s over DDS");
     sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
     sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
@@ -511,6 +522,9 @@ struct Commands {
     pong->add_option("kind", kind)->required();
     pong->add_option("arg", arg)->required();
     pong->add_option("--backend", backend);
+    pong->add_option("--size", sink_size);
+    pong->add_option("--expected", sink_expected);
+    pong->add_option("--result", sink_result);
     app.require_subcommand(1);
   }
 
@@ -519,6 +533,8 @@ struct Commands {
     if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
     if (*perception) return swarm::bench::run_perception_bench(perception_config, perception_frames, perception_domain);
     if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
+    if (*throughput) return swarm::bench::run_throughput(throughput_samples, throughput_domain);
+    if (*pong && kind == "sink") return swarm::bench::run_sink(backend, arg, sink_size, sink_expected, sink_result);
     if (*pong) return run_pong(kind, arg, backend);
     return run_latency(samples, warmup, domain);
   }

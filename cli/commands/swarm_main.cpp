@@ -29,7 +29,7 @@ constexpr Verb kVerbs[] = {
     {"demo", "two participants on different DDS vendors talking (the quick check)"},
     {"topics", "list the topics, their types and QoS"},
     {"echo", "print the samples of a topic as text"},
-    {"bench", "benchmarks: bench latency (round trip per vendor pair), bench sim (steps/s, ticks/s), bench perception"},
+    {"bench", "benchmarks: bench latency (round trip per vendor pair), bench throughput (bursts per vendor pair, with ddsperf), bench sim (steps/s, ticks/s), bench perception"},
     {"record", "record topics into MCAP files (--recover rescues a cut-off file)"},
     {"replay", "publish an MCAP recording with its recorded timing"},
     {"info", "describe an MCAP file: time span, topics, types, counts, rates"},

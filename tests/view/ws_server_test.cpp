@@ -152,7 +152,7 @@ TEST(WsServer, TheRateLimitThrottlesAChannelForEveryone) {
   auto first = c.next_message();
   ASSERT_TRUE(first);
   EXPECT_EQ(first->payload(), "0");
-  const auto& st = channel(server.stats(), a);
+  const auto st = channel(server.stats(), a);  // a copy: the stats are a temporary
   EXPECT_EQ(st.published, 50u);
   // At most one message per 0.2 s passed during the burst.
   EXPECT_LE(50u - st.throttled, 1u + static_cast<std::uint64_t>(took_s * 5)) << took_s;

@@ -1,0 +1,234 @@
+#include "throughput.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "cyclone/cyclone_config.hpp"
+#include "swarm/cli/cli.hpp"
+#include "swarm/core/clock.hpp"
+#include "swarm/core/error.hpp"
+#include "swarm/dds/participant.hpp"
+#include "swarm/dds/qos.hpp"
+#include "swarm/msg/camera.hpp"
+#include "swarm/msg/command.hpp"
+
+extern char** environ;
+
+namespace swarm::bench {
+namespace {
+
+using namespace std::chrono_literals;
+namespace sd = swarm::dds;
+constexpr const char* kTopic = "bench/throughput";
+constexpr int kLarge = 1024;
+
+sd::ParticipantOptions options(sd::Backend b, int domain, const std::string& name) {
+  sd::ParticipantOptions o;
+  o.backend = b;
+  o.domain_id = domain;
+  o.name = name;
+  return o;
+}
+sd::EndpointOptions endpoint() {
+  sd::EndpointOptions eo;
+  eo.qos = sd::qos::command();  // reliable, keep all
+  return eo;
+}
+
+// A 1 KiB sample: a camera frame whose encoded size is kLarge bytes.
+msg::CameraFrame large_sample() {
+  msg::CameraFrame f;
+  std::vector<std::uint8_t> out;
+  msg::type_support<msg::CameraFrame>().encode(&f, out);
+  f.data.assign(kLarge - out.size(), 0x5a);
+  return f;
+}
+
+template <class T>
+std::size_t cdr_bytes(const T& m) {
+  std::vector<std::uint8_t> out;
+  msg::type_support<T>().encode(&m, out);
+  return out.size();
+}
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& out_file = "") {
+  std::vector<std::string> all = args;
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  if (!out_file.empty()) {
+    posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  }
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw swarm::Error(fmt::format("cannot start {}", args[0]));
+  return pid;
+}
+
+// Waits for `pid` to end by itself (up to `timeout`), then ends it; its exit code, -1 if killed.
+int reap(pid_t pid, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::this_thread::sleep_for(20ms);
+  }
+  kill(pid, SIGTERM);
+  waitpid(pid, &status, 0);
+  return -1;
+}
+
+struct Result {
+  long received = -1;
+  double seconds = 0;      // first to last receive
+  double write_s = 0;      // the sender's writes
+};
+
+template <class T>
+Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sample, int samples) {
+  const auto file = (std::filesystem::temp_directory_path() / fmt::format("swarm-throughput-{}-{}", getpid(), domain)).string();
+  std::error_code ec;
+  auto self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  pid_t sink = spawn({self, "pong", "sink", std::to_string(domain), "--backend", to, "--size",
+                      std::to_string(cdr_bytes(sample)), "--expected", std::to_string(samples), "--result", file});
+  Result r;
+  {
+    auto p = sd::Participant::create(options(from, domain, "bench-source"));
+    auto w = p.writer<T>(kTopic, endpoint());
+    // Both sides matched: the writer sees the reader, the sink says its reader sees the writer
+    // (a volatile reader that matches late never gets what was written before).
+    auto ready = [&] {
+      const auto end = std::chrono::steady_clock::now() + 15s;
+      while (std::chrono::steady_clock::now() < end) {
+        if (std::filesystem::exists(file + ".ready")) return true;
+        std::this_thread::sleep_for(10ms);
+      }
+      return false;
+    };
+    if (w.wait_matched(1, 15s) && ready()) {
+      auto m = sample;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < samples; ++i) w.write(m);
+      r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      w.wait_acknowledged(30s);
+    }
+  }
+  reap(sink, 40s);
+  std::ifstream in(file);
+  std::uint64_t first = 0, last = 0;
+  if (in >> r.received >> first >> last) r.seconds = static_cast<double>(last - first) * 1e-9;
+  std::filesystem::remove(file, ec);
+  std::filesystem::remove(file + ".ready", ec);
+  return r;
+}
+
+// ddsperf pub/sub on Cyclone with our loopback configuration; the sub's best second.
+std::string ddsperf_row(int domain, int size) {
+  const auto xml = sd::backend::cyclone_config::domain_config(options(sd::Backend::cyclonedds, domain, "ddsperf"));
+  setenv("CYCLONEDDS_URI", xml.c_str(), 1);
+  const auto out = (std::filesystem::temp_directory_path() / fmt::format("swarm-ddsperf-{}", getpid())).string();
+  pid_t sub = spawn({"ddsperf", "-i", std::to_string(domain), "-D", "5", "sub"}, out);
+  std::this_thread::sleep_for(300ms);
+  pid_t pub = spawn({"ddsperf", "-i", std::to_string(domain), "-D", "5", "pub", "size", std::to_string(size)},
+                    out + ".pub");
+  reap(pub, 15s);
+  reap(sub, 15s);
+  unsetenv("CYCLONEDDS_URI");
+  std::ifstream in(out);
+  std::string line;
+  double best = 0;
+  long lost = 0;
+  const std::regex re(R"(size (\d+) total (\d+) lost (\d+) delta \d+ lost \d+ rate ([0-9.]+) kS/s)");
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, re)) {
+      best = std::max(best, std::stod(m[4]));
+      lost = std::stol(m[3]);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove(out, ec);
+  std::filesystem::remove(out + ".pub", ec);
+  if (best == 0) return "did not run (is ddsperf installed? cyclonedds-tools)";
+  return fmt::format("{:10.0f} samples/s {:8.1f} MB/s   (best second of 5; lost {})", best * 1e3,
+                     best * 1e3 * size / 1e6, lost);
+}
+
+}  // namespace
+
+int run_sink(const std::string& backend, int domain, int size, int expected, const std::string& result_file) {
+  std::atomic<long> n{0};
+  std::atomic<std::uint64_t> first{0}, last{0};
+  auto p = sd::Participant::create(options(sd::parse_backend(backend), domain, "bench-sink"));
+  auto on = [&](auto&&...) {
+    const auto t = system_now_ns();
+    if (n++ == 0) first = t;
+    last = t;
+  };
+  sd::RawReader r;
+  if (size >= kLarge)
+    r = p.reader<msg::CameraFrame>(kTopic, endpoint(), on);
+  else
+    r = p.reader<msg::FireCommand>(kTopic, endpoint(), on);
+  if (r.wait_matched(1, 15s)) std::ofstream(result_file + ".ready") << "matched\n";
+  const auto start = std::chrono::steady_clock::now();
+  auto idle_since = start;
+  long seen = 0;
+  while (!swarm::cli::g_stop && n < expected && std::chrono::steady_clock::now() - start < 60s) {
+    std::this_thread::sleep_for(10ms);
+    if (n != seen) seen = n, idle_since = std::chrono::steady_clock::now();
+    if (seen > 0 && std::chrono::steady_clock::now() - idle_since > 3s) break;
+  }
+  std::ofstream(result_file) << n.load() << " " << first.load() << " " << last.load() << "\n";
+  return 0;
+}
+
+int run_throughput(int samples, int domain) {
+  std::printf("swarm bench throughput: %d samples written back to back per pair, reliable keep-all (the\n"
+              "command QoS), loopback UDP, the sink in another process; rate = received / (last - first\n"
+              "receive). Beside it, Cyclone's own ddsperf (pub as fast as possible, 5 s) under the same\n"
+              "loopback configuration.\n\n",
+              samples);
+  std::printf("%-36s %7s %10s %12s %9s %10s\n", "pair (source -> sink)", "bytes", "received", "samples/s", "MB/s", "write s");
+  const msg::FireCommand small{};
+  const auto large = large_sample();
+  int d = domain;
+  for (int size : {16, kLarge}) {
+    for (auto [from, to] : {std::pair{sd::Backend::fastdds, "fast"}, std::pair{sd::Backend::cyclonedds, "cyclone"},
+                            std::pair{sd::Backend::fastdds, "cyclone"}, std::pair{sd::Backend::cyclonedds, "fast"}}) {
+      const auto name = fmt::format("{} -> {}", from == sd::Backend::fastdds ? "fast" : "cyclone", to);
+      Result r = size < kLarge ? one_pair(from, to, d++, small, samples) : one_pair(from, to, d++, large, samples);
+      const std::size_t bytes = size < kLarge ? cdr_bytes(small) : cdr_bytes(large);
+      if (r.received < 0) {
+        std::printf("%-36s %7zu %s\n", name.c_str(), bytes, "no result (did not match?)");
+      } else {
+        const double rate = r.seconds > 0 ? static_cast<double>(r.received) / r.seconds : 0;
+        std::printf("%-36s %7zu %5ld/%-5d %12.0f %9.1f %10.2f%s\n", name.c_str(), bytes, r.received, samples, rate,
+                    rate * static_cast<double>(bytes) / 1e6, r.write_s,
+                    r.received < samples ? fmt::format("  ({} lost)", samples - r.received).c_str() : "");
+      }
+      std::fflush(stdout);
+    }
+    std::printf("%-36s %7d %s\n", "ddsperf (Cyclone's own)", size, ddsperf_row(d++, size).c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace swarm::bench
