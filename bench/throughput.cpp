@@ -98,6 +98,7 @@ struct Result {
   long received = -1;
   double seconds = 0;      // first to last receive
   double write_s = 0;      // the sender's writes
+  long refused = 0;        // writes the vendor refused (history full past the blocking time)
 };
 
 template <class T>
@@ -124,7 +125,7 @@ Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sa
     if (w.wait_matched(1, 15s) && ready()) {
       auto m = sample;
       const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < samples; ++i) w.write(m);
+      for (int i = 0; i < samples; ++i) r.refused += w.write(m) ? 0 : 1;
       r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       w.wait_acknowledged(30s);
     }
@@ -205,7 +206,7 @@ int run_throughput(int samples, int domain) {
               "receive). Beside it, Cyclone's own ddsperf (pub as fast as possible, 5 s) under the same\n"
               "loopback configuration.\n\n",
               samples);
-  std::printf("%-36s %7s %10s %12s %9s %10s\n", "pair (source -> sink)", "bytes", "received", "samples/s", "MB/s", "write s");
+  std::printf("%-36s %7s %11s %12s %9s %10s\n", "pair (source -> sink)", "bytes", "received", "samples/s", "MB/s", "write s");
   const msg::FireCommand small{};
   const auto large = large_sample();
   int d = domain;
@@ -219,9 +220,12 @@ int run_throughput(int samples, int domain) {
         std::printf("%-36s %7zu %s\n", name.c_str(), bytes, "no result (did not match?)");
       } else {
         const double rate = r.seconds > 0 ? static_cast<double>(r.received) / r.seconds : 0;
+        const long lost = samples - r.refused - r.received;
+        std::string note;
+        if (r.refused) note += fmt::format("  {} writes refused (history full)", r.refused);
+        if (lost) note += fmt::format("  {} written but lost", lost);
         std::printf("%-36s %7zu %5ld/%-5d %12.0f %9.1f %10.2f%s\n", name.c_str(), bytes, r.received, samples, rate,
-                    rate * static_cast<double>(bytes) / 1e6, r.write_s,
-                    r.received < samples ? fmt::format("  ({} lost)", samples - r.received).c_str() : "");
+                    rate * static_cast<double>(bytes) / 1e6, r.write_s, note.c_str());
       }
       std::fflush(stdout);
     }
