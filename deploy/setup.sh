@@ -20,7 +20,8 @@ npm_tools() {
     return 0
   fi
   echo "setup: npm ci in deploy/npm (tooling)"
-  npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error ||
+  npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error --fetch-retries=1 --fetch-retry-mintimeout=2000 \
+    --fetch-retry-maxtimeout=5000 ||
     echo "setup: npm ci failed: the checks with Foxglove's libraries and the browser will be skipped"
 }
 if ((${#missing[@]} == 0)); then
