@@ -39,6 +39,7 @@
 #include "swarm/msg/command.hpp"
 #include "perception_bench.hpp"
 #include "replay_compare.hpp"
+#include "process.hpp"
 #include "sim_bench.hpp"
 #include "throughput.hpp"
 
@@ -91,11 +92,7 @@ class LayerPinger final : public Pinger {
     r_ = p_.reader<swarm::msg::FireCommand>(kPongTopic, eo, [this](const swarm::msg::FireCommand& c, const sd::SampleInfo&) { reply_.arrived(c.tick); });
   }
   static sd::ParticipantOptions options(sd::Backend b, int domain, const char* name) {
-    sd::ParticipantOptions o;
-    o.backend = b;
-    o.domain_id = domain;
-    o.name = name;
-    return o;
+    return swarm::bench::participant_options(b, domain, name);
   }
   bool ready(std::chrono::milliseconds t) override { return w_.wait_matched(1, t) && r_.wait_matched(1, t); }
   bool ping(std::uint32_t i) override {
@@ -348,16 +345,9 @@ Stats measure(Pinger& p, int samples, int warmup) {
 }
 
 pid_t spawn_pong(const std::vector<std::string>& args) {
-  std::error_code ec;
-  auto self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-  std::vector<std::string> all{self, "pong"};
+  std::vector<std::string> all{swarm::bench::self_exe(), "pong"};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) throw swarm::Error("cannot start the pong process");
-  return pid;
+  return swarm::bench::spawn(all);
 }
 
 void stop(pid_t pid) {

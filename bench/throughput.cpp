@@ -1,9 +1,5 @@
 #include "throughput.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -16,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cyclone/cyclone_config.hpp"
+#include "process.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/core/clock.hpp"
 #include "swarm/core/error.hpp"
@@ -23,8 +20,6 @@
 #include "swarm/dds/qos.hpp"
 #include "swarm/msg/camera.hpp"
 #include "swarm/msg/command.hpp"
-
-extern char** environ;
 
 namespace swarm::bench {
 namespace {
@@ -34,13 +29,8 @@ namespace sd = swarm::dds;
 constexpr const char* kTopic = "bench/throughput";
 constexpr int kLarge = 1024;
 
-sd::ParticipantOptions options(sd::Backend b, int domain, const std::string& name) {
-  sd::ParticipantOptions o;
-  o.backend = b;
-  o.domain_id = domain;
-  o.name = name;
-  return o;
-}
+using swarm::bench::participant_options;
+
 sd::EndpointOptions endpoint() {
   sd::EndpointOptions eo;
   eo.qos = sd::qos::command();  // reliable, keep all
@@ -63,37 +53,6 @@ std::size_t cdr_bytes(const T& m) {
   return out.size();
 }
 
-pid_t spawn(const std::vector<std::string>& args, const std::string& out_file = "") {
-  std::vector<std::string> all = args;
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  if (!out_file.empty()) {
-    posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  }
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw swarm::Error(fmt::format("cannot start {}", args[0]));
-  return pid;
-}
-
-// Waits for `pid` to end by itself (up to `timeout`), then ends it; its exit code, -1 if killed.
-int reap(pid_t pid, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < end) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(20ms);
-  }
-  kill(pid, SIGTERM);
-  waitpid(pid, &status, 0);
-  return -1;
-}
-
 struct Result {
   long received = -1;
   double seconds = 0;      // first to last receive
@@ -105,12 +64,11 @@ template <class T>
 Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sample, int samples) {
   const auto file = (std::filesystem::temp_directory_path() / fmt::format("swarm-throughput-{}-{}", getpid(), domain)).string();
   std::error_code ec;
-  auto self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-  pid_t sink = spawn({self, "pong", "sink", std::to_string(domain), "--backend", to, "--size",
+  pid_t sink = spawn({self_exe(), "pong", "sink", std::to_string(domain), "--backend", to, "--size",
                       std::to_string(cdr_bytes(sample)), "--expected", std::to_string(samples), "--result", file});
   Result r;
   {
-    auto p = sd::Participant::create(options(from, domain, "bench-source"));
+    auto p = sd::Participant::create(participant_options(from, domain, "bench-source"));
     auto w = p.writer<T>(kTopic, endpoint());
     // Both sides matched: the writer sees the reader, the sink says its reader sees the writer
     // (a volatile reader that matches late never gets what was written before).
@@ -141,7 +99,7 @@ Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sa
 
 // ddsperf pub/sub on Cyclone with our loopback configuration; the sub's best second.
 std::string ddsperf_row(int domain, int size) {
-  const auto xml = sd::backend::cyclone_config::domain_config(options(sd::Backend::cyclonedds, domain, "ddsperf"));
+  const auto xml = sd::backend::cyclone_config::domain_config(participant_options(sd::Backend::cyclonedds, domain, "ddsperf"));
   setenv("CYCLONEDDS_URI", xml.c_str(), 1);
   const auto out = (std::filesystem::temp_directory_path() / fmt::format("swarm-ddsperf-{}", getpid())).string();
   pid_t sub = spawn({"ddsperf", "-i", std::to_string(domain), "-D", "5", "sub"}, out);
@@ -176,7 +134,7 @@ std::string ddsperf_row(int domain, int size) {
 int run_sink(const std::string& backend, int domain, int size, int expected, const std::string& result_file) {
   std::atomic<long> n{0};
   std::atomic<std::uint64_t> first{0}, last{0};
-  auto p = sd::Participant::create(options(sd::parse_backend(backend), domain, "bench-sink"));
+  auto p = sd::Participant::create(participant_options(sd::parse_backend(backend), domain, "bench-sink"));
   auto on = [&](auto&&...) {
     const auto t = system_now_ns();
     if (n++ == 0) first = t;

@@ -40,13 +40,19 @@ Vec2 approach(Vec2 me, Vec2 target, double standoff) {
   return n <= standoff ? me + d * 0.2 : target - d * (standoff / n);
 }
 
+// The contact nearest to `from`, the first of equals; nullptr when there is none.
+const Contact* nearest(const std::vector<Contact>& v, Vec2 from) {
+  const Contact* best = nullptr;
+  for (const auto& c : v)
+    if (!best || sim::norm(c.p - from) < sim::norm(best->p - from)) best = &c;
+  return best;
+}
+
 // An enemy a teammate sees comes first: the searcher heads for the nearest one (the team's
 // eyes are shared, so a lone survivor seen by anyone is hunted by everyone searching); else
 // the search map's next cell.
 Vec2 search_goal(const sim::Scenario& s, const Perception& p, SearchMap& map) {
-  const Contact* hunt = nullptr;
-  for (const auto& k : p.known)
-    if (!hunt || sim::norm(k.p - p.p) < sim::norm(hunt->p - p.p)) hunt = &k;
+  const Contact* hunt = nearest(p.known, p.p);
   if (hunt) return approach(p.p, hunt->p + hunt->v * 0.3, 0.7 * s.attack_radius_m);
   return map.goal(s, p);
 }
@@ -198,9 +204,7 @@ Action act(const sim::Scenario& s, State state, const Perception& p, const Condi
       // turns only by moving, and one that must turn first fires second.
       const Contact* t = find(p.seen, c.shot_ready ? c.shot_target : c.nearest_enemy);
       a.goal = t ? approach(p.p, t->p + t->v * 0.3, standoff) : p.p;
-      if (!t)
-        for (const auto& k : p.known)
-          if (!t || sim::norm(k.p - p.p) < sim::norm(t->p - p.p)) t = &k;
+      if (!t) t = nearest(p.known, p.p);
       if (t) a.face = t->p;
       break;
     }

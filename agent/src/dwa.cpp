@@ -161,9 +161,9 @@ DwaResult dwa(const Scenario& s, const DwaParams& params, const DwaInput& in) {
   DwaResult out;
   out.aim = in.goal;
   // Facing (see the header): the heading a candidate leaves, and the creep that turns round.
-  Vec2 face_dir;
-  const bool face = in.face && sim::norm(*in.face - p) > kEps;
-  if (face) face_dir = (*in.face - p) * (1 / sim::norm(*in.face - p));
+  const double face_dist = in.face ? sim::norm(*in.face - p) : 0;
+  const bool face = face_dist > kEps;
+  const Vec2 face_dir = face ? (*in.face - p) * (1 / face_dist) : Vec2{};
   const double face_cos = std::cos(s.attack_sector_deg * std::numbers::pi / 720);
   const Vec2 yaw_dir{std::cos(in.yaw_rad), std::sin(in.yaw_rad)};
   auto faces = [&](Vec2 vc) {

@@ -61,18 +61,9 @@ FleetProcess parse_process(const yaml::Value& n) {
   } else if (word == "monitor") {
     p.kind = FleetProcess::Kind::monitor;
   } else if (word == "view") {
-    p.kind = FleetProcess::Kind::view;  // its port in `id` (0: 8765)
-    std::string port;
-    if (ss >> port) {
-      std::size_t used = 0;
-      try {
-        p.id = std::stoi(port, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != port.size() || !limits::kPort.contains(p.id) || p.id == 0)
-        n.fail(fmt::format("'view PORT' needs a TCP port from 1 to 65535, got '{}'", text));
-    }
+    p.kind = FleetProcess::Kind::view;
+    if (!(ss >> std::ws).eof() && (!(ss >> p.port) || p.port < 1 || !limits::kPort.contains(p.port)))
+      n.fail(fmt::format("'view PORT' needs a TCP port from 1 to 65535, got '{}'", text));
   } else if (word == "center") {
     p.kind = FleetProcess::Kind::center;
     if (!(ss >> p.team) || (p.team != "red" && p.team != "blue"))

@@ -88,16 +88,9 @@ int run_plan(const launch::Plan& plan, const std::string& run_dir, const launch:
   auto children = launch::start_all(plan.processes, (fs::path(run_dir) / "pids.txt").string());
   spdlog::info("launch {}: {} process(es) ({} vs {}), {} match(es) from seed {} on {} domain {}; logs in {}", m.name,
                children.size(), m.red.decider, m.blue.decider, m.matches, m.seed, m.backend, plan.domain, run_dir);
-  for (const auto& p : plan.processes)
-    if (p.name == "view") {
-      const auto flag = [&](const std::string& f) {
-        for (std::size_t i = 0; i + 1 < p.argv.size(); ++i)
-          if (p.argv[i] == f) return p.argv[i + 1];
-        return std::string("127.0.0.1");
-      };
-      spdlog::info("launch: watch it at http://{}:{}/ (or ws://{}:{} in Foxglove)", flag("--address"), flag("--port"),
-                   flag("--address"), flag("--port"));
-    }
+  if (!plan.view_url.empty())
+    spdlog::info("launch: watch it at {} (in Foxglove: the same address as a Foxglove WebSocket connection)",
+                 plan.view_url);
   int rc = launch::supervise(children, watch, swarm::cli::g_stop);
   launch::stop_all(children);
   if (!plan.has_bridge) {

@@ -116,16 +116,16 @@ class Builder {
 
   // The live view: on a manifest's port, or where a fleet places it ("view [PORT]").
   void viewer() {
-    int port = m_.view_port;
-    if (fleet_) {
-      port = 0;
+    int port = fleet_ ? 0 : m_.view_port;
+    if (fleet_)
       for (const auto& p : host_->processes)
-        if (p.kind == Kind::view) port = p.id > 0 ? p.id : 8765;
-    }
+        if (p.kind == Kind::view) port = p.port;
     if (port <= 0) return;
+    const std::string address = fleet_ ? host_->address : "127.0.0.1";
     Args args{"view", "--port", std::to_string(port), "--scenario", m_.scenario, "--backend", m_.backend, "--domain",
               domain(), "--log-level", o_.log_level};
-    if (fleet_) args = with(args, {"--address", host_->address, "--partition", fleet_->red_partition, fleet_->blue_partition});
+    if (fleet_) args = with(args, {"--address", address, "--partition", fleet_->red_partition, fleet_->blue_partition});
+    plan_.view_url = fmt::format("http://{}:{}/", address, port);
     add("view", secure(with(args, net_), "view"), false);
   }
 

@@ -63,7 +63,7 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
       } else if (p.kind == launch::FleetProcess::Kind::perception) {
         // writes the camera poses of every vehicle (each in its own partition), reads the frames
         out.push_back({"perception", "", {{{s(t::kPerceptionPose)}, {vehicles}}}, {{{s(t::kCameraImage)}, {""}}}});
-      } else {
+      } else if (p.kind == launch::FleetProcess::Kind::agent) {
         bool red = p.id <= team_size;
         const auto& part = red ? f.red_partition : f.blue_partition;
         auto own = per_vehicle;  // its own vehicle's pose (mocap, camera) and detections only

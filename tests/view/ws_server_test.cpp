@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "swarm/core/error.hpp"
+#include "support/eventually.hpp"
 #include "ws_test_client.hpp"
 
 namespace swarm::view {
@@ -29,12 +30,7 @@ ServerOptions local() {
 // Waits (with a deadline) until `pred` holds on the server's counters.
 template <class Pred>
 bool eventually(const WsServer& s, Pred pred) {
-  const auto deadline = std::chrono::steady_clock::now() + 5s;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (pred(s.stats())) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return false;
+  return test::eventually([&] { return pred(s.stats()); });
 }
 
 int subscribers(const ServerStats& s, std::uint32_t channel) {

@@ -52,8 +52,7 @@ struct Payload {
 struct Channel {
   ChannelSpec spec;
   std::uint32_t id = 0;
-  Clock::time_point last_sent{};
-  bool any_sent = false;
+  Clock::time_point last_sent{};  // the epoch until the first message goes
   ChannelStats stats;
 };
 
@@ -550,12 +549,11 @@ void WsServer::publish(std::uint32_t channel, std::uint64_t time_ns, std::span<c
     auto& c = it->second;
     ++c.stats.published;
     const auto now = Clock::now();
-    if (c.spec.max_rate_hz > 0 && c.any_sent &&
+    if (c.spec.max_rate_hz > 0 && c.last_sent != Clock::time_point{} &&
         now - c.last_sent < std::chrono::duration<double>(1.0 / c.spec.max_rate_hz)) {
       ++c.stats.throttled;
       return;
     }
-    c.any_sent = true;
     c.last_sent = now;
     bool anyone = false;
     for (auto& s : d.sessions) anyone = anyone || s->subscribed_to(channel);

@@ -23,6 +23,7 @@ struct FleetProcess {
   // synthetic camera) and, when given, its --config and --calibration
   std::string camera, config, calibration;
   int vehicle = 0;   // perception: an onboard camera's vehicle (--vehicle; 0: a fixed camera)
+  int port = 8765;   // view: its --port
 };
 
 struct FleetHost {

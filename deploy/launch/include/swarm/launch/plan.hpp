@@ -62,6 +62,7 @@ struct Plan {
   std::vector<PlanFile> files;       // written before any process starts
   std::vector<Process> processes;    // in start order
   bool has_bridge = false;           // false: a fleet host whose processes run until stopped
+  std::string view_url;              // where the plan's `swarm view` serves its page ("" : none)
 };
 
 // The name of a run: the manifest's, or "FLEET-HOST" for a fleet host (`host` non-null
