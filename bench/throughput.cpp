@@ -1,5 +1,6 @@
 #include "throughput.hpp"
 
+#include <fmt/format.h>
 
 #include <atomic>
 #include <chrono>
@@ -8,8 +9,6 @@
 #include <fstream>
 #include <regex>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "cyclone/cyclone_config.hpp"
 #include "process.hpp"
@@ -55,14 +54,15 @@ std::size_t cdr_bytes(const T& m) {
 
 struct Result {
   long received = -1;
-  double seconds = 0;      // first to last receive
-  double write_s = 0;      // the sender's writes
-  long refused = 0;        // writes the vendor refused (history full past the blocking time)
+  double seconds = 0;  // first to last receive
+  double write_s = 0;  // the sender's writes
+  long refused = 0;    // writes the vendor refused (history full past the blocking time)
 };
 
 template <class T>
 Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sample, int samples) {
-  const auto file = (std::filesystem::temp_directory_path() / fmt::format("swarm-throughput-{}-{}", getpid(), domain)).string();
+  const auto file =
+      (std::filesystem::temp_directory_path() / fmt::format("swarm-throughput-{}-{}", getpid(), domain)).string();
   std::error_code ec;
   pid_t sink = spawn({self_exe(), "pong", "sink", std::to_string(domain), "--backend", to, "--size",
                       std::to_string(cdr_bytes(sample)), "--expected", std::to_string(samples), "--result", file});
@@ -99,13 +99,14 @@ Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sa
 
 // ddsperf pub/sub on Cyclone with our loopback configuration; the sub's best second.
 std::string ddsperf_row(int domain, int size) {
-  const auto xml = sd::backend::cyclone_config::domain_config(participant_options(sd::Backend::cyclonedds, domain, "ddsperf"));
+  const auto xml =
+      sd::backend::cyclone_config::domain_config(participant_options(sd::Backend::cyclonedds, domain, "ddsperf"));
   setenv("CYCLONEDDS_URI", xml.c_str(), 1);
   const auto out = (std::filesystem::temp_directory_path() / fmt::format("swarm-ddsperf-{}", getpid())).string();
   pid_t sub = spawn({"ddsperf", "-i", std::to_string(domain), "-D", "5", "sub"}, out);
   std::this_thread::sleep_for(300ms);
-  pid_t pub = spawn({"ddsperf", "-i", std::to_string(domain), "-D", "5", "pub", "size", std::to_string(size)},
-                    out + ".pub");
+  pid_t pub =
+      spawn({"ddsperf", "-i", std::to_string(domain), "-D", "5", "pub", "size", std::to_string(size)}, out + ".pub");
   reap(pub, 15s);
   reap(sub, 15s);
   unsetenv("CYCLONEDDS_URI");
@@ -159,12 +160,14 @@ int run_sink(const std::string& backend, int domain, int size, int expected, con
 }
 
 int run_throughput(int samples, int domain) {
-  std::printf("swarm bench throughput: %d samples written back to back per pair, reliable keep-all (the\n"
-              "command QoS), loopback UDP, the sink in another process; rate = received / (last - first\n"
-              "receive). Beside it, Cyclone's own ddsperf (pub as fast as possible, 5 s) under the same\n"
-              "loopback configuration.\n\n",
-              samples);
-  std::printf("%-36s %7s %11s %12s %9s %10s\n", "pair (source -> sink)", "bytes", "received", "samples/s", "MB/s", "write s");
+  std::printf(
+      "swarm bench throughput: %d samples written back to back per pair, reliable keep-all (the\n"
+      "command QoS), loopback UDP, the sink in another process; rate = received / (last - first\n"
+      "receive). Beside it, Cyclone's own ddsperf (pub as fast as possible, 5 s) under the same\n"
+      "loopback configuration.\n\n",
+      samples);
+  std::printf("%-36s %7s %11s %12s %9s %10s\n", "pair (source -> sink)", "bytes", "received", "samples/s", "MB/s",
+              "write s");
   const msg::FireCommand small{};
   const auto large = large_sample();
   int d = domain;

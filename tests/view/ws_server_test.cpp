@@ -10,8 +10,8 @@
 #include <set>
 #include <thread>
 
-#include "swarm/core/error.hpp"
 #include "support/eventually.hpp"
+#include "swarm/core/error.hpp"
 #include "ws_test_client.hpp"
 
 namespace swarm::view {
