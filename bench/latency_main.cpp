@@ -35,6 +35,7 @@
 #include "cyclone/cyclone_config.hpp"
 #include "fastdds/fastdds_config.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/msg/command.hpp"
 #include "perception_bench.hpp"
@@ -468,9 +469,9 @@ struct Commands {
   int throughput_samples = 20000, throughput_domain = 212, sink_size = 16, sink_expected = 0;
   std::string sink_result;
   int samples = 10000, warmup = 500, domain = 200;
-  std::string scenario_file = SWARM_SOURCE_DIR "/deploy/scenarios/paper-3v3.yaml";
+  std::string scenario_file = "scenarios/paper-3v3.yaml";
   int sim_steps = 20000, lockstep_ticks = 2000;
-  std::string perception_config = SWARM_SOURCE_DIR "/deploy/perception/sim-overhead.yaml";
+  std::string perception_config = "perception/sim-overhead.yaml";
   int perception_frames = 100, perception_domain = 210;
   std::string recorded, replayed;
   std::string kind, backend;
@@ -520,8 +521,8 @@ struct Commands {
 
   int run() const {
     swarm::cli::setup_logging(log_level);
-    if (*sim) return swarm::bench::run_sim_bench(scenario_file, sim_steps, lockstep_ticks);
-    if (*perception) return swarm::bench::run_perception_bench(perception_config, perception_frames, perception_domain);
+    if (*sim) return swarm::bench::run_sim_bench(swarm::data::find(scenario_file), sim_steps, lockstep_ticks);
+    if (*perception) return swarm::bench::run_perception_bench(swarm::data::find(perception_config), perception_frames, perception_domain);
     if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
     if (*throughput) return swarm::bench::run_throughput(throughput_samples, throughput_domain);
     if (*pong && kind == "sink") return swarm::bench::run_sink(backend, arg, sink_size, sink_expected, sink_result);

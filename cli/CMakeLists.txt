@@ -3,11 +3,11 @@
 # the generic DDS tools (topics, echo, demo, alive, discovery-server).
 swarm_library(cli SOURCES src/cli.cpp)
 target_link_libraries(swarm_cli PUBLIC swarm::dds swarm::scenario CLI11::CLI11 PRIVATE spdlog::spdlog fmt::fmt)
-target_compile_definitions(swarm_cli PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(swarm commands/swarm_main.cpp)
 target_compile_definitions(swarm PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 swarm_warnings(swarm)
+install(TARGETS swarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 swarm_command(topics SOURCES commands/topics_main.cpp LIBS swarm::cli)
 swarm_command(echo SOURCES commands/echo_main.cpp LIBS swarm::cli spdlog::spdlog)

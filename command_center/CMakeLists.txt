@@ -7,9 +7,9 @@ swarm_library(cc SOURCES src/config.cpp src/network.cpp src/ppo.cpp src/reward.c
                        src/rollout.cpp)
 target_link_libraries(swarm_cc PUBLIC swarm::match swarm::msg torch PRIVATE swarm::core fmt::fmt yaml-cpp)
 
-swarm_command(train SOURCES node/train_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
-swarm_command(center SOURCES node/center_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
-swarm_command(eval SOURCES node/eval_main.cpp LIBS swarm::cc swarm::cli swarm::launch spdlog::spdlog fmt::fmt)
+swarm_command(train COMPONENT center SOURCES node/train_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
+swarm_command(center COMPONENT center SOURCES node/center_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
+swarm_command(eval COMPONENT center SOURCES node/eval_main.cpp LIBS swarm::cc swarm::cli swarm::launch spdlog::spdlog fmt::fmt)
 # `swarm play` (agent/node/play.cpp) with this folder's in-process networks (a build without
 # libtorch makes its swarm-play in agent/node/, without them).
-swarm_command(play SOURCES node/play_main.cpp LIBS swarm::cc swarm::play)
+swarm_command(play COMPONENT center SOURCES node/play_main.cpp LIBS swarm::cc swarm::play)

@@ -2,7 +2,7 @@
 # topic table, network profiles, security) above a narrow seam (src/backend.hpp), and its
 # three backends: Fast DDS, Cyclone DDS and the in-process transport the unit tests use.
 # Vendor headers are seen only by the files in backends/<vendor>/.
-swarm_library(dds SOURCES
+swarm_library(dds SHARED SOURCES
   src/event.cpp
   src/qos.cpp
   src/topics.cpp

@@ -9,7 +9,7 @@ foreach(f ${SWARM_IDL_FILES})
 endforeach()
 
 # --- messages: plain structs, codec, type support (no DDS) ---
-swarm_library(msg SOURCES src/msg/type_support.cpp)
+swarm_library(msg SHARED SOURCES src/msg/type_support.cpp)
 target_link_libraries(swarm_msg PUBLIC swarm::core)
 
 # --- generated vendor code, used by the drift tests and the vendor baselines of the

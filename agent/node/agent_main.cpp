@@ -5,6 +5,8 @@
 #include "swarm/agent/agent_node.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/cli/scenario_flags.hpp"
+#include "swarm/agent/player.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -17,8 +19,9 @@ int main(int argc, char** argv) {
   double run_s = 0;
   app.add_option("--id", o.id, "vehicle id (1..N: red first, then blue)")->required();
   app.add_option("--team", team_name, "red or blue")->required();
-  app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm or ifelse")->capture_default_str();
-  app.add_option("--policy", policy_file, "pfsm-rl: the linear policy file (default: the rule template)");
+  app.add_option("--decider", decider_name, "pfsm-drl, pfsm-rl, fsm, ifelse or plugin:LIB.so (a decider plugin)")
+      ->capture_default_str();
+  app.add_option("--policy", policy_file, "pfsm-rl: the linear policy file (default: the rule template)")->transform(swarm::cli::data_file());
   app.add_option("--decision-period", o.config.decision_period_s, "seconds of sim time between decisions")
       ->capture_default_str()
       ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
@@ -45,8 +48,14 @@ int main(int argc, char** argv) {
     if (team_name != "red" && team_name != "blue") throw swarm::Error("--team: expected red or blue, got '" + team_name + "'");
     o.team = team_name == "red" ? swarm::msg::Team::red : swarm::msg::Team::blue;
     ag::check_id(s, o);
-    o.config.decider = ag::parse_decider(decider_name);
-    if (!policy_file.empty()) o.config.decider_config.policy = ag::load_linear_policy(policy_file);
+    auto player = ag::parse_player(decider_name);
+    if (!player.model_file.empty())
+      throw swarm::Error("--decider " + decider_name + ": an agent's network runs in its command center (swarm center)");
+    ag::attach_policy(player, policy_file, "--policy", "this agent");
+    o.config.decider = player.decider;
+    if (!player.policy_file.empty()) o.config.decider_config.policy = ag::load_linear_policy(player.policy_file);
+    if (!player.plugin_file.empty())
+      o.config.decider_config.plugin = ag::DeciderPlugin::load(swarm::data::find(player.plugin_file));
     auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", o.id)));
     ag::AgentNode node(p, std::move(s), std::move(o));
     node.run(swarm::cli::g_stop, run_s);

@@ -27,8 +27,8 @@ struct Side {
     app.add_option("--" + name, spec, name + "'s player: DECIDER[:FILE] (pfsm-drl, pfsm-rl, fsm, ifelse; pfsm-drl:MODEL, "
                                           "pfsm-rl:POLICY; a bare pfsm-drl or pfsm-rl decides on P^t)")
         ->capture_default_str();
-    app.add_option("--" + name + "-model", model, name + "'s network for pfsm-drl (swarm train's model; needs libtorch)");
-    app.add_option("--" + name + "-policy", policy, name + "'s linear policy for pfsm-rl (swarm train --export-linear)");
+    app.add_option("--" + name + "-model", model, name + "'s network for pfsm-drl (swarm train's model; needs libtorch)")->transform(swarm::cli::data_file());
+    app.add_option("--" + name + "-policy", policy, name + "'s linear policy for pfsm-rl (swarm train --export-linear)")->transform(swarm::cli::data_file());
   }
 
   // The spec and its files; throws swarm::Error naming the flag.
@@ -61,6 +61,11 @@ struct Side {
       if (!player.policy_file.empty()) config.decider_config.policy = load_linear_policy(player.policy_file);
     } catch (const Error& e) {
       throw Error(fmt::format("{}: {}", from(policy, "policy"), e.what()));
+    }
+    try {
+      if (!player.plugin_file.empty()) config.decider_config.plugin = DeciderPlugin::load(player.plugin_file);
+    } catch (const Error& e) {
+      throw Error(fmt::format("--{} {}: {}", name, spec, e.what()));
     }
   }
 };

@@ -10,20 +10,24 @@
 
 namespace swarm::agent {
 
+// The plugin interface restates the decision core's sizes (it stands alone).
+static_assert(plugin::kStates == kStates && plugin::kFeatures == kFeatures);
+
 std::string_view to_string(DeciderKind k) {
   switch (k) {
     case DeciderKind::pfsm_drl: return "pfsm-drl";
     case DeciderKind::pfsm_rl: return "pfsm-rl";
     case DeciderKind::fsm: return "fsm";
     case DeciderKind::ifelse: return "ifelse";
+    case DeciderKind::plugin: return "plugin";
   }
   return "?";
 }
 
 DeciderKind parse_decider(std::string_view s) {
-  for (auto k : {DeciderKind::pfsm_drl, DeciderKind::pfsm_rl, DeciderKind::fsm, DeciderKind::ifelse})
+  for (auto k : {DeciderKind::pfsm_drl, DeciderKind::pfsm_rl, DeciderKind::fsm, DeciderKind::ifelse, DeciderKind::plugin})
     if (s == to_string(k)) return k;
-  throw Error(fmt::format("unknown decider '{}' (choose pfsm-drl, pfsm-rl, fsm or ifelse)", s));
+  throw Error(fmt::format("unknown decider '{}' (choose pfsm-drl, pfsm-rl, fsm, ifelse or plugin)", s));
 }
 
 namespace {
@@ -45,12 +49,17 @@ class PfsmDecider final : public Decider {
  public:
   PfsmDecider(DeciderKind kind, DeciderConfig c) : kind_(kind), config_(std::move(c)) {
     if (kind_ == DeciderKind::pfsm_drl && !config_.external) config_.external = std::make_shared<ExternalMatrix>();
+    if (kind_ == DeciderKind::plugin) {
+      if (!config_.plugin) throw Error("the plugin decider needs its plugin (plugin:PATH)");
+      policy_ = config_.plugin->create();
+    }
   }
   DeciderKind kind() const override { return kind_; }
   State decide(const sim::Scenario& s, const Conditions& c, State current) override {
     std::optional<Matrix> p;
     if (kind_ == DeciderKind::pfsm_drl) p = config_.external->get();
     if (kind_ == DeciderKind::pfsm_rl && config_.policy) p = config_.policy->matrix(features(s, c));
+    if (kind_ == DeciderKind::plugin) p = plugin_matrix(s, c, current);
     if (p) {
       auto why = check_matrix(*p);
       if (!why.empty()) {
@@ -65,8 +74,24 @@ class PfsmDecider final : public Decider {
   }
 
  private:
+  std::optional<Matrix> plugin_matrix(const sim::Scenario& s, const Conditions& c, State current) {
+    plugin::DecisionInput in{};
+    const auto f = features(s, c);
+    for (int i = 0; i < kFeatures; ++i) in.features[i] = f[static_cast<std::size_t>(i)];
+    in.current_state = index(current);
+    for (State from : kAllStates)
+      for (State to : kAllStates) in.allowed[index(from)][index(to)] = allowed(from, to);
+    double out[kStates][kStates] = {};
+    if (!policy_->matrix(in, out)) return std::nullopt;
+    Matrix p{};
+    for (int i = 0; i < kStates; ++i)
+      for (int j = 0; j < kStates; ++j) p[static_cast<std::size_t>(i * kStates + j)] = static_cast<float>(out[i][j]);
+    return p;
+  }
+
   DeciderKind kind_;
-  DeciderConfig config_;
+  DeciderConfig config_;  // (holds the plugin: it outlives policy_)
+  DeciderPlugin::Policy policy_{nullptr, nullptr};
 };
 
 // The paper's enemy: per-state if-then rules with priorities, no hysteresis. An enemy that
@@ -213,7 +238,8 @@ void save_linear_policy(const LinearPolicy& p, const std::string& path) {
 std::unique_ptr<Decider> make_decider(DeciderKind kind, DeciderConfig config) {
   switch (kind) {
     case DeciderKind::pfsm_drl:
-    case DeciderKind::pfsm_rl: return std::make_unique<PfsmDecider>(kind, std::move(config));
+    case DeciderKind::pfsm_rl:
+    case DeciderKind::plugin: return std::make_unique<PfsmDecider>(kind, std::move(config));
     case DeciderKind::fsm: return std::make_unique<FsmDecider>();
     case DeciderKind::ifelse: return std::make_unique<IfElseDecider>();
   }

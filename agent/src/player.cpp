@@ -10,6 +10,7 @@ std::string PlayerSpec::label() const {
   std::string s(to_string(decider));
   if (!model_file.empty()) s += ":" + model_file;
   if (!policy_file.empty()) s += ":" + policy_file;
+  if (!plugin_file.empty()) s += ":" + plugin_file;
   return s;
 }
 
@@ -17,13 +18,18 @@ PlayerSpec parse_player(std::string_view text) {
   const auto colon = text.find(':');
   PlayerSpec p;
   p.decider = parse_decider(text.substr(0, colon));
-  if (colon == std::string_view::npos) return p;
+  if (colon == std::string_view::npos) {
+    if (p.decider == DeciderKind::plugin)
+      throw Error(fmt::format("'{}': the plugin decider needs its shared library: plugin:PATH", text));
+    return p;
+  }
   const std::string file(text.substr(colon + 1));
   if (file.empty()) throw Error(fmt::format("'{}': no file after ':' (DECIDER[:FILE])", text));
   if (p.decider == DeciderKind::pfsm_drl) p.model_file = file;
   else if (p.decider == DeciderKind::pfsm_rl) p.policy_file = file;
+  else if (p.decider == DeciderKind::plugin) p.plugin_file = file;
   else
-    throw Error(fmt::format("'{}': {} takes no file (pfsm-drl:MODEL runs a network, pfsm-rl:POLICY a linear policy)",
+    throw Error(fmt::format("'{}': {} takes no file (pfsm-drl:MODEL runs a network, pfsm-rl:POLICY a linear policy, plugin:LIB.so a plugin)",
                             text, to_string(p.decider)));
   return p;
 }

@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 
 namespace swarm::cli {
@@ -27,7 +28,7 @@ dds::ParticipantOptions DdsFlags::options(const std::string& participant_name) c
   dds::ParticipantOptions o;
   o.backend = dds::parse_backend(backend);
   o.domain_id = domain;
-  o.network = dds::load_profile(network, profile_dirs());
+  o.network = dds::load_profile(data::find(network), profile_dirs());
   o.name = participant_name;
   if (!security.empty()) o.security = dds::load_security(security);
   return o;
@@ -40,8 +41,8 @@ void add_dds_flags(CLI::App& app, DdsFlags& flags) {
       ->capture_default_str()
       ->check(in_range(limits::kDomainId));
   app.add_option("--network", flags.network,
-                 "network profile: 'loopback' (127.0.0.1 only), a profile name from "
-                 "deploy/profiles/, or a .yaml file")
+                 "network profile: 'loopback' (127.0.0.1 only), a profile name from the "
+                 "data folder's profiles/ (lan-multicast, lan-peers, lan-server), or a .yaml file")
       ->capture_default_str();
   app.add_option("--security", flags.security,
                  "DDS Security: this participant's folder made by `swarm security init` (default: off)");
@@ -64,20 +65,18 @@ void setup_logging(const std::string& level) {
 }
 
 std::vector<std::string> profile_dirs() {
-  std::vector<std::string> dirs{"deploy/profiles"};
-#ifdef SWARM_SOURCE_DIR
-  dirs.push_back(std::string(SWARM_SOURCE_DIR) + "/deploy/profiles");
-#endif
+  std::vector<std::string> dirs;
+  for (const auto& d : data::search_dirs()) dirs.push_back((d / "profiles").string());
   return dirs;
 }
 
-std::string project_file(const std::string& relative) {
-  if (std::ifstream(relative)) return relative;
-#ifdef SWARM_SOURCE_DIR
-  std::string in_tree = std::string(SWARM_SOURCE_DIR) + "/" + relative;
-  if (std::ifstream(in_tree)) return in_tree;
-#endif
-  return relative;
+CLI::Validator data_file() {
+  return CLI::Validator(
+      [](std::string& text) {
+        text = data::find(text);
+        return std::string();
+      },
+      "", "data file");
 }
 
 void install_signal_handlers() {
@@ -89,6 +88,8 @@ void install_signal_handlers() {
 }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  app.footer(app.get_footer() + (app.get_footer().empty() ? "" : "\n\n") +
+             "Files with a relative name are looked for in " + data::search_text() + ".");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 #include "swarm/agent/pfsm.hpp"
 #include "swarm/cc/ppo.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 
 namespace {
@@ -38,7 +39,7 @@ class Collector final : public swarm::agent::MatrixServer {
 
 int run_bench(const std::string& model_file) {
   auto model = swarm::cc::load_model(model_file);
-  auto s = swarm::sim::load_scenario(swarm::cli::project_file("deploy/scenarios/paper-3v3.yaml"));
+  auto s = swarm::sim::load_scenario(swarm::data::find("scenarios/paper-3v3.yaml"));
   std::printf("batched inference of %s (version %u): one call per team decision, ms\n", model_file.c_str(), model.version);
   std::printf("%-6s %-8s %8s %8s %8s %9s\n", "team", "threads", "median", "p99", "max", "enemies");
   for (int n : {3, 5, 10, 20}) {
@@ -85,7 +86,7 @@ struct Options {
   void add(CLI::App& app) {
     app.add_option("--team", team_name, "red or blue (required unless --bench)");
     app.add_flag("--bench", bench, "measure batched inference for teams of 3, 5, 10 and 20 (1 and 2 threads) and exit");
-    app.add_option("--model", model_file, "checkpoint written by swarm train")->required();
+    app.add_option("--model", model_file, "checkpoint written by swarm train")->required()->transform(swarm::cli::data_file());
     app.add_option("--batch-window", window_ms, "milliseconds to gather a batch after its first observation")->capture_default_str();
     app.add_option("--reload-period", reload_s, "seconds between checks of the model file for a new version")->capture_default_str();
     app.add_option("--threads", threads, "torch threads")->capture_default_str()->check(swarm::cli::in_range(swarm::limits::kThreads));

@@ -16,6 +16,7 @@
 #include "swarm/cc/evaluate.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/cli/scenario_flags.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/launch/results.hpp"
 
@@ -51,7 +52,7 @@ struct Options {
   swarm::cli::ScenarioFlags scenario;
 
   void add(CLI::App& app) {
-    app.add_option("--model", model_file, "the network of a bare pfsm-drl in --deciders and --compare (swarm train's model)");
+    app.add_option("--model", model_file, "the network of a bare pfsm-drl in --deciders and --compare (swarm train's model)")->transform(swarm::cli::data_file());
     app.add_option("--policy", linear_file,
                    "the linear policy of a bare pfsm-rl in --deciders and --compare (swarm train --linear --export-linear)");
     auto* d = app.add_option("--deciders", deciders, std::string("the players to test, each ") + kPlayerSyntax)
@@ -81,14 +82,14 @@ struct Options {
                    "the other side's player, DECIDER[:FILE] (a bare pfsm-drl or pfsm-rl runs --enemy-model or "
                    "--enemy-policy if given, else P^t; --model and --policy are not the enemy's)")
         ->capture_default_str();
-    app.add_option("--enemy-model", enemy_model, "the enemy's network (its decider must be pfsm-drl)");
-    app.add_option("--enemy-policy", enemy_policy, "the enemy's linear policy (its decider must be pfsm-rl)");
+    app.add_option("--enemy-model", enemy_model, "the enemy's network (its decider must be pfsm-drl)")->transform(swarm::cli::data_file());
+    app.add_option("--enemy-policy", enemy_policy, "the enemy's linear policy (its decider must be pfsm-rl)")->transform(swarm::cli::data_file());
     app.add_option("--decision-period", period_s, "seconds between decisions")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
     app.add_option("--train-logs", train_logs, "swarm train CSV logs of pfsm-drl (one per training seed) for the curves")->delimiter(',');
     app.add_option("--linear-logs", linear_logs, "the same for pfsm-rl")->delimiter(',');
-    app.add_option("--config", config_file, "training config whose reward weights score the games (default: deploy/train/ppo.yaml)");
+    app.add_option("--config", config_file, "training config whose reward weights score the games (default: train/ppo.yaml)")->transform(swarm::cli::data_file());
     app.add_option("-o,--output", out_dir, "report folder")->capture_default_str();
     app.add_flag("--no-plots", no_plots, "write the tables only");
     app.add_flag("--dds", dds,
@@ -152,7 +153,7 @@ Setup make_setup(const Options& o, cc::PlayerLoader& loader) {
   if (o.dds && x.eval.sides == cc::Sides::both)
     throw swarm::Error("--sides both: with --dds the tested player takes one side per run (swarm launch plays "
                        "consecutive seeds); give --sides red (the default with --dds) or --sides blue");
-  const std::string cfg = o.config_file.empty() ? swarm::cli::project_file("deploy/train/ppo.yaml") : o.config_file;
+  const std::string cfg = o.config_file.empty() ? swarm::data::find("train/ppo.yaml") : o.config_file;
   x.eval.reward = cc::load_train_config(cfg).reward;
   x.eval.decision_period_s = o.period_s;
   auto load = [&](const ag::PlayerSpec& spec, const std::string& source) {
@@ -408,9 +409,10 @@ void write_state_timeline(const Options& o, const Setup& x, const swarm::sim::Sc
                       ag::index(v.state) + 1, game.seed, cc::side_name(game.side));
 }
 
-// The report's plots (command_center/plots/report.py): exit 1 when the script fails.
+// The report's plots (the data folder's plots/report.py, command_center/plots/ in the source):
+// exit 1 when the script fails.
 int plot(const Options& o) {
-  std::string script = std::string(SWARM_SOURCE_DIR) + "/command_center/plots/report.py";
+  const std::string script = swarm::data::find("plots/report.py");
   std::string cmd = "/usr/bin/python3 '" + script + "' '" + o.out_dir + "'";
   if (!o.train_logs.empty()) cmd += " --train-logs " + fmt::format("'{}'", fmt::join(o.train_logs, "' '"));
   if (!o.linear_logs.empty()) cmd += " --linear-logs " + fmt::format("'{}'", fmt::join(o.linear_logs, "' '"));

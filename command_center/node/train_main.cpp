@@ -10,6 +10,7 @@
 #include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cc/trainer.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 
 namespace {
@@ -23,7 +24,7 @@ struct Options {
   swarm::cli::ScenarioFlags scenario;
 
   void add(CLI::App& app) {
-    app.add_option("--config", config_file, "training config (default: deploy/train/ppo.yaml)");
+    app.add_option("--config", config_file, "training config (default: train/ppo.yaml)")->transform(swarm::cli::data_file());
     app.add_option("-o,--output", out, "checkpoint to write after every episode")->capture_default_str();
     app.add_option("--log", log_file, "per-episode CSV log (default: OUTPUT with .csv)");
     app.add_option("--episodes", episodes, "episodes (overrides the config)")->check(swarm::cli::in_range(swarm::limits::kEpisodes));
@@ -104,7 +105,7 @@ void export_results(const Options& o, swarm::cc::Trainer& trainer) {
 
 int run(Options& o) {
   swarm::cli::setup_logging(o.log_level);
-  const std::string path = o.config_file.empty() ? swarm::cli::project_file("deploy/train/ppo.yaml") : o.config_file;
+  const std::string path = o.config_file.empty() ? swarm::data::find("train/ppo.yaml") : o.config_file;
   const auto config = train_config(o, path);
   if (!config.scenario.empty() && o.scenario.file.empty()) o.scenario.file = config.scenario;
   auto s = o.scenario.load();

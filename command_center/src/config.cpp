@@ -1,5 +1,6 @@
 #include "swarm/cc/config.hpp"
 
+#include "swarm/core/data.hpp"
 #include "swarm/core/yaml.hpp"
 
 namespace swarm::cc {
@@ -20,7 +21,7 @@ TrainConfig load_train_config(const std::string& path, TrainConfig c) {
     for (const auto& x : n->items("a list of team sizes", 1))
       c.team_sizes.push_back(static_cast<int>(x.integer(limits::kTeamSize.lo, limits::kTeamSize.hi)));
   }
-  c.scenario = f.text_or("scenario", c.scenario);
+  c.scenario = data::find(f.text_or("scenario", c.scenario), path);
   c.enemy = f.text_or("enemy", c.enemy);
   maybe(f, "decision_period_s", c.decision_period_s, limits::kDecisionPeriodS.lo, limits::kDecisionPeriodS.hi);
   maybe(f, "threads", c.threads, limits::kThreads.lo, limits::kThreads.hi);

@@ -27,6 +27,9 @@ Player PlayerLoader::load(const agent::PlayerSpec& spec) {
   } else if (!spec.policy_file.empty()) {
     p.linear = agent::load_linear_policy(spec.policy_file);
     p.runs = "linear policy " + spec.policy_file;
+  } else if (!spec.plugin_file.empty()) {
+    p.plugin = agent::DeciderPlugin::load(spec.plugin_file);
+    p.runs = "plugin " + spec.plugin_file;
   } else {
     const bool pfsm = spec.decider == agent::DeciderKind::pfsm_drl || spec.decider == agent::DeciderKind::pfsm_rl;
     p.runs = pfsm ? "P^t" : "rules";
@@ -39,6 +42,7 @@ agent::AgentConfig agent_config(const Player& p, double decision_period_s) {
   c.decider = p.decider;
   c.decision_period_s = decision_period_s;
   if (p.decider == agent::DeciderKind::pfsm_rl) c.decider_config.policy = p.linear;
+  if (p.decider == agent::DeciderKind::plugin) c.decider_config.plugin = p.plugin;
   return c;
 }
 

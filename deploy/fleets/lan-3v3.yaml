@@ -4,7 +4,7 @@
 #   swarm launch --host NAME deploy/fleets/lan-3v3.yaml
 # (deploy/systemd/ starts it on boot). tests/deploy/lan/ builds this very LAN in network namespaces.
 name: lan-3v3
-manifest: deploy/manifests/3v3-pfsm.yaml   # the match: red pfsm-drl (model) vs blue fsm
+manifest: manifests/3v3-pfsm.yaml   # the match: red pfsm-drl (model) vs blue fsm
 backend: cyclone                      # one vendor for the whole fleet (security needs it)
 domain: 42
 network:

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/core/yaml.hpp"
 #include "swarm/dds/participant.hpp"
@@ -159,7 +160,7 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
   Marks marks;
   f.source = source;
   f.name = root.text_or("name", "fleet");
-  f.manifest = root.text_or("manifest", f.manifest);
+  f.manifest = data::find(root.text_or("manifest", f.manifest), source);
   f.backend = root.choice_or("backend", f.backend, {"fast", "cyclone"});
   f.domain_id = root.integer_or("domain", f.domain_id, limits::kDomainId);
   read_network(root, f, marks);

@@ -120,8 +120,8 @@ int main(int argc, char** argv) {
   launch::Overrides overrides;
   launch::PlanOptions plan_options;
   launch::WatchOptions watch;
-  app.add_option("manifest", manifest_path, "manifest file (deploy/manifests/*.yaml), or with --host a fleet file "
-                                            "(deploy/fleets/*.yaml)")->required();
+  app.add_option("manifest", manifest_path, "manifest file (manifests/*.yaml), or with --host a fleet file "
+                                            "(fleets/*.yaml)")->required()->transform(swarm::cli::data_file());
   app.add_option("--host", host_name, "run only what this host of the fleet file runs, on its interface, "
                                       "with the fleet's discovery, domain and security");
   app.add_flag("--dry-run", dry_run,
@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
       ->check(swarm::cli::in_range(swarm::limits::kMatches));
   app.add_option("--team-size", overrides.team_size, "vehicles per team (overrides the manifest)")
       ->check(swarm::cli::in_range(swarm::limits::kTeamSize));
-  app.add_option("--scenario", overrides.scenario, "scenario file (overrides the manifest)");
+  app.add_option("--scenario", overrides.scenario, "scenario file (overrides the manifest)")->transform(swarm::cli::data_file());
   app.add_option("--max-steps", plan_options.max_steps, "time limit of a match in steps (overrides the scenario)")
       ->check(swarm::cli::in_range(swarm::limits::kMaxSteps));
   app.add_option("--decision-period", overrides.decision_period_s, "seconds between decisions (overrides the manifest)")

@@ -6,22 +6,27 @@
 
 #include <fmt/format.h>
 
+#include "swarm/core/data.hpp"
 #include "swarm/core/yaml.hpp"
 
 namespace swarm::launch {
 namespace {
 
-TeamEntry team(yaml::Fields& root, const std::string& key, TeamEntry fallback) {
+TeamEntry team(yaml::Fields& root, const std::string& key, TeamEntry fallback, const std::string& source) {
   if (!root.has(key)) return fallback;
   auto n = root.sub(key, "{decider: fsm}");
   TeamEntry t;
   t.decider = n.text_or("decider", fallback.decider);
-  static const std::set<std::string> deciders{"pfsm-drl", "pfsm-rl", "fsm", "ifelse"};
+  static const std::set<std::string> deciders{"pfsm-drl", "pfsm-rl", "fsm", "ifelse", "plugin"};
   if (!deciders.count(t.decider))  // the words of `swarm play`'s own refusal
-    n.get("decider").fail(fmt::format("unknown decider '{}' (pfsm-drl, pfsm-rl, fsm, ifelse)", t.decider));
-  t.policy = n.text_or("policy", "");
-  t.model = n.text_or("model", "");
+    n.get("decider").fail(fmt::format("unknown decider '{}' (pfsm-drl, pfsm-rl, fsm, ifelse, plugin)", t.decider));
+  t.policy = data::find(n.text_or("policy", ""), source);
+  t.model = data::find(n.text_or("model", ""), source);
   if (!t.model.empty() && t.decider != "pfsm-drl") n.get("model").fail("only pfsm-drl takes P from a command center");
+  t.plugin = data::find(n.text_or("plugin", ""), source);
+  if (!t.plugin.empty() && t.decider != "plugin") n.get("plugin").fail("only the plugin decider runs a plugin");
+  if (t.plugin.empty() && t.decider == "plugin")
+    n.get("decider").fail("the plugin decider needs 'plugin: LIB.so' (a decider plugin's shared library)");
   n.finish();
   return t;
 }
@@ -32,7 +37,7 @@ Manifest load_manifest(const std::string& path) {
   yaml::Fields f(yaml::load_file(path, "manifest"), path);
   Manifest m;
   m.name = f.text_or("name", "match");
-  m.scenario = f.text_or("scenario", m.scenario);
+  m.scenario = data::find(f.text_or("scenario", m.scenario), path);
   m.team_size = f.integer_or("team_size", m.team_size, limits::kTeamSize);
   m.matches = f.integer_or("matches", m.matches, limits::kMatches);
   m.seed = static_cast<std::uint64_t>(f.integer64_or("seed", static_cast<std::int64_t>(m.seed), limits::kSeed));
@@ -50,8 +55,8 @@ Manifest load_manifest(const std::string& path) {
         v.fail(fmt::format("vehicle {} is listed twice", id));
       m.onboard_perception.push_back(id);
     }
-  m.red = team(f, "red", m.red);
-  m.blue = team(f, "blue", m.blue);
+  m.red = team(f, "red", m.red, path);
+  m.blue = team(f, "blue", m.blue, path);
   f.finish();
   return m;
 }

@@ -98,8 +98,9 @@ class Builder {
       if (!runs_here(Kind::agent, i)) continue;
       bool red = i <= m_.team_size;
       const auto& t = red ? m_.red : m_.blue;
-      Args args{"agent", "--id", std::to_string(i), "--team", red ? "red" : "blue", "--decider", t.decider,
-                "--decision-period", fmt::format("{}", m_.decision_period_s)};
+      Args args{"agent", "--id", std::to_string(i), "--team", red ? "red" : "blue", "--decider",
+                t.plugin.empty() ? t.decider : t.decider + ":" + t.plugin, "--decision-period",
+                fmt::format("{}", m_.decision_period_s)};
       if (!t.policy.empty()) args = with(args, {"--policy", t.policy});
       if (fleet_) args = with(args, {"--partition", partition(red)});
       if (!t.model.empty()) args = with(args, {"--wait-center", "20"});

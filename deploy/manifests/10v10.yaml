@@ -1,7 +1,7 @@
 # A 10v10 match set on one machine: the sim bridge and one process per agent, all on DDS
 # (loopback). `swarm launch deploy/manifests/10v10.yaml` runs it and prints the results.
 name: 10v10
-scenario: deploy/scenarios/paper-3v3.yaml
+scenario: scenarios/paper-3v3.yaml
 team_size: 10
 matches: 2
 seed: 1

@@ -3,7 +3,7 @@
 # `swarm perception --vehicle N` localises it from them, and the agents switch to those
 # poses and back.
 name: 3v3-onboard
-scenario: deploy/scenarios/onboard-3v3.yaml
+scenario: scenarios/onboard-3v3.yaml
 team_size: 3
 matches: 1
 seed: 9

@@ -1,7 +1,7 @@
 # A 5v5 match set on one machine: the sim bridge and one process per agent, all on DDS
 # (loopback). `swarm launch deploy/manifests/5v5.yaml` runs it and prints the results.
 name: 5v5
-scenario: deploy/scenarios/paper-3v3.yaml
+scenario: scenarios/paper-3v3.yaml
 team_size: 5
 matches: 3
 seed: 1

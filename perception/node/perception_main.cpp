@@ -16,6 +16,7 @@
 
 #include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/msg/sensing.hpp"
 #include "swarm/perception/frame_source.hpp"
@@ -58,8 +59,8 @@ struct Options {
         ->capture_default_str();
     app.add_option("--config", config_file,
                    "perception config (default: the --scenario's camera config if it has one, else "
-                   "deploy/perception/sim-overhead.yaml)");
-    app.add_option("--calibration", calibration, "camera calibration in OpenCV's format (overrides the config's)");
+                   "perception/sim-overhead.yaml)")->transform(swarm::cli::data_file());
+    app.add_option("--calibration", calibration, "camera calibration in OpenCV's format (overrides the config's)")->transform(swarm::cli::data_file());
     app.add_option("--threads", threads, "detector threads (overrides the config)")->check(CLI::Range(1, 64));
     app.add_option("--decimate", decimate, "detector quad decimation (overrides the config)")->check(CLI::Range(1.0, 8.0));
     app.add_option("--method", method, "pose method: plane or pnp (overrides the config)");
@@ -103,10 +104,7 @@ sp::PerceptionConfig resolve_config(Options& o, const swarm::sim::Scenario& s) {
     if (o.camera == "topic") o.camera = fmt::format("topic:{}", s.camera.camera_id);
   }
   if (o.config_file.empty()) {
-    o.config_file = "deploy/perception/sim-overhead.yaml";
-#ifdef SWARM_SOURCE_DIR
-    if (!std::ifstream(o.config_file)) o.config_file = std::string(SWARM_SOURCE_DIR) + "/" + o.config_file;
-#endif
+    o.config_file = swarm::data::find("perception/sim-overhead.yaml");
   }
   auto config = sp::load_perception_config(o.config_file);
   if (!o.calibration.empty()) {

@@ -30,4 +30,4 @@ target_link_libraries(swarm_recorder PUBLIC swarm::mcap swarm::dds PRIVATE spdlo
 swarm_command(record SOURCES record_main.cpp LIBS swarm_recorder swarm_cli spdlog::spdlog fmt::fmt)
 swarm_command(replay SOURCES replay_main.cpp LIBS swarm_recorder swarm_cli spdlog::spdlog fmt::fmt)
 swarm_command(info SOURCES info_main.cpp LIBS swarm_mcap swarm_cli fmt::fmt)
-swarm_command(record-bench SOURCES record_bench_main.cpp LIBS swarm_mcap swarm_cli fmt::fmt)
+swarm_command(record-bench NO_INSTALL SOURCES record_bench_main.cpp LIBS swarm_mcap swarm_cli fmt::fmt)

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "swarm/cli/cli.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/render/frame.hpp"
 #include "swarm/render/frame_sink.hpp"
@@ -22,16 +23,16 @@ namespace {
 namespace fs = std::filesystem;
 using swarm::Error;
 
-// --scenario, else the scenario the recording names (deploy/scenarios/NAME.yaml, here or in
-// the source tree), else the default paper-3v3.
+// --scenario, else the scenario the recording names (scenarios/NAME.yaml in the data folders),
+// else the default paper-3v3.
 std::string scenario_path(const std::string& flag, const std::string& recorded) {
   if (!flag.empty()) return flag;
   const std::string name = recorded.empty() ? "paper-3v3" : recorded;
-  const std::string relative = "deploy/scenarios/" + name + ".yaml";
-  auto p = swarm::cli::project_file(relative);
+  const std::string relative = "scenarios/" + name + ".yaml";
+  auto p = swarm::data::find(relative);
   if (std::ifstream(p)) return p;
-  throw Error(fmt::format("the recording's scenario '{}' is not in {} or {}/{}: pass --scenario YAML", name, relative,
-                          SWARM_SOURCE_DIR, relative));
+  throw Error(fmt::format("the recording's scenario '{}' is not found ({} in {}): pass --scenario YAML", name, relative,
+                          swarm::data::search_text()));
 }
 
 struct Options {

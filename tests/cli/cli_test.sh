@@ -53,7 +53,7 @@ expect 2 "field 'red.decider': unknown decider 'chess'" -- "$bin/swarm" launch "
 expect 2 "--host nope: no such host in deploy/fleets/lan-3v3.yaml (hosts: sim, base" -- "$bin/swarm" launch --host nope deploy/fleets/lan-3v3.yaml
 expect 0 "--network runs/" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
 expect 0 "discovery: multicast" -- "$bin/swarm" launch --host red1 deploy/fleets/lan-3v3.yaml --dry-run
-expect 0 "swarm-center --team red --model deploy/models/pfsm-drl.pt" -- "$bin/swarm" launch --host base deploy/fleets/lan-3v3.yaml --dry-run
+expect 0 "/share/swarm/models/pfsm-drl.pt --backend cyclone --domain 42" -- "$bin/swarm" launch --host base deploy/fleets/lan-3v3.yaml --dry-run
 sed 's|^manifest: .*|manifest: deploy/manifests/3v3.yaml|' deploy/fleets/lan-3v3.yaml > "$run/f3.yaml"
 expect 2 "host base runs 'center red', but manifest deploy/manifests/3v3.yaml gives team red no model (decider fsm)" -- \
   "$bin/swarm" launch --host red1 "$run/f3.yaml" --dry-run
@@ -68,8 +68,8 @@ expect 2 "in-process backend has no DDS Security" -- "$bin/swarm" echo swarm/moc
 rm "$run/p/governance.p7s"
 expect 2 "governance.p7s is missing" -- "$bin/swarm" echo swarm/mocap/pose --security "$run/p"
 expect 2 "A subcommand is required" -- "$bin/swarm" security
-printf 'name: x\nmanifest: nope.yaml\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge]}\n' > "$run/f2.yaml"
-expect 2 "manifest nope.yaml: cannot open the file" -- "$bin/swarm" security init "$run/f2.yaml" --out "$run/sec"
+printf 'name: x\nmanifest: missing.yaml\nhosts:\n  - {name: a, address: 10.0.0.1, run: [bridge]}\n' > "$run/f2.yaml"
+expect 2 "manifest missing.yaml: cannot open the file" -- "$bin/swarm" security init "$run/f2.yaml" --out "$run/sec"
 # One range per value, whether a file or a flag sets it (swarm/core/limits.hpp, issue #17):
 # the same words, exit 2, the flag or the field named; nothing runs, nothing is created.
 expect 2 "--team-size: 0 is out of range [1, 500]" -- "$bin/swarm" launch deploy/manifests/3v3.yaml --team-size 0 --dry-run

@@ -11,6 +11,7 @@
 
 #include "support/errors.hpp"
 #include "support/temp_files.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/launch/plan.hpp"
 
 namespace swarm::launch {
@@ -23,6 +24,9 @@ const std::string kBin = "/opt/swarm/bin";
 const std::string kRun = "runs/r";
 
 Manifest manifest(const std::string& relative) { return load_manifest(kSource + "/" + relative); }
+// A fleet's manifest: the shipped fleet's is found in the build tree's data folder (absolute),
+// a fleet text's "deploy/manifests/..." nowhere from the tests' folder (relative to the source).
+std::string source_path(const std::string& p) { return p.starts_with('/') ? p : kSource + "/" + p; }
 
 PlanOptions options() {
   PlanOptions o;
@@ -68,7 +72,7 @@ TEST(Plan, Manifest3v3RunsOneAgentPerVehicleThenTheBridge) {
   }
   EXPECT_EQ(find(p, "agent-01").argv,
             (Args{kBin + "/swarm-agent", "--id", "1", "--team", "red", "--decider", "fsm", "--decision-period", "0.2",
-                  "--backend", "cyclone", "--domain", "0", "--scenario", "deploy/scenarios/paper-3v3.yaml",
+                  "--backend", "cyclone", "--domain", "0", "--scenario", data::find("scenarios/paper-3v3.yaml"),
                   "--team-size", "3", "--log-level", "info"}));
   for (int i = 1; i <= 6; ++i) {
     const auto& a = find(p, "agent-0" + std::to_string(i));
@@ -80,7 +84,7 @@ TEST(Plan, Manifest3v3RunsOneAgentPerVehicleThenTheBridge) {
   }
   EXPECT_EQ(find(p, "bridge").argv,
             (Args{kBin + "/swarm-bridge", "--matches", "3", "--seed", "1", "--decision-period", "0.2", "--lockstep",
-                  "--backend", "cyclone", "--domain", "0", "--scenario", "deploy/scenarios/paper-3v3.yaml",
+                  "--backend", "cyclone", "--domain", "0", "--scenario", data::find("scenarios/paper-3v3.yaml"),
                   "--team-size", "3", "--log-level", "info"}));
 }
 
@@ -90,7 +94,7 @@ TEST(Plan, PfsmManifestStartsTheRedCommandCenterFirst) {
   EXPECT_EQ(p.processes.front().name, "center-red");
   EXPECT_EQ(p.processes.back().name, "bridge");
   EXPECT_EQ(p.processes.front().argv,
-            (Args{kBin + "/swarm-center", "--team", "red", "--model", "deploy/models/pfsm-drl.pt", "--backend",
+            (Args{kBin + "/swarm-center", "--team", "red", "--model", data::find("models/pfsm-drl.pt"), "--backend",
                   "cyclone", "--domain", "0", "--log-level", "info"}));
   EXPECT_FALSE(p.processes.front().essential);
   for (int i = 1; i <= 6; ++i) {
@@ -123,7 +127,7 @@ TEST(Plan, ViewRunsSwarmViewOnItsPortBeforeTheBridge) {
   ASSERT_EQ(names(p).size(), 8u);
   EXPECT_EQ(p.processes[6].name, "view");
   EXPECT_FALSE(p.processes[6].essential);
-  EXPECT_EQ(p.processes[6].argv, (Args{kBin + "/swarm-view", "--port", "9000", "--scenario", "deploy/scenarios/paper-3v3.yaml",
+  EXPECT_EQ(p.processes[6].argv, (Args{kBin + "/swarm-view", "--port", "9000", "--scenario", data::find("scenarios/paper-3v3.yaml"),
                                        "--backend", "cyclone", "--domain", "0", "--log-level", "info"}));
   EXPECT_EQ(p.processes[7].name, "bridge");
 }
@@ -202,7 +206,7 @@ TEST(Plan, OnboardPerceptionRunsOnePerVehicle) {
 class FleetPlan : public ::testing::Test {
  protected:
   Fleet fleet = load_fleet(kSource + "/deploy/fleets/lan-3v3.yaml");
-  Manifest m = manifest(fleet.manifest);
+  Manifest m = load_manifest(source_path(fleet.manifest));
 
   Plan host(const std::string& name, PlanOptions o = options()) {
     const auto* h = fleet.host(name);
@@ -245,12 +249,12 @@ TEST_F(FleetPlan, ProcessesOnTheLanNameTheirPartitions) {
   EXPECT_EQ(host("red1").processes[0].argv,
             (Args{kBin + "/swarm-agent", "--id", "1", "--team", "red", "--decider", "pfsm-drl", "--decision-period",
                   "0.2", "--partition", "red", "--wait-center", "20", "--backend", "cyclone", "--domain", "42",
-                  "--scenario", "deploy/scenarios/paper-3v3.yaml", "--team-size", "3", "--log-level", "info",
+                  "--scenario", data::find("scenarios/paper-3v3.yaml"), "--team-size", "3", "--log-level", "info",
                   "--network", kRun + "/network.yaml"}));
   EXPECT_EQ(flag(host("blue2").processes[0], "--partition"), "blue");
   auto base = host("base");
   EXPECT_EQ(base.processes[0].argv,
-            (Args{kBin + "/swarm-center", "--team", "red", "--model", "deploy/models/pfsm-drl.pt", "--backend",
+            (Args{kBin + "/swarm-center", "--team", "red", "--model", data::find("models/pfsm-drl.pt"), "--backend",
                   "cyclone", "--domain", "42", "--log-level", "info", "--partition", "red", "--network",
                   kRun + "/network.yaml"}));
   EXPECT_EQ(base.processes[2].argv,
@@ -277,10 +281,10 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
   auto small = m;
   apply_overrides(small, o);
   EXPECT_ERROR_HAS(make_plan(small, &fleet, fleet.host("blue3"), options()),
-                   "lan-3v3.yaml: host blue3 runs agent 6, but manifest deploy/manifests/3v3-pfsm.yaml has 4 vehicles");
+                   "lan-3v3.yaml: host blue3 runs agent 6, but manifest " + data::find("manifests/3v3-pfsm.yaml") + " has 4 vehicles");
   auto no_model = manifest("deploy/manifests/3v3.yaml");
   EXPECT_ERROR_HAS(make_plan(no_model, &fleet, fleet.host("red1"), options()),
-                   "host base runs 'center red', but manifest deploy/manifests/3v3-pfsm.yaml gives team red no model");
+                   "host base runs 'center red', but manifest " + data::find("manifests/3v3-pfsm.yaml") + " gives team red no model");
   auto camera = manifest("deploy/manifests/3v3-dropout.yaml");
   EXPECT_ERROR_HAS(make_plan(camera, &fleet, fleet.host("sim"), options()),
                    "runs the perception process: place it on a host ('perception topic' in its run list");
@@ -294,7 +298,7 @@ TEST(FleetPlanText, TheViewRunsOnTheBaseStationOnItsLanAddress) {
       "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
       "  - {name: base, address: 10.0.0.3, run: [record, view 9001]}\n";
   auto f = parse_fleet(text, "f.yaml");
-  auto m = load_manifest(kSource + "/" + f.manifest);
+  auto m = load_manifest(source_path(f.manifest));
   auto base = make_plan(m, &f, f.host("base"), options());
   EXPECT_EQ(names(base), (Args{"record", "view"}));
   EXPECT_EQ(flag(base.processes[1], "--port"), "9001");
@@ -314,12 +318,12 @@ TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {
       "  - {name: base, address: 10.0.0.3, run: [record, perception topic config=cam.yaml calibration=cal.yaml]}\n"
       "  - {name: r1, address: 10.0.0.4, run: [agent 1]}\n";
   auto f = parse_fleet(text, "f.yaml");
-  auto m = load_manifest(kSource + "/" + f.manifest);
+  auto m = load_manifest(source_path(f.manifest));
   auto base = make_plan(m, &f, f.host("base"), options());
   EXPECT_EQ(names(base), (Args{"record", "perception"}));
   EXPECT_EQ(base.processes[1].argv,
             (Args{kBin + "/swarm-perception", "--camera", "topic", "--config", "cam.yaml", "--calibration", "cal.yaml",
-                  "--backend", "cyclone", "--domain", "0", "--scenario", "deploy/scenarios/dropout-3v3.yaml",
+                  "--backend", "cyclone", "--domain", "0", "--scenario", data::find("scenarios/dropout-3v3.yaml"),
                   "--team-size", "3", "--log-level", "info", "--network", kRun + "/network.yaml", "--security",
                   "/sec/perception"}));
   // Nowhere else: not on the sim host, although the manifest asks for perception.
@@ -333,7 +337,7 @@ TEST(FleetPlanText, OnboardPerceptionRunsWhereTheFleetPlacesIt) {
     hosts += fmt::format("  - {{name: v{}, address: 10.0.0.{}, run: [agent {}, perception topic vehicle={}]}}\n", v, 2 + v, v, v);
   const std::string head = "name: f\nmanifest: deploy/manifests/3v3-onboard.yaml\nsecurity: /sec\n";
   auto f = parse_fleet(head + hosts, "f.yaml");
-  auto m = load_manifest(kSource + "/" + f.manifest);
+  auto m = load_manifest(source_path(f.manifest));
   auto v2 = make_plan(m, &f, f.host("v2"), options());
   EXPECT_EQ(names(v2), (Args{"agent-02", "perception-02"}));
   const auto& argv = v2.processes[1].argv;
@@ -358,7 +362,7 @@ TEST(FleetPlanText, DiscoveryServerFirstAndSecureParticipants) {
       "hosts:\n  - {name: sim, address: 10.0.0.2, run: [bridge]}\n"
       "  - {name: base, address: 10.0.0.3, run: [record, agent 1]}\n";
   auto f = parse_fleet(text, "f.yaml");
-  auto m = manifest(f.manifest);
+  auto m = load_manifest(source_path(f.manifest));
   auto p = make_plan(m, &f, f.host("base"), options());
   EXPECT_EQ(names(p), (Args{"discovery-server", "agent-01", "record"}));
   EXPECT_EQ(p.processes[0].argv, (Args{kBin + "/swarm-discovery-server", "--backend", "fast", "--domain", "0",

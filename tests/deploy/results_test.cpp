@@ -32,7 +32,7 @@ Manifest manifest() {
   m.name = "3v3-pfsm";
   m.matches = 2;
   m.seed = 7;
-  m.red = {"pfsm-drl", "", "deploy/models/pfsm-drl.pt"};
+  m.red = {"pfsm-drl", "", "deploy/models/pfsm-drl.pt", ""};
   return m;
 }
 

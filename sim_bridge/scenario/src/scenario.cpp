@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/core/yaml.hpp"
 
@@ -43,9 +44,7 @@ std::vector<StartBox> read_starts(const yaml::Value& v) {
 // A `camera` or `onboard_camera` section's common fields.
 void read_camera(Fields& c, const std::string& source, SyntheticCameraSpec& out) {
   out.enabled = true;
-  std::filesystem::path config = c.text("config");
-  if (config.is_relative()) config = std::filesystem::path(source).parent_path() / config;
-  out.config = config.lexically_normal().string();
+  out.config = data::find(c.text("config"), source);
   out.rate_hz = c.number_or("rate_hz", out.rate_hz, 0.01, 1e3);
   out.camera_id = c.integer_or("camera_id", out.camera_id, 0, 65535);
   out.exposure = c.number_or("exposure", out.exposure, 0.01, 100);

@@ -3,7 +3,8 @@
 //             P^t while it is late or missing),
 //   pfsm-rl   P from a linear policy over the condition features (loaded from a file),
 //   fsm       hard if-then transitions with priorities (the paper's enemy),
-//   ifelse    stateless rules: each decision picks a state from the conditions alone.
+//   ifelse    stateless rules: each decision picks a state from the conditions alone,
+//   plugin    P from a user's shared library (swarm/agent/plugin_abi.hpp), as pfsm-rl's.
 // Every decider respects the allowed-transition mask. A P that fails check_matrix() is
 // rejected, counted and replaced by P^t, never obeyed. Not thread-safe.
 #pragma once
@@ -15,10 +16,11 @@
 
 #include "swarm/agent/conditions.hpp"
 #include "swarm/agent/pfsm.hpp"
+#include "swarm/agent/plugin.hpp"
 
 namespace swarm::agent {
 
-enum class DeciderKind { pfsm_drl, pfsm_rl, fsm, ifelse };
+enum class DeciderKind { pfsm_drl, pfsm_rl, fsm, ifelse, plugin };
 std::string_view to_string(DeciderKind k);
 DeciderKind parse_decider(std::string_view s);  // throws swarm::Error on an unknown name
 
@@ -93,8 +95,10 @@ struct DeciderConfig {
   RuleTemplateParams rule;
   std::shared_ptr<ExternalMatrix> external;    // pfsm-drl (made if absent)
   std::optional<LinearPolicy> policy;          // pfsm-rl (P^t if absent)
+  std::shared_ptr<const DeciderPlugin> plugin;  // plugin (required): each decider makes its own policy
 };
 
+// Throws swarm::Error for a plugin decider without its plugin, or a plugin that makes no policy.
 std::unique_ptr<Decider> make_decider(DeciderKind kind, DeciderConfig config = {});
 
 }  // namespace swarm::agent

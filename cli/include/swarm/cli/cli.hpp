@@ -36,13 +36,13 @@ void add_dds_flags(CLI::App& app, DdsFlags& flags);
 void add_log_flag(CLI::App& app, std::string& level);
 void setup_logging(const std::string& level);
 
-// Folders searched for named network profiles: ./deploy/profiles, then the source tree's.
+// Folders searched for named network profiles (`--network lan-peers`): profiles/ in each of
+// data::search_dirs() ($SWARM_DATA_DIR, <prefix>/share/swarm).
 std::vector<std::string> profile_dirs();
 
-// A default file of the project's (`deploy/train/ppo.yaml`, a scenario): `relative` from the
-// working directory when it is there, else from the source tree this build came from, else
-// `relative` as given (opening it then fails with that name).
-std::string project_file(const std::string& relative);
+// A flag's file looked for as data::find() does (the working directory, $SWARM_DATA_DIR, the
+// installation's data folder): `->transform(data_file())` on every flag that names a file.
+CLI::Validator data_file();
 
 // The machine-readable lines a command prints for scripts and for `swarm launch` ("match 1
 // seed 1 outcome ...", "figures 1 id 3 ..."): each line of `file` that starts with `tag`, as

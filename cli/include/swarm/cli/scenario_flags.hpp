@@ -8,6 +8,7 @@
 #include <string>
 
 #include "swarm/cli/cli.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/sim/scenario.hpp"
 
 namespace swarm::cli {
@@ -18,12 +19,12 @@ struct ScenarioFlags {
   int max_steps = 0;
 
   void add(CLI::App& app) {
-    app.add_option("--scenario", file, "scenario file (default: deploy/scenarios/paper-3v3.yaml)");
+    app.add_option("--scenario", file, "scenario file (default: scenarios/paper-3v3.yaml)")->transform(data_file());
     app.add_option("--team-size", team_size, "vehicles per team (overrides the file)")->check(in_range(limits::kTeamSize));
     app.add_option("--max-steps", max_steps, "time limit in steps (overrides the file)")->check(in_range(limits::kMaxSteps));
   }
   sim::Scenario load() const {
-    const std::string path = file.empty() ? project_file("deploy/scenarios/paper-3v3.yaml") : file;
+    const std::string path = file.empty() ? data::find("scenarios/paper-3v3.yaml") : file;
     sim::Scenario s = sim::load_scenario(path);
     if (team_size > 0) s.red.count = s.blue.count = team_size;
     if (max_steps > 0) s.max_steps = max_steps;

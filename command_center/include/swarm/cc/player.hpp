@@ -20,8 +20,9 @@ struct Player {
   agent::DeciderKind decider = agent::DeciderKind::fsm;
   PolicyNet* network = nullptr;               // pfsm-drl's network (P^t without one); owned by a PlayerLoader
   std::optional<agent::LinearPolicy> linear;  // pfsm-rl's policy (P^t without one)
+  std::shared_ptr<const agent::DeciderPlugin> plugin;  // plugin's library
   std::string label;                          // as written: "pfsm-drl:m.pt", "fsm"
-  std::string runs;  // what it decides on: "network m.pt (version 100)", "linear policy p.txt", "P^t", "rules"
+  std::string runs;  // what it decides on: "network m.pt (version 100)", "linear policy p.txt", "plugin p.so", "P^t", "rules"
 };
 
 // Reads each player's files; a model file is read once however many players run it, and the

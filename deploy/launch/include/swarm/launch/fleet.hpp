@@ -36,7 +36,7 @@ struct FleetHost {
 struct Fleet {
   std::string name;
   std::string source;                               // the file, for messages
-  std::string manifest = "deploy/manifests/3v3.yaml";  // the match: scenario, deciders, matches
+  std::string manifest = "manifests/3v3.yaml";  // the match: scenario, deciders, matches
   std::string backend = "cyclone";
   int domain_id = 0;
   std::string interface_name = "eth0";

@@ -7,15 +7,18 @@
 
 namespace swarm::launch {
 
+// Files (scenario, policy, model) as data::find() gives them: beside the manifest, in the
+// working directory, in the data folders; a name found nowhere as written.
 struct TeamEntry {
   std::string decider = "fsm";
   std::string policy;  // pfsm-rl policy file
   std::string model;   // pfsm-drl: the command center's model (swarm center runs for the team)
+  std::string plugin;  // plugin: the decider plugin's shared library (swarm/agent/plugin_abi.hpp)
 };
 
 struct Manifest {
   std::string name;
-  std::string scenario = "deploy/scenarios/paper-3v3.yaml";
+  std::string scenario = "scenarios/paper-3v3.yaml";
   int team_size = 3;
   int matches = 1;
   std::uint64_t seed = 1;
@@ -23,7 +26,7 @@ struct Manifest {
   double speed = 1.0;  // real time: sim seconds per wall second
   std::string backend = "cyclone";
   double decision_period_s = 0.2;
-  TeamEntry red, blue{"ifelse", {}, {}};
+  TeamEntry red, blue{"ifelse", {}, {}, {}};
   bool record = false;
   int view_port = 0;        // > 0: `swarm view` on this port (127.0.0.1) beside the match (issue #20)
   bool perception = false;  // `swarm perception` on the scenario's synthetic camera (issue #7)
