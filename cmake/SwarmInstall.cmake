@@ -37,10 +37,15 @@ foreach(d ${swarm_runtime_data} ${swarm_center_data} models)
 endforeach()
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/command_center/plots ${CMAKE_BINARY_DIR}/share/swarm/plots SYMBOLIC)
 
-# --- systemd units, pointing at the installed programs ---
+# --- systemd units, pointing at the installed programs: made at install time, when the
+#     prefix is known (cpack installs into /usr, a plain `cmake --install` into /usr/local) ---
 foreach(unit swarm-host@.service swarm-agent@.service)
-  configure_file(${PROJECT_SOURCE_DIR}/deploy/systemd/${unit}.in ${CMAKE_BINARY_DIR}/systemd/${unit} @ONLY)
-  install(FILES ${CMAKE_BINARY_DIR}/systemd/${unit} DESTINATION lib/systemd/system COMPONENT runtime)
+  install(CODE "set(bindir \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+    set(datadir \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}\")
+    configure_file(\"${PROJECT_SOURCE_DIR}/deploy/systemd/${unit}.in\"
+                   \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/system/${unit}\" @ONLY)
+    message(STATUS \"Installing: \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/system/${unit}\")"
+          COMPONENT runtime)
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/agent.env.example DESTINATION ${SWARM_DATA_DIR}/systemd
         COMPONENT runtime)
@@ -72,6 +77,7 @@ set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime center dev)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)  # debug info stays in the build tree
 # The center's programs use the runtime's libraries: found in the build tree while packaging.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_BINARY_DIR}/lib)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)

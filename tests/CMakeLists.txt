@@ -74,3 +74,13 @@ if(Python3_FOUND)
   add_test(NAME layering_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_test.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(layering_test PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+
+# The Debian packages built, installed and used with the source and build trees hidden
+# (tests/packaging/; root only, else skipped). Not in sanitizer trees: packages are built
+# from a plain one.
+if(SWARM_WITH_TORCH AND SWARM_PERCEPTION AND NOT SWARM_SANITIZE)
+  add_test(NAME package_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/package_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                                     ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package_test PROPERTIES LABELS "integration;packaging" TIMEOUT 900 SKIP_RETURN_CODE 77
+                                               RUN_SERIAL TRUE)
+endif()

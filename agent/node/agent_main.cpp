@@ -54,8 +54,11 @@ int main(int argc, char** argv) {
     ag::attach_policy(player, policy_file, "--policy", "this agent");
     o.config.decider = player.decider;
     if (!player.policy_file.empty()) o.config.decider_config.policy = ag::load_linear_policy(player.policy_file);
-    if (!player.plugin_file.empty())
+    if (!player.plugin_file.empty()) {
       o.config.decider_config.plugin = ag::DeciderPlugin::load(swarm::data::find(player.plugin_file));
+      spdlog::info("decider plugin {} (decider interface version {})", o.config.decider_config.plugin->path(),
+                   swarm::plugin::kDeciderAbiVersion);
+    }
     auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", o.id)));
     ag::AgentNode node(p, std::move(s), std::move(o));
     node.run(swarm::cli::g_stop, run_s);

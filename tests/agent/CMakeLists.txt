@@ -17,3 +17,18 @@ swarm_script_test(onboard_dropout_test SCRIPT dropout_test ARGS deploy/manifests
 swarm_test(teammate_reports_test SOURCES teammate_reports_test.cpp LIBS swarm::agent)
 swarm_test(agent_node_test SOURCES agent_node_test.cpp LIBS swarm::agent_node swarm::match swarm::bridge spdlog::spdlog)
 swarm_test(mirror_test SOURCES mirror_test.cpp LIBS swarm::match fmt::fmt)
+# Decider plugins: test libraries built as a user's would be (the interface header alone).
+foreach(kind stay=1 invalid=2 v99=3 decline=4)
+  string(REPLACE "=" ";" kv ${kind})
+  list(GET kv 0 name)
+  list(GET kv 1 number)
+  add_library(swarm_test_plugin_${name} MODULE plugins/test_plugins.cpp)
+  target_include_directories(swarm_test_plugin_${name} PRIVATE ${PROJECT_SOURCE_DIR}/agent/include)
+  target_compile_definitions(swarm_test_plugin_${name} PRIVATE PLUGIN_KIND=${number})
+  set_target_properties(swarm_test_plugin_${name} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                                                            LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/test_plugins)
+  list(APPEND test_plugins swarm_test_plugin_${name})
+endforeach()
+swarm_test(plugin_test SOURCES plugin_test.cpp LIBS swarm::match)
+target_compile_definitions(plugin_test PRIVATE SWARM_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/test_plugins")
+add_dependencies(plugin_test ${test_plugins})

@@ -17,7 +17,7 @@ LAN_BIN=$bin
 source tests/deploy/lan/netns.sh
 at_exit() { lan_down; }
 
-fleet=deploy/fleets/lan-3v3.yaml
+fleet=${LAN_FLEET:-deploy/fleets/lan-3v3.yaml}  # (tests/packaging/ names the installed one)
 lan_up $fleet || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
 echo "LAN: ${#LAN_HOSTS[@]} hosts in namespaces ${LAN_PREFIX}*, bridge br0 in ${LAN_PREFIX}sw"
 local_outcome=$(lan_in_process "$run/eval")  # red PFSM-DRL (the shipped model) vs blue FSM

@@ -97,11 +97,11 @@ lan_dropped() {
   done | awk '{s += $1} END {print s + 0}'
 }
 
-# lan_in_process DIR: "1 OUTCOME ticks" of the fleet's match (deploy/manifests/3v3-pfsm.yaml,
+# lan_in_process DIR: "1 OUTCOME ticks" of the fleet's match (manifests/3v3-pfsm.yaml,
 # seed 1: red PFSM-DRL with the shipped model vs blue FSM) played in process (swarm eval).
 lan_in_process() {
   timeout 120 "$LAN_BIN/swarm-eval" --deciders pfsm-drl --sizes 3 --games 1 --seed 1 --sides red \
-    --model deploy/models/pfsm-drl.pt -o "$1" --no-plots --log-level warn > /dev/null 2>&1
+    --model models/pfsm-drl.pt -o "$1" --no-plots --log-level warn > /dev/null 2>&1
   awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) c[$i] = i; next}
     NR == 2 {x = $c["outcome"]; o = (x == "red") ? "OUTCOME_RED_WIN" : (x == "blue") ? "OUTCOME_BLUE_WIN" : "OUTCOME_DRAW"
     print 1, o, $c["ticks"]}' "$1/games.csv" 2> /dev/null
