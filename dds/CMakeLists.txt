@@ -12,6 +12,7 @@ swarm_library(dds SHARED SOURCES
   backends/inproc/inproc_backend.cpp)
 target_include_directories(swarm_dds PRIVATE src)
 target_link_libraries(swarm_dds PUBLIC swarm::msg swarm::core PRIVATE yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads)
+target_compile_definitions(swarm_dds PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 if(SWARM_WITH_FASTDDS)
   target_sources(swarm_dds PRIVATE backends/fastdds/fastdds_backend.cpp)
   target_compile_definitions(swarm_dds PUBLIC SWARM_HAVE_FASTDDS)

@@ -11,6 +11,18 @@ endforeach()
 # --- messages: plain structs, codec, type support (no DDS) ---
 swarm_library(msg SHARED SOURCES src/msg/type_support.cpp)
 target_link_libraries(swarm_msg PUBLIC swarm::core)
+# The IDL's hash (msg::idl_hash()): every participant announces it, and refuses the samples of
+# one whose IDL differs (issue #15). Recomputed when an IDL file changes.
+set(idl_text "")
+foreach(f ${SWARM_IDL_PATHS})
+  file(READ ${f} text)
+  string(APPEND idl_text "${text}")
+endforeach()
+string(SHA256 idl_sha "${idl_text}")
+string(SUBSTRING ${idl_sha} 0 16 SWARM_IDL_HASH)
+set(SWARM_IDL_HASH ${SWARM_IDL_HASH} PARENT_SCOPE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARM_IDL_PATHS})
+set_property(SOURCE src/msg/type_support.cpp APPEND PROPERTY COMPILE_DEFINITIONS SWARM_IDL_HASH="${SWARM_IDL_HASH}")
 
 # --- generated vendor code, used by the drift tests and the vendor baselines of the
 #     latency benchmark (the layer itself moves CDR bytes through both vendors) ---

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     struct Seen {
       swarm::msg::AgentState state;
       Clock::time_point at;
+      swarm::dds::GuidPrefix publisher;
     };
     std::mutex m;
     std::map<std::uint16_t, Seen> seen;
@@ -47,26 +48,37 @@ int main(int argc, char** argv) {
       swarm::dds::EndpointOptions eo;
       eo.partition = part;
       readers.push_back(p.reader<swarm::msg::AgentState>(
-          swarm::dds::topic::kAgentState, eo, [&](const swarm::msg::AgentState& a, const swarm::dds::SampleInfo&) {
+          swarm::dds::topic::kAgentState, eo, [&](const swarm::msg::AgentState& a, const swarm::dds::SampleInfo& info) {
             std::lock_guard lock(m);
-            seen[a.vehicle_id] = {a, Clock::now()};
+            seen[a.vehicle_id] = {a, Clock::now(), info.publisher};
           }));
     }
     auto end = Clock::now() + std::chrono::milliseconds(static_cast<long>(duration_s * 1000));
     auto report = [&] {
+      const auto peers = p.peers();
       std::lock_guard lock(m);
       auto now = Clock::now();
       int up = 0;
+      // The build an agent's participant announced (swarm/dds/participant.hpp, Peer).
+      auto build = [&](const swarm::dds::GuidPrefix& g) -> std::string {
+        for (const auto& q : peers)
+          if (q.prefix == g) return q.swarm ? "swarm " + q.version + " idl " + q.idl_hash + " host " + q.host : "not swarm";
+        return "unknown";
+      };
       for (const auto& [id, s] : seen) {
         double age = std::chrono::duration<double>(now - s.at).count();
         const char* status = !s.state.alive ? "destroyed" : age <= stale_s ? "up" : "down";
         up += std::string(status) == "up";
-        std::printf("vehicle %u team %s status %s state %s tick %u age_s %.2f\n", id,
+        std::printf("vehicle %u team %s status %s state %s tick %u age_s %.2f build %s\n", id,
                     std::string(swarm::msg::label(s.state.team)).c_str(), status,
-                    std::string(swarm::msg::label(s.state.state)).c_str(), s.state.tick, age);
+                    std::string(swarm::msg::label(s.state.state)).c_str(), s.state.tick, age,
+                    build(s.publisher).c_str());
       }
-      std::printf("alive %d of %zu vehicles seen; agent-state writers matched: red %d, blue %d\n---\n", up, seen.size(),
-                  readers[0].matched(), readers[1].matched());
+      int other_idl = 0;
+      for (const auto& q : peers) other_idl += !q.compatible;
+      std::printf("alive %d of %zu vehicles seen; agent-state writers matched: red %d, blue %d; participants %zu, "
+                  "%d with another IDL (not read)\n---\n",
+                  up, seen.size(), readers[0].matched(), readers[1].matched(), peers.size(), other_idl);
       std::fflush(stdout);
     };
     while (!swarm::cli::g_stop && (duration_s <= 0 || Clock::now() < end)) {

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   if (!std::strcmp(argv[1], "--version")) {
-    std::printf("swarm %s\n", SWARM_VERSION);
+    std::printf("swarm %s (IDL %s)\n", SWARM_VERSION, SWARM_IDL_HASH);
     return 0;
   }
   std::string verb = argv[1];

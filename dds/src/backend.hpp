@@ -21,6 +21,23 @@ struct EndpointSpec {
   std::string partition;
 };
 
+// A remote participant appearing (with its USER_DATA) or going, as discovery reports it.
+struct PeerEvent {
+  GuidPrefix prefix{};
+  std::string user_data;
+  bool gone = false;
+};
+
+// Implemented above the seam, by the layer's participant: discovery's news. Called from
+// vendor threads, before the peer's endpoints match ours.
+class PeerListener {
+ public:
+  virtual void on_peer(const PeerEvent& e) = 0;
+
+ protected:
+  ~PeerListener() = default;
+};
+
 // Implemented above the seam. Called from vendor threads; must not call back into the
 // endpoint's destructor.
 class Listener {
@@ -45,7 +62,8 @@ class Writer {
 class Reader {
  public:
   virtual ~Reader() = default;
-  // Takes the next valid sample (skipping disposals and other invalid samples).
+  // Takes the next valid sample (skipping disposals and other invalid samples), with its
+  // source time and its publisher's GUID prefix.
   virtual bool take(std::vector<std::uint8_t>& cdr, SampleInfo& info) = 0;
   virtual int matched() const = 0;
 };
@@ -59,13 +77,17 @@ class Participant {
   virtual std::string describe() const = 0;
 };
 
-// Each throws swarm::Error when the participant cannot be created with the profile.
+// Each throws swarm::Error when the participant cannot be created with the profile. The
+// vendors' participants announce `user_data` (USER_DATA QoS) and report the others' to
+// `peers` (the in-process transport has one build: neither).
 std::unique_ptr<Participant> create_inproc(const ParticipantOptions& o);
 #ifdef SWARM_HAVE_FASTDDS
-std::unique_ptr<Participant> create_fastdds(const ParticipantOptions& o);
+std::unique_ptr<Participant> create_fastdds(const ParticipantOptions& o, const std::string& user_data,
+                                            PeerListener& peers);
 #endif
 #ifdef SWARM_HAVE_CYCLONEDDS
-std::unique_ptr<Participant> create_cyclonedds(const ParticipantOptions& o);
+std::unique_ptr<Participant> create_cyclonedds(const ParticipantOptions& o, const std::string& user_data,
+                                               PeerListener& peers);
 #endif
 
 // The DDS specification's QoS policy ids (both vendors use them) as names, for messages.

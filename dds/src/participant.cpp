@@ -3,12 +3,16 @@
 #include "swarm/dds/participant.hpp"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cctype>
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <set>
+#include <shared_mutex>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -55,10 +59,82 @@ bool worth_logging(int total) {
 }
 }  // namespace
 
-class ParticipantCore {
+// "swarm/1 version=V idl=H name=N host=HOST" (Peer): what every participant announces.
+std::string announcement_of(const ParticipantOptions& o) {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "?");
+  return fmt::format("swarm/1 version={} idl={} name={} host={}", SWARM_VERSION,
+                     o.idl_hash.empty() ? msg::idl_hash() : std::string_view(o.idl_hash), o.name, host);
+}
+
+Peer parse_announcement(const backend::PeerEvent& e) {
+  Peer p;
+  p.prefix = e.prefix;
+  std::istringstream in(e.user_data);
+  std::string word;
+  if (!(in >> word) || word != "swarm/1") return p;  // not one of ours: read as before
+  p.swarm = true;
+  while (in >> word) {
+    auto eq = word.find('=');
+    if (eq == std::string::npos) continue;
+    auto key = word.substr(0, eq), value = word.substr(eq + 1);
+    if (key == "version") p.version = value;
+    if (key == "idl") p.idl_hash = value;
+    if (key == "name") p.name = value;
+    if (key == "host") p.host = value;
+  }
+  p.compatible = p.idl_hash == msg::idl_hash();
+  return p;
+}
+
+std::string prefix_text(const GuidPrefix& g) {
+  std::string s;
+  for (auto b : g) s += fmt::format("{:02x}", b);
+  return s;
+}
+
+class ParticipantCore final : public backend::PeerListener {
  public:
   ParticipantOptions options;
+  std::string announcement;
   std::unique_ptr<backend::Participant> impl;
+  // The vendor's participant goes first: its discovery callbacks use the members below.
+  ~ParticipantCore() { impl.reset(); }
+
+  // Vendor thread (discovery): before any of the peer's endpoints match ours.
+  void on_peer(const backend::PeerEvent& e) override {
+    std::unique_lock lock(peers_m_);
+    if (e.gone) {
+      peers_.erase(e.prefix);
+      return;
+    }
+    auto p = parse_announcement(e);
+    auto [it, fresh] = peers_.insert_or_assign(e.prefix, p);
+    const bool warn = !p.compatible && warned_.insert(e.prefix).second;  // (once, even if it changes its QoS)
+    lock.unlock();
+    if (warn)
+      spdlog::error("participant {} on host {} (swarm {}, GUID prefix {}) has IDL hash {}, this one {}: its samples "
+                    "are not read (a fleet must run one build of the message types)",
+                    p.name, p.host, p.version, prefix_text(p.prefix), p.idl_hash, msg::idl_hash());
+    else if (fresh && p.swarm)
+      spdlog::debug("participant {} on host {}: swarm {}, IDL {}", p.name, p.host, p.version, p.idl_hash);
+    else if (fresh && !p.swarm)
+      spdlog::debug("participant {} is not a swarm participant (no announcement): read as any DDS peer",
+                    prefix_text(p.prefix));
+  }
+
+  bool refused(const GuidPrefix& g) const {
+    std::shared_lock lock(peers_m_);
+    auto it = peers_.find(g);
+    return it != peers_.end() && !it->second.compatible;
+  }
+
+  std::vector<Peer> peers() const {
+    std::shared_lock lock(peers_m_);
+    std::vector<Peer> out;
+    for (const auto& [g, p] : peers_) out.push_back(p);
+    return out;
+  }
 
   void set_handler(std::function<void(const Event&)> h) {
     std::lock_guard lock(m_);
@@ -105,6 +181,9 @@ class ParticipantCore {
  private:
   std::mutex m_;
   std::function<void(const Event&)> handler_;
+  mutable std::shared_mutex peers_m_;
+  std::map<GuidPrefix, Peer> peers_;
+  std::set<GuidPrefix> warned_;  // (under peers_m_'s writers: on_peer is the only one)
 };
 
 // What writers and readers share: identity, matching, counters, event routing.
@@ -162,7 +241,7 @@ class EndpointCore : public backend::Listener {
   }
 
   EndpointStats stats() const {
-    return {samples_.load(), malformed_.load(), lost_.load(), rejected_.load(), deadline_missed_.load()};
+    return {samples_.load(), malformed_.load(), lost_.load(), rejected_.load(), deadline_missed_.load(), refused_.load()};
   }
   const std::string& topic() const { return topic_; }
   const msg::TypeSupport& type() const { return *type_; }
@@ -176,7 +255,7 @@ class EndpointCore : public backend::Listener {
   std::shared_ptr<ParticipantCore> participant_;
   std::string topic_;
   const msg::TypeSupport* type_;
-  std::atomic<std::uint64_t> samples_{0}, malformed_{0}, lost_{0}, rejected_{0}, deadline_missed_{0};
+  std::atomic<std::uint64_t> samples_{0}, malformed_{0}, lost_{0}, rejected_{0}, deadline_missed_{0}, refused_{0};
 
  private:
   std::mutex match_m_;
@@ -341,7 +420,7 @@ class ReaderCore final : public EndpointCore {
     } else {
       do {
         if (!impl->take(out, si)) return false;
-      } while (!wanted(out));
+      } while (!wanted(out, si));
     }
     if (info) *info = si;
     ++samples_;
@@ -370,7 +449,7 @@ class ReaderCore final : public EndpointCore {
       {
         std::lock_guard lock(take_m_);
         while (!pending_ && impl->take(pending_bytes_, pending_info_))
-          if (wanted(pending_bytes_)) pending_ = true;
+          if (wanted(pending_bytes_, pending_info_)) pending_ = true;
         if (pending_) return true;
       }
       std::unique_lock lock(notify_m_);
@@ -392,7 +471,7 @@ class ReaderCore final : public EndpointCore {
       while (drain_requested_.exchange(false)) {
         SampleInfo info;
         while (impl->take(drain_buffer_, info)) {
-          if (!wanted(drain_buffer_)) continue;
+          if (!wanted(drain_buffer_, info)) continue;
           auto why = callback_(drain_buffer_, info);
           if (why.empty()) {
             ++samples_;
@@ -406,9 +485,14 @@ class ReaderCore final : public EndpointCore {
     }
   }
 
-  // The instance filter: a sample of another instance (or whose key does not decode, which
-  // the decoder will report) is not wanted.
-  bool wanted(std::span<const std::uint8_t> cdr) const {
+  // A sample of a refused participant (another IDL: counted) is not wanted; nor, with the
+  // instance filter, one of another instance (or whose key does not decode, which the decoder
+  // will report).
+  bool wanted(std::span<const std::uint8_t> cdr, const SampleInfo& info) {
+    if (participant_->refused(info.publisher)) {
+      ++refused_;
+      return false;
+    }
     if (!instance_) return true;
     msg::KeyHash k{};
     return !type_->key_hash(cdr, k).empty() || k == *instance_;
@@ -465,18 +549,19 @@ Participant Participant::create(const ParticipantOptions& o) {
     throw Error("--security: the in-process backend has no DDS Security; use fast or cyclone");
   auto core = std::make_shared<detail::ParticipantCore>();
   core->options = o;
+  core->announcement = detail::announcement_of(o);
   switch (o.backend) {
     case Backend::inproc: core->impl = backend::create_inproc(o); break;
     case Backend::fastdds:
 #ifdef SWARM_HAVE_FASTDDS
-      core->impl = backend::create_fastdds(o);
+      core->impl = backend::create_fastdds(o, core->announcement, *core);
       break;
 #else
       throw Error("backend 'fast' is not built in (configure with -DSWARM_WITH_FASTDDS=ON)");
 #endif
     case Backend::cyclonedds:
 #ifdef SWARM_HAVE_CYCLONEDDS
-      core->impl = backend::create_cyclonedds(o);
+      core->impl = backend::create_cyclonedds(o, core->announcement, *core);
       break;
 #else
       throw Error("backend 'cyclone' is not built in (configure with -DSWARM_WITH_CYCLONEDDS=ON)");
@@ -549,5 +634,7 @@ Backend Participant::backend() const { return core_->options.backend; }
 int Participant::domain_id() const { return core_->options.domain_id; }
 const NetworkProfile& Participant::network() const { return core_->options.network; }
 std::string Participant::describe() const { return core_->impl->describe(); }
+std::vector<Peer> Participant::peers() const { return core_->peers(); }
+const std::string& Participant::announcement() const { return core_->announcement; }
 
 }  // namespace swarm::dds

@@ -12,3 +12,11 @@ if(SWARM_WITH_FASTDDS AND SWARM_WITH_CYCLONEDDS)
   swarm_test(scale_test INTEGRATION SOURCES scale_test.cpp LIBS swarm::dds)
 endif()
 swarm_test(profile_test INTEGRATION SOURCES profile_test.cpp LIBS swarm::dds)
+# Version checks on the wire: USER_DATA announcements, another IDL's samples refused.
+swarm_test(version_test INTEGRATION SOURCES version_test.cpp LIBS swarm::dds)
+# A participant of "another build" (a changed IDL hash) flooding a running match with clocks
+# and commands: named in the log, ignored, the match ends as in process.
+add_executable(idl_probe idl_probe.cpp)
+target_link_libraries(idl_probe PRIVATE swarm::cli spdlog::spdlog)
+swarm_warnings(idl_probe)
+swarm_script_test(idl_mismatch_test)

@@ -529,6 +529,7 @@ class CycloneReader final : public Reader {
         cdr.resize(ddsi_serdata_size(sd));
         ddsi_serdata_to_ser(sd, 0, cdr.size(), cdr.data());
         info.source_timestamp_ns = si.source_timestamp;
+        info.publisher = publisher(si.publication_handle);
       }
       ddsi_serdata_unref(sd);
       if (valid) return true;
@@ -541,17 +542,35 @@ class CycloneReader final : public Reader {
   }
 
  private:
+  // The participant of a matched writer (its GUID's first 12 bytes), looked up once per writer.
+  GuidPrefix publisher(dds_instance_handle_t writer) {
+    std::lock_guard lock(publishers_m_);
+    auto it = publishers_.find(writer);
+    if (it != publishers_.end()) return it->second;
+    GuidPrefix g{};
+    if (dds_builtintopic_endpoint_t* e = dds_get_matched_publication_data(reader_, writer)) {
+      std::copy(e->participant_key.v, e->participant_key.v + g.size(), g.begin());
+      dds_builtintopic_free_endpoint(e);
+      publishers_.emplace(writer, g);  // (not cached when not found: a writer not matched yet)
+    }
+    return g;
+  }
+
   EndpointContext ctx_;
+  std::mutex publishers_m_;
+  std::map<dds_instance_handle_t, GuidPrefix> publishers_;
   dds_entity_t subscriber_ = 0;
   dds_entity_t reader_ = 0;
 };
 
 class CycloneParticipant final : public Participant {
  public:
-  explicit CycloneParticipant(const ParticipantOptions& o) : options_(o), config_(domain_config(o)) {
+  CycloneParticipant(const ParticipantOptions& o, const std::string& user_data, PeerListener& peers)
+      : options_(o), config_(domain_config(o)), peers_(peers) {
     DomainRegistry::get().acquire(o.domain_id, config_, o.network.name);
     QosHolder q;
     dds_qset_entity_name(q.q, o.name.c_str());
+    dds_qset_userdata(q.q, user_data.data(), user_data.size());
     if (o.security.enabled()) cyclone_config::set_security(q.q, o.security);
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(o.domain_id), q.q, nullptr);
     if (participant_ < 0) {
@@ -565,6 +584,7 @@ class CycloneParticipant final : public Participant {
                                                    : "",
                               dds_strretcode(participant_)));
     }
+    watch_peers();
   }
   ~CycloneParticipant() override {
     dds_delete(participant_);
@@ -587,6 +607,39 @@ class CycloneParticipant final : public Participant {
   }
 
  private:
+  // Discovery's news of other participants: the built-in DCPSParticipant topic, read as it
+  // changes (a participant's sample comes before its endpoints match ours).
+  void watch_peers() {
+    dds_guid_t own{};
+    dds_get_guid(participant_, &own);
+    std::copy(own.v, own.v + own_.size(), own_.begin());
+    ListenerHolder lh(this);
+    dds_lset_data_available(lh.l, [](dds_entity_t r, void* a) { static_cast<CycloneParticipant*>(a)->take_peers(r); });
+    peer_reader_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, lh.l);
+    if (peer_reader_ < 0)
+      throw Error(fmt::format("Cyclone could not read the built-in participant topic: {}", dds_strretcode(peer_reader_)));
+    take_peers(peer_reader_);  // those discovered before the listener was set
+  }
+  void take_peers(dds_entity_t reader) {
+    for (;;) {
+      void* sample = nullptr;
+      dds_sample_info_t si;
+      if (dds_take(reader, &sample, &si, 1, 1) <= 0) return;
+      auto* p = static_cast<dds_builtintopic_participant_t*>(sample);
+      PeerEvent e;
+      std::copy(p->key.v, p->key.v + e.prefix.size(), e.prefix.begin());
+      e.gone = si.instance_state != DDS_IST_ALIVE;
+      void* value = nullptr;
+      size_t size = 0;
+      if (si.valid_data && dds_qget_userdata(p->qos, &value, &size) && value) {
+        e.user_data.assign(static_cast<const char*>(value), size);
+        dds_free(value);
+      }
+      dds_return_loan(reader, &sample, 1);
+      if (e.prefix != own_ && (si.valid_data || e.gone)) peers_.on_peer(e);
+    }
+  }
+
   std::pair<dds_entity_t, ddsi_sertype*> topic_of(const EndpointSpec& spec) {
     std::lock_guard lock(m_);
     auto it = topics_.find(spec.topic);
@@ -606,15 +659,19 @@ class CycloneParticipant final : public Participant {
 
   ParticipantOptions options_;
   std::string config_;
+  PeerListener& peers_;
+  GuidPrefix own_{};
   dds_entity_t participant_ = 0;
+  dds_entity_t peer_reader_ = 0;
   std::mutex m_;
   std::map<std::string, std::pair<dds_entity_t, ddsi_sertype*>> topics_;
 };
 
 }  // namespace
 
-std::unique_ptr<Participant> create_cyclonedds(const ParticipantOptions& o) {
-  return std::make_unique<CycloneParticipant>(o);
+std::unique_ptr<Participant> create_cyclonedds(const ParticipantOptions& o, const std::string& user_data,
+                                               PeerListener& peers) {
+  return std::make_unique<CycloneParticipant>(o, user_data, peers);
 }
 
 }  // namespace swarm::dds::backend

@@ -6,6 +6,7 @@
 // multicast on the LAN interface. Fast DDS headers stay in this file.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -21,6 +22,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -338,6 +340,8 @@ class FastReader final : public Reader, public fdds::DataReaderListener {
       if (rc != ReturnCode_t::RETCODE_OK) return false;
       if (!si.valid_data) continue;  // disposal or unregistration: nothing to deliver
       info.source_timestamp_ns = si.source_timestamp.to_ns();
+      const auto& prefix = si.sample_identity.writer_guid().guidPrefix.value;
+      std::copy(std::begin(prefix), std::end(prefix), info.publisher.begin());
       return true;
     }
   }
@@ -386,9 +390,29 @@ std::string locators_text(const List& list) {
   return s.empty() ? "-" : s;
 }
 
+// Discovery's news of other participants (their USER_DATA), for the layer's version check.
+class PeerWatch final : public fdds::DomainParticipantListener {
+ public:
+  explicit PeerWatch(PeerListener& peers) : peers_(peers) {}
+  void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    PeerEvent e;
+    const auto& prefix = info.info.m_guid.guidPrefix.value;
+    std::copy(std::begin(prefix), std::end(prefix), e.prefix.begin());
+    e.gone = info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT;
+    const auto& data = info.info.m_userData.data_vec();
+    e.user_data.assign(data.begin(), data.end());
+    peers_.on_peer(e);
+  }
+
+ private:
+  PeerListener& peers_;
+};
+
 class FastParticipant final : public Participant {
  public:
-  explicit FastParticipant(const ParticipantOptions& o) : options_(o) {
+  FastParticipant(const ParticipantOptions& o, const std::string& user_data, PeerListener& peers)
+      : options_(o), watch_(peers) {
     if (const char* v = std::getenv("ROS_DISCOVERY_SERVER"); v && *v)
       throw Error("Fast DDS: ROS_DISCOVERY_SERVER is set; it would replace the network profile's "
                   "discovery. Unset it (a discovery server is a LAN profile option)");
@@ -404,7 +428,9 @@ class FastParticipant final : public Participant {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     std::string address;
     auto pq = fastdds_config::participant_qos(o, address);
-    participant_ = factory->create_participant(o.domain_id, pq);
+    pq.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(user_data.begin(), user_data.end()));
+    // (The mask: the listener hears discovery only; the endpoints have their own.)
+    participant_ = factory->create_participant(o.domain_id, pq, &watch_, fdds::StatusMask::none());
     if (!participant_)
       throw Error(fmt::format("Fast DDS could not create a participant on domain {} with network "
                               "profile '{}' (address {}){}",
@@ -417,6 +443,7 @@ class FastParticipant final : public Participant {
   }
 
   ~FastParticipant() override {
+    participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
@@ -482,6 +509,7 @@ class FastParticipant final : public Participant {
   }
 
   ParticipantOptions options_;
+  PeerWatch watch_;
   fdds::DomainParticipant* participant_ = nullptr;
   std::mutex m_;
   std::map<std::string, fdds::Topic*> topics_;
@@ -489,8 +517,9 @@ class FastParticipant final : public Participant {
 
 }  // namespace
 
-std::unique_ptr<Participant> create_fastdds(const ParticipantOptions& o) {
-  return std::make_unique<FastParticipant>(o);
+std::unique_ptr<Participant> create_fastdds(const ParticipantOptions& o, const std::string& user_data,
+                                            PeerListener& peers) {
+  return std::make_unique<FastParticipant>(o, user_data, peers);
 }
 
 }  // namespace swarm::dds::backend

@@ -98,4 +98,6 @@ const TypeSupport* find_type(std::string_view name) {
   return nullptr;
 }
 
+std::string_view idl_hash() { return SWARM_IDL_HASH; }
+
 }  // namespace swarm::msg

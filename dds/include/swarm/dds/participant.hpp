@@ -6,6 +6,7 @@
 // participant alive (shared ownership), so destruction order does not matter.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -46,6 +47,23 @@ struct ParticipantOptions {
   // Fast DDS, a "discovery: server" profile: this participant is the SERVER (on the
   // profile's discovery_server address), not one of its clients.
   bool discovery_server = false;
+  // The IDL hash this participant announces (empty: this build's, msg::idl_hash()). Only a
+  // tool that stands for another build (the tests' mismatched participant) sets it.
+  std::string idl_hash;
+};
+
+// The first 12 bytes of every GUID of a participant's entities: who published a sample.
+using GuidPrefix = std::array<std::uint8_t, 12>;
+
+// Another participant of the domain, as its USER_DATA announced it. Every participant of
+// this layer announces "swarm/1 version=V idl=H name=N host=HOST"; one that does not (a
+// vendor tool) has swarm = false and is read as before. One whose IDL hash differs from ours
+// is refused: logged once (name, host, both hashes), its samples dropped before decoding.
+struct Peer {
+  GuidPrefix prefix{};
+  bool swarm = false;
+  std::string version, idl_hash, name, host;
+  bool compatible = true;  // its IDL hash is ours (or it is not a swarm participant)
 };
 
 struct EndpointOptions {
@@ -72,6 +90,7 @@ msg::KeyHash instance_of(const T& sample) {
 
 struct SampleInfo {
   std::int64_t source_timestamp_ns = 0;
+  GuidPrefix publisher{};  // the writing participant (zero on the in-process transport)
 };
 
 struct EndpointStats {
@@ -82,6 +101,7 @@ struct EndpointStats {
   // Deadlines missed (offered by a writer, requested by a reader), every one counted, per
   // instance as the vendor reports them; the log shows only the 1st, 10th, 100th, ...
   std::uint64_t deadline_missed = 0;
+  std::uint64_t refused = 0;     // dropped: from a participant whose IDL differs (Peer)
 };
 
 namespace detail {
@@ -220,6 +240,11 @@ class Participant {
 
   // Called for every event of every endpoint of this participant (after it is logged).
   void on_event(std::function<void(const Event&)> handler);
+
+  // The other participants discovered so far (alive now), with what they announced.
+  std::vector<Peer> peers() const;
+  // What this participant announces in its USER_DATA.
+  const std::string& announcement() const;
 
   Backend backend() const;
   int domain_id() const;

@@ -45,4 +45,8 @@ const TypeSupport& type_support();
 std::span<const TypeSupport* const> all_types();
 const TypeSupport* find_type(std::string_view name);
 
+// The first 16 hex digits of the SHA-256 of idl/msg/*.idl as this build saw them: two
+// participants with the same hash read each other's samples; one with another is refused.
+std::string_view idl_hash();
+
 }  // namespace swarm::msg
