@@ -95,8 +95,8 @@ add_subdirectory(deploy)          # launch, fleets, security
 if(SWARM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/SwarmInstall.cmake)  # cmake --install, the Debian packages, the SDK's CMake package, docs
 if(SWARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-include(cmake/SwarmInstall.cmake)  # cmake --install, the Debian packages, the SDK's CMake package

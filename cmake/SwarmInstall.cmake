@@ -66,6 +66,35 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/swarmConfigVersion.cmake CO
 install(FILES ${CMAKE_BINARY_DIR}/swarmConfig.cmake ${CMAKE_BINARY_DIR}/swarmConfigVersion.cmake
         DESTINATION ${SWARM_CMAKE_DIR} COMPONENT dev)
 
+# --- the SDK's API reference: `cmake --build build --target doc` (build/doc/html), from the
+#     public headers' comments (the project writes `//`; a filter hands them to Doxygen as
+#     `///`). docs_test runs it with warnings as errors. ---
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME "swarm")
+  set(DOXYGEN_PROJECT_NUMBER ${PROJECT_VERSION})
+  set(DOXYGEN_PROJECT_BRIEF "${PROJECT_DESCRIPTION}: the SDK")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/doc)
+  set(DOXYGEN_FILE_PATTERNS *.hpp)
+  set(DOXYGEN_RECURSIVE YES)
+  set(DOXYGEN_EXTRACT_ALL YES)
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_HAVE_DOT NO)
+  set(DOXYGEN_QUIET YES)
+  set(DOXYGEN_WARN_AS_ERROR FAIL_ON_WARNINGS)
+  set(DOXYGEN_INPUT_FILTER "sed -e 's|^\\([[:space:]]*\\)// |\\1/// |'")
+  set(DOXYGEN_FULL_PATH_NAMES YES)
+  set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR})
+  set(doc_inputs)
+  foreach(t ${SWARM_SDK_TARGETS})
+    get_target_property(include_dir ${t} SWARM_PUBLIC_INCLUDE)
+    list(APPEND doc_inputs ${include_dir})
+  endforeach()
+  list(REMOVE_DUPLICATES doc_inputs)
+  set(DOXYGEN_STRIP_FROM_INC_PATH ${doc_inputs})
+  doxygen_add_docs(doc ${doc_inputs} COMMENT "Doxygen: the SDK's public headers -> build/doc/html")
+endif()
+
 # --- Debian packages ---
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME swarm)

@@ -84,3 +84,9 @@ if(SWARM_WITH_TORCH AND SWARM_PERCEPTION AND NOT SWARM_SANITIZE)
   set_tests_properties(package_test PROPERTIES LABELS "integration;packaging" TIMEOUT 900 SKIP_RETURN_CODE 77
                                                RUN_SERIAL TRUE)
 endif()
+
+# The SDK's API reference builds without a warning (Doxygen, warnings as errors).
+if(DOXYGEN_FOUND)
+  add_test(NAME docs_test COMMAND Doxygen::doxygen ${CMAKE_BINARY_DIR}/Doxyfile.doc)
+  set_tests_properties(docs_test PROPERTIES LABELS unit TIMEOUT 120)
+endif()

@@ -1,8 +1,8 @@
 // Where the programs find the project's files (scenarios, manifests, network profiles, models,
 // perception and training configs): a relative name is looked for in the working directory,
-// then in $SWARM_DATA_DIR, then in the installation's data folder <prefix>/share/swarm, found
-// from the running program's own path (<prefix>/bin/swarm-*). Never in the source tree: a
-// build tree holds a copy of deploy/'s data at build/share/swarm, laid out as an installation.
+// then in $SWARM_DATA_DIR, then in the installation's data folder PREFIX/share/swarm, found
+// from the running program's own path (PREFIX/bin/swarm-*). Never in the source tree: a
+// build tree mirrors an installation: build/share/swarm/* link to the source's deploy/*.
 // The data folder's layout: scenarios/, manifests/, profiles/, models/, perception/, train/,
 // fleets/ (the source tree's deploy/ has the same).
 #pragma once

@@ -28,7 +28,7 @@ struct NetworkProfile {
 NetworkProfile loopback_profile();
 
 // `name_or_path` is "loopback", a file path ending in .yaml/.yml, or the name of a file
-// <name>.yaml in one of `search_dirs`. Throws swarm::Error naming the file, line and field.
+// NAME.yaml in one of `search_dirs`. Throws swarm::Error naming the file, line and field.
 NetworkProfile load_profile(const std::string& name_or_path,
                             const std::vector<std::string>& search_dirs = {});
 
