@@ -58,6 +58,10 @@ constexpr const char* kPongTopic = "bench/pong";
 
 sd::Qos bench_qos() { return sd::qos::command(); }  // reliable, keep all: as fire commands
 
+// The network profile of the pairs being measured ("loopback" or "shm"); a pong gets it as
+// --network.
+std::string g_network = "loopback";
+
 // One reply slot: the ping side's data callback fills it, the ping loop waits on it. Replies
 // carry the ping's number, so a late answer to an earlier ping never ends a later wait.
 struct Reply {
@@ -93,7 +97,7 @@ class LayerPinger final : public Pinger {
     r_ = p_.reader<swarm::msg::FireCommand>(kPongTopic, eo, [this](const swarm::msg::FireCommand& c, const sd::SampleInfo&) { reply_.arrived(c.tick); });
   }
   static sd::ParticipantOptions options(sd::Backend b, int domain, const char* name) {
-    return swarm::bench::participant_options(b, domain, name);
+    return swarm::bench::participant_options(b, domain, name, g_network);
   }
   bool ready(std::chrono::milliseconds t) override { return w_.wait_matched(1, t) && r_.wait_matched(1, t); }
   bool ping(std::uint32_t i) override {
@@ -362,7 +366,8 @@ class LatencyTable {
  public:
   LatencyTable(int samples, int warmup) : samples_(samples), warmup_(warmup) {
     std::printf("swarm bench latency: round trip of a 16-byte sample (swarm_idl::FireCommand), reliable keep-all,\n"
-                "loopback UDP; ping and pong in separate processes, pong answers from its data callback;\n"
+                "per network profile (loopback UDP; shm: shared memory where the vendor can); ping and pong in\n"
+                "separate processes, pong answers from its data callback;\n"
                 "%d round trips per pair after %d warm-up. Figures in microseconds.\n\n",
                 samples, warmup);
     std::printf("%-36s %10s %10s %10s %6s\n", "pair (ping -> pong)", "median", "p99", "mean", "lost");
@@ -398,10 +403,20 @@ class LatencyTable {
     };
     double fast_over = overhead("fast -> fast (swarm layer)", "fast -> fast (Fast DDS API)");
     double cyc_over = overhead("cyclone -> cyclone (swarm layer)", "cyclone -> cyclone (Cyclone C API)");
-    double floor_ratio = median("udp (floor)") > 0 ? median("cyclone -> cyclone (swarm layer)") / median("udp (floor)") : 0;
+    const double floor = median("udp (floor)");
+    auto of_floor = [&](const char* row) { return floor > 0 ? median(row) / floor : 0.0; };
     std::printf("\nlayer overhead on the median: Fast DDS %+.1f%%, Cyclone DDS %+.1f%% (target: at most +10%%)\n",
                 fast_over, cyc_over);
-    std::printf("Cyclone through the layer: %.2fx the UDP floor (target: within 2x)\n", floor_ratio);
+    std::printf("Cyclone through the layer: %.2fx the UDP floor (target: within 2x)\n",
+                of_floor("cyclone -> cyclone (swarm layer)"));
+    const double cyc = median("cyclone -> cyclone (swarm layer)");
+    if (cyc > 0)
+      std::printf("Fast DDS through the layer, loopback UDP: %.2fx Cyclone's (target: at most 1.5x)\n",
+                  median("fast -> fast (swarm layer)") / cyc);
+    if (median("fast -> fast (swarm layer) [shm]") > 0)
+      std::printf("shm: Fast DDS %.2fx the UDP floor (target: at most 1x), Cyclone %.2fx (target: at most 0.5x; "
+                  "Cyclone stays on UDP, see the README)\n",
+                  of_floor("fast -> fast (swarm layer) [shm]"), of_floor("cyclone -> cyclone (swarm layer) [shm]"));
   }
 
  private:
@@ -419,35 +434,42 @@ class LatencyTable {
   std::vector<Row> rows_;
 };
 
-// Every pair in turn, one DDS domain each from `domain` on.
-int run_latency(int samples, int warmup, int domain) {
+// " [shm]" after a row of the shm profile.
+std::string suffix() { return g_network == "loopback" ? "" : " [" + g_network + "]"; }
+
+// Every pair in turn for each profile, one DDS domain each from `domain` on.
+int run_latency(int samples, int warmup, int domain, const std::vector<std::string>& profiles) {
   LatencyTable table(samples, warmup);
   int d = domain;
   auto layer_pair = [&](const std::string& name, sd::Backend ping, const char* pong) {
     LayerPinger p(ping, d);
-    table.run_pair(name, p, {"layer", std::to_string(d), "--backend", pong});
+    table.run_pair(name + suffix(), p, {"layer", std::to_string(d), "--backend", pong, "--network", g_network});
   };
   {
     UdpPinger p;
     table.run_pair("udp (floor)", p, {"udp", std::to_string(p.port())});
   }
-  {
-    FastRawPinger p(d);
-    table.run_pair("fast -> fast (Fast DDS API)", p, {"fast-raw", std::to_string(d)});
+  for (const auto& profile : profiles) {
+    g_network = profile;
+    {
+      FastRawPinger p(d);
+      table.run_pair("fast -> fast (Fast DDS API)" + suffix(), p, {"fast-raw", std::to_string(d), "--network", g_network});
+    }
+    ++d;
+    layer_pair("fast -> fast (swarm layer)", sd::Backend::fastdds, "fast");
+    ++d;
+    if (profile == "loopback") {  // (Cyclone's own API has no shared memory here either)
+      CycloneRawPinger p(d);
+      table.run_pair("cyclone -> cyclone (Cyclone C API)", p, {"cyclone-raw", std::to_string(d)});
+    }
+    ++d;
+    layer_pair("cyclone -> cyclone (swarm layer)", sd::Backend::cyclonedds, "cyclone");
+    ++d;
+    layer_pair("fast -> cyclone (swarm layer)", sd::Backend::fastdds, "cyclone");
+    ++d;
+    layer_pair("cyclone -> fast (swarm layer)", sd::Backend::cyclonedds, "fast");
+    ++d;
   }
-  ++d;
-  layer_pair("fast -> fast (swarm layer)", sd::Backend::fastdds, "fast");
-  ++d;
-  {
-    CycloneRawPinger p(d);
-    table.run_pair("cyclone -> cyclone (Cyclone C API)", p, {"cyclone-raw", std::to_string(d)});
-  }
-  ++d;
-  layer_pair("cyclone -> cyclone (swarm layer)", sd::Backend::cyclonedds, "cyclone");
-  ++d;
-  layer_pair("fast -> cyclone (swarm layer)", sd::Backend::fastdds, "cyclone");
-  ++d;
-  layer_pair("cyclone -> fast (swarm layer)", sd::Backend::cyclonedds, "fast");
   table.print_targets();
   return 0;
 }
@@ -469,6 +491,7 @@ struct Commands {
   int throughput_samples = 20000, throughput_domain = 212, sink_size = 16, sink_expected = 0;
   std::string sink_result;
   int samples = 10000, warmup = 500, domain = 200;
+  std::vector<std::string> profiles{"loopback", "shm"};
   std::string scenario_file = "scenarios/paper-3v3.yaml";
   int sim_steps = 20000, lockstep_ticks = 2000;
   std::string perception_config = "perception/sim-overhead.yaml";
@@ -487,6 +510,10 @@ struct Commands {
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kSamples.hi}));
     latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
+    latency->add_option("--profiles", profiles, "network profiles measured, in turn: loopback, shm")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(CLI::IsMember({"loopback", "shm"}));
     throughput = app.add_subcommand("throughput", "reliable keep-all bursts of 16-byte and 1 KiB samples per vendor pair, beside Cyclone's ddsperf");
     throughput->add_option("--samples", throughput_samples, "samples per pair and size")
         ->capture_default_str()
@@ -513,6 +540,7 @@ struct Commands {
     pong->add_option("kind", kind)->required();
     pong->add_option("arg", arg)->required();
     pong->add_option("--backend", backend);
+    pong->add_option("--network", g_network);
     pong->add_option("--size", sink_size);
     pong->add_option("--expected", sink_expected);
     pong->add_option("--result", sink_result);
@@ -527,7 +555,7 @@ struct Commands {
     if (*throughput) return swarm::bench::run_throughput(throughput_samples, throughput_domain);
     if (*pong && kind == "sink") return swarm::bench::run_sink(backend, arg, sink_size, sink_expected, sink_result);
     if (*pong) return run_pong(kind, arg, backend);
-    return run_latency(samples, warmup, domain);
+    return run_latency(samples, warmup, domain, profiles);
   }
 };
 

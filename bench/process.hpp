@@ -21,11 +21,14 @@ extern char** environ;
 
 namespace swarm::bench {
 
-inline dds::ParticipantOptions participant_options(dds::Backend b, int domain, const std::string& name) {
+// `network`: a built-in profile, "loopback" (the default) or "shm".
+inline dds::ParticipantOptions participant_options(dds::Backend b, int domain, const std::string& name,
+                                                   const std::string& network = "loopback") {
   dds::ParticipantOptions o;
   o.backend = b;
   o.domain_id = domain;
   o.name = name;
+  o.network = dds::load_profile(network);
   return o;
 }
 

@@ -41,7 +41,7 @@ void add_dds_flags(CLI::App& app, DdsFlags& flags) {
       ->capture_default_str()
       ->check(in_range(limits::kDomainId));
   app.add_option("--network", flags.network,
-                 "network profile: 'loopback' (127.0.0.1 only), a profile name from the "
+                 "network profile: 'loopback' (127.0.0.1 only), 'shm' (the same host, shared memory where the vendor can), a profile name from the "
                  "data folder's profiles/ (lan-multicast, lan-peers, lan-server), or a .yaml file")
       ->capture_default_str();
   app.add_option("--security", flags.security,

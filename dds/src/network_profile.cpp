@@ -16,6 +16,13 @@ namespace swarm::dds {
 
 NetworkProfile loopback_profile() { return NetworkProfile{}; }
 
+NetworkProfile shm_profile() {
+  NetworkProfile p;
+  p.name = "shm";
+  p.shared_memory = true;
+  return p;
+}
+
 namespace {
 
 bool is_ipv4(const std::string& a) {
@@ -50,6 +57,7 @@ NetworkProfile read_fields(yaml::Fields& f, const std::string& source) {
   if (auto peers = f.find("peers"))
     for (const auto& n : peers->items("a list of IPv4 addresses")) p.peers.push_back(ipv4(n));
   p.max_participants_per_host = f.integer_or("max_participants_per_host", p.max_participants_per_host, 1, 1000);
+  p.shared_memory = f.boolean_or("shared_memory", p.shared_memory);
   return p;
 }
 
@@ -62,6 +70,8 @@ NetworkProfile read_profile(const YAML::Node& node, const std::string& source) {
   if (p.kind == NetworkProfile::Kind::lan) {
     if (p.interface_name.empty())
       throw Error(fmt::format("{}: a lan profile needs field 'interface'", source));
+    if (p.shared_memory)
+      throw Error(fmt::format("{}: shared_memory is for processes of one host: a loopback profile ('shm')", source));
     if (!p.multicast && p.peers.empty() && p.discovery_server.empty())
       throw Error(fmt::format(
           "{}: a lan profile needs 'discovery: multicast', a 'peers' list or 'discovery: server', or nothing is found",
@@ -83,6 +93,7 @@ NetworkProfile parse_profile(const std::string& yaml_text, const std::string& so
 NetworkProfile load_profile(const std::string& name_or_path,
                             const std::vector<std::string>& search_dirs) {
   if (name_or_path == "loopback") return loopback_profile();
+  if (name_or_path == "shm") return shm_profile();
   if (name_or_path.empty())
     throw Error("network profile: empty name (use 'loopback' or a LAN profile's name or file)");
   if (name_or_path == "vendor-default" || name_or_path == "default" || name_or_path == "none")

@@ -5,7 +5,14 @@ swarm_test(contract_test INTEGRATION SOURCES contract_test.cpp LIBS swarm::dds)
 # The in-process instance is a unit test (no sockets); the vendor instances are integration.
 add_test(NAME contract_inproc COMMAND contract_test --gtest_filter=*/Contract.*/inproc)
 set_tests_properties(contract_inproc PROPERTIES LABELS unit TIMEOUT 60)
-set_tests_properties(contract_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-*/Contract.*/inproc")
+set_tests_properties(contract_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-*/Contract.*/inproc" RESOURCE_LOCK contract_domains)
+# The same contract on the shm profile, both vendors (the same domains: never beside contract_test).
+add_test(NAME contract_shm COMMAND contract_test)
+set_tests_properties(contract_shm PROPERTIES LABELS integration TIMEOUT 240 RESOURCE_LOCK contract_domains
+                                             ENVIRONMENT "GTEST_FILTER=-*/Contract.*/inproc;SWARM_TEST_NETWORK=shm")
+# The shm profile on one host: Fast DDS's shared memory in use, nothing off loopback, a new run
+# right after a kill -9 mid-write.
+swarm_script_test(shm_test)
 
 if(SWARM_WITH_FASTDDS AND SWARM_WITH_CYCLONEDDS)
   swarm_test(interop_test INTEGRATION SOURCES interop_test.cpp LIBS swarm::dds swarm_idl_cyclone_gen)

@@ -39,7 +39,7 @@ TEST(NetworkProfile, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\ndiscovery: smoke\n", "x.yaml"),
                    "x.yaml:3:12: field 'discovery': expected multicast, peers or server, got 'smoke'");
   EXPECT_ERROR_HAS(parse_profile("kind: wan\n", "x.yaml"), "x.yaml:1:7: field 'kind': expected loopback or lan");
-  EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterfase: eth0\n", "x.yaml"), "x.yaml:2:1: field 'interfase': unknown field (known: discovery, interface, kind, max_participants_per_host, name, peers, server, server_port)");
+  EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterfase: eth0\n", "x.yaml"), "x.yaml:2:1: field 'interfase': unknown field (known: discovery, interface, kind, max_participants_per_host, name, peers, server, server_port, shared_memory)");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: eth0\npeers: [10.0.0.1, 10.0.0.300]\n", "x.yaml"),
                    "x.yaml:3:19: field 'peers[1]': '10.0.0.300' is not an IPv4 address");
   EXPECT_ERROR_HAS(parse_profile("kind: lan\n", "x.yaml"), "x.yaml: a lan profile needs field 'interface'");
@@ -58,6 +58,17 @@ TEST(NetworkProfile, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_profile("kind: loopback\nmax_participants_per_host: 0\n", "x.yaml"),
                    "x.yaml:2:28: field 'max_participants_per_host': 0 is out of range [1, 1000]");
   EXPECT_ERROR_HAS(parse_profile("kind: loopback\ninterface: eth0\n", "x.yaml"), "a loopback profile takes no interface");
+}
+
+TEST(NetworkProfile, ShmIsLoopbackWithSharedMemory) {
+  auto p = load_profile("shm");
+  EXPECT_EQ(p.name, "shm");
+  EXPECT_EQ(p.kind, NetworkProfile::Kind::loopback);
+  EXPECT_TRUE(p.shared_memory);
+  EXPECT_FALSE(load_profile("loopback").shared_memory);
+  EXPECT_TRUE(parse_profile("kind: loopback\nshared_memory: true\n", "s.yaml").shared_memory);
+  EXPECT_ERROR_HAS(parse_profile("kind: lan\ninterface: lo\ndiscovery: multicast\nshared_memory: true\n", "l.yaml"),
+                   "l.yaml: shared_memory is for processes of one host");
 }
 
 TEST(NetworkProfile, DiscoveryServer) {

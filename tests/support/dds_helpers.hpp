@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdlib>
 #include <condition_variable>
 #include <mutex>
 #include <vector>
@@ -21,11 +22,14 @@ inline int fresh_domain(int base) {
   return base + next++;
 }
 
+// The loopback profile, or the built-in profile $SWARM_TEST_NETWORK names (contract_shm runs
+// the contract tests on "shm").
 inline dds::ParticipantOptions options(dds::Backend b, int domain, const char* name = "test") {
   dds::ParticipantOptions o;
   o.backend = b;
   o.domain_id = domain;
   o.name = name;
+  if (const char* n = std::getenv("SWARM_TEST_NETWORK"); n && *n) o.network = dds::load_profile(n);
   return o;
 }
 

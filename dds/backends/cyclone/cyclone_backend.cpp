@@ -5,6 +5,7 @@
 // Network: each domain is created in code from the profile (dds_create_domain with an XML
 // string), never from CYCLONEDDS_URI. Cyclone headers stay in this file.
 #include <dds/dds.h>
+#include <spdlog/spdlog.h>
 #include <dds/ddsi/ddsi_serdata.h>
 #include <dds/ddsi/ddsi_sertype.h>
 #include <dds/ddsi/q_radmin.h>
@@ -563,11 +564,27 @@ class CycloneReader final : public Reader {
   dds_entity_t reader_ = 0;
 };
 
+// The shm profile on Cyclone DDS: loopback UDP. Cyclone 0.10's shared memory (iceoryx, with
+// the RouDi daemon) carries a custom sertype's samples only as loaned iceoryx chunks with
+// serdata ops of its own (plain dds_writecdr() on such a writer delivers nothing to readers
+// reached through iceoryx), 0.10.2 never frees the chunks of an unknown writer (fixed in
+// 0.10.5), and that path matches readers by topic and type alone, not partitions, which the
+// teams' isolation relies on. Said once per process.
+constexpr const char* kNoSharedMemory =
+    " (shared memory: not on Cyclone DDS 0.10 for this layer's generic type; loopback UDP)";
+
 class CycloneParticipant final : public Participant {
  public:
   CycloneParticipant(const ParticipantOptions& o, const std::string& user_data, PeerListener& peers)
       : options_(o), config_(domain_config(o)), peers_(peers) {
     DomainRegistry::get().acquire(o.domain_id, config_, o.network.name);
+    if (o.network.shared_memory) {
+      static std::once_flag said;
+      std::call_once(said, [] {
+        spdlog::info("network profile shm: Cyclone DDS 0.10 stays on loopback UDP: its shared memory (iceoryx) "
+                     "carries this layer's generic type only as loaned chunks, and not by partition");
+      });
+    }
     QosHolder q;
     dds_qset_entity_name(q.q, o.name.c_str());
     dds_qset_userdata(q.q, user_data.data(), user_data.size());
@@ -601,8 +618,8 @@ class CycloneParticipant final : public Participant {
   std::string describe() const override {
     const auto& n = options_.network;
     std::string iface = n.kind == NetworkProfile::Kind::loopback ? "lo" : n.interface_name;
-    return fmt::format("Cyclone DDS, domain {}, profile {}, interface {} ({}), security {}, config {}",
-                       options_.domain_id, n.name, iface, interface_ipv4(iface),
+    return fmt::format("Cyclone DDS, domain {}, profile {}{}, interface {} ({}), security {}, config {}",
+                       options_.domain_id, n.name, n.shared_memory ? kNoSharedMemory : "", iface, interface_ipv4(iface),
                        options_.security.enabled() ? options_.security.folder : "off", config_);
   }
 

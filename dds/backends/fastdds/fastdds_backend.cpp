@@ -20,6 +20,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include <algorithm>
@@ -42,6 +43,8 @@ using eprosima::fastrtps::rtps::Locator_t;
 
 // Samples larger than this are not preallocated in the histories.
 constexpr std::uint32_t kPreallocateLimitBytes = 64 * 1024;
+// The shm profile's segment per participant (memory is touched only as it is used).
+constexpr std::uint32_t kShmSegmentBytes = 8 * 1024 * 1024;
 
 struct RawSample {
   std::vector<std::uint8_t> bytes;
@@ -172,6 +175,16 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, std::str
                             : interface_ipv4(o.network.interface_name);
   udp->interfaceWhiteList.push_back(address);
   pq.transport().user_transports.push_back(udp);
+  if (o.network.shared_memory) {
+    // Same host: Fast DDS announces an SHM locator beside the UDP one and, for a peer of this
+    // host, keeps only the SHM one (the first discovery message goes to the UDP initial peers;
+    // peers of other vendors or hosts drop SHM locators and stay on UDP). One segment per
+    // participant: large enough for a few camera frames in flight (with the 512 KiB default a
+    // 1 MB sample loses fragments and waits for repairs).
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(kShmSegmentBytes);
+    pq.transport().user_transports.push_back(shm);
+  }
   // Explicit unicast locators on the one address: no default (all-interface) locators.
   b.metatrafficUnicastLocatorList.push_back(udp_locator(address));
   wp.default_unicast_locator_list.push_back(udp_locator(address));
@@ -461,8 +474,11 @@ class FastParticipant final : public Participant {
     if (!options_.network.discovery_server.empty())
       server = fmt::format(", discovery {} {}:{}", options_.discovery_server ? "SERVER on" : "client of server",
                            options_.network.discovery_server, options_.network.discovery_server_port);
-    return fmt::format("Fast DDS, domain {}, profile {}{}, security {}, metatraffic {}, user {}, initial peers {} (x{} ids)",
+    return fmt::format("Fast DDS, domain {}, profile {}{}{}, security {}, metatraffic {}, user {}, initial peers {} (x{} ids)",
                        options_.domain_id, options_.network.name, server,
+                       options_.network.shared_memory
+                           ? fmt::format(", shared memory (SHM transport, {} MiB segment) with UDP", kShmSegmentBytes >> 20)
+                           : "",
                        options_.security.enabled() ? options_.security.folder : "off",
                        locators_text(q.wire_protocol().builtin.metatrafficUnicastLocatorList),
                        locators_text(q.wire_protocol().default_unicast_locator_list),

@@ -21,13 +21,19 @@ struct NetworkProfile {
   std::string discovery_server;
   int discovery_server_port = 11811;
   int max_participants_per_host = 128;  // discovery probes this many participant ids per peer
+  // loopback only ("shm", or `shared_memory: true`): samples between processes of this host
+  // travel through shared memory where the vendor can (Fast DDS: its SHM transport, with
+  // discovery still starting on 127.0.0.1), else on loopback UDP, said once in the log
+  // (Cyclone DDS 0.10: see the backend).
+  bool shared_memory = false;
   std::string source = "built-in";      // the file it was read from, for messages
 };
 
-// The built-in default.
+// The built-in default, and the built-in same-host profile "shm" (loopback + shared memory).
 NetworkProfile loopback_profile();
+NetworkProfile shm_profile();
 
-// `name_or_path` is "loopback", a file path ending in .yaml/.yml, or the name of a file
+// `name_or_path` is "loopback", "shm", a file path ending in .yaml/.yml, or the name of a file
 // NAME.yaml in one of `search_dirs`. Throws swarm::Error naming the file, line and field.
 NetworkProfile load_profile(const std::string& name_or_path,
                             const std::vector<std::string>& search_dirs = {});
