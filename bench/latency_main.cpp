@@ -370,7 +370,7 @@ class LatencyTable {
                 "separate processes, pong answers from its data callback;\n"
                 "%d round trips per pair after %d warm-up. Figures in microseconds.\n\n",
                 samples, warmup);
-    std::printf("%-36s %10s %10s %10s %6s\n", "pair (ping -> pong)", "median", "p99", "mean", "lost");
+    std::printf("%-40s %10s %10s %10s %6s\n", "pair (ping -> pong)", "median", "p99", "mean", "lost");
   }
 
   void run_pair(const std::string& name, Pinger& p, const std::vector<std::string>& pong_args) {
@@ -389,8 +389,8 @@ class LatencyTable {
       s.lost = -1;
     }
     stop(child);
-    if (s.lost < 0) std::printf("%-36s %s\n", name.c_str(), "did not match within 15 s");
-    else std::printf("%-36s %10.1f %10.1f %10.1f %6d\n", name.c_str(), s.median, s.p99, s.mean, s.lost);
+    if (s.lost < 0) std::printf("%-40s %s\n", name.c_str(), "did not match within 15 s");
+    else std::printf("%-40s %10.1f %10.1f %10.1f %6d\n", name.c_str(), s.median, s.p99, s.mean, s.lost);
     std::fflush(stdout);
     rows_.push_back({name, s});
   }
