@@ -42,6 +42,7 @@
 #include "replay_compare.hpp"
 #include "process.hpp"
 #include "sim_bench.hpp"
+#include "frames.hpp"
 #include "throughput.hpp"
 
 extern char** environ;
@@ -487,8 +488,10 @@ int run_pong(const std::string& kind, int arg, const std::string& backend) {
 struct Commands {
   std::string log_level = "warn";
   CLI::App *latency = nullptr, *sim = nullptr, *perception = nullptr, *compare = nullptr, *pong = nullptr,
-           *throughput = nullptr;
-  int throughput_samples = 20000, throughput_domain = 212, sink_size = 16, sink_expected = 0;
+           *throughput = nullptr, *frames = nullptr;
+  int frame_count = 90, frames_domain = 213;
+  std::string frame_size;
+  int throughput_samples = 20000, throughput_domain = 212, sink_expected = 0;
   std::string sink_result;
   int samples = 10000, warmup = 500, domain = 200;
   std::vector<std::string> profiles{"loopback", "shm"};
@@ -521,6 +524,14 @@ struct Commands {
     throughput->add_option("--domain", throughput_domain, "first DDS domain id used (one per pair, 10 in all)")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 10}));
+    frames = app.add_subcommand("frames", "camera frames (640x480, 1280x720) at 30 Hz per vendor and network profile: "
+                                          "publication-to-callback latency, frames lost");
+    frames->add_option("--frames", frame_count, "frames per row (30 a second)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::Range<int>{1, 100000}));
+    frames->add_option("--domain", frames_domain, "first DDS domain id used (one per row, 8 in all)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 8}));
     sim = app.add_subcommand("sim", "simulation core steps/s (3v3, 10v10, 50v50) and lockstep ticks/s over DDS");
     sim->add_option("--scenario", scenario_file, "scenario file")->capture_default_str();
     sim->add_option("--steps", sim_steps, "in-process steps per team size")->capture_default_str();
@@ -541,7 +552,7 @@ struct Commands {
     pong->add_option("arg", arg)->required();
     pong->add_option("--backend", backend);
     pong->add_option("--network", g_network);
-    pong->add_option("--size", sink_size);
+    pong->add_option("--size", frame_size);
     pong->add_option("--expected", sink_expected);
     pong->add_option("--result", sink_result);
     app.require_subcommand(1);
@@ -553,7 +564,14 @@ struct Commands {
     if (*perception) return swarm::bench::run_perception_bench(swarm::data::find(perception_config), perception_frames, perception_domain);
     if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
     if (*throughput) return swarm::bench::run_throughput(throughput_samples, throughput_domain);
-    if (*pong && kind == "sink") return swarm::bench::run_sink(backend, arg, sink_size, sink_expected, sink_result);
+    if (*frames) return swarm::bench::run_frames(frame_count, frames_domain);
+    if (*pong && kind == "frames") {
+      int w = 0, h = 0;
+      if (std::sscanf(frame_size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0)
+        throw swarm::Error("--size: expected WIDTHxHEIGHT, got '" + frame_size + "'");
+      return swarm::bench::run_frame_source(backend, g_network, arg, w, h, sink_expected);
+    }
+    if (*pong && kind == "sink") return swarm::bench::run_sink(backend, arg, std::stoi(frame_size), sink_expected, sink_result);
     if (*pong) return run_pong(kind, arg, backend);
     return run_latency(samples, warmup, domain, profiles);
   }

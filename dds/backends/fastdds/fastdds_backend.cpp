@@ -46,8 +46,12 @@ constexpr std::uint32_t kPreallocateLimitBytes = 64 * 1024;
 // The shm profile's segment per participant (memory is touched only as it is used).
 constexpr std::uint32_t kShmSegmentBytes = 8 * 1024 * 1024;
 
+// A sample as encoded bytes: `bytes` owned (what a reader takes), or, on the write path,
+// `out`, the caller's bytes, serialized straight into Fast DDS's payload (no copy of ours).
 struct RawSample {
   std::vector<std::uint8_t> bytes;
+  std::span<const std::uint8_t> out;
+  std::span<const std::uint8_t> view() const { return out.empty() ? std::span<const std::uint8_t>(bytes) : out; }
 };
 
 class RawType final : public fdds::TopicDataType {
@@ -59,7 +63,7 @@ class RawType final : public fdds::TopicDataType {
   }
 
   bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    const auto& b = static_cast<RawSample*>(data)->bytes;
+    const auto b = static_cast<RawSample*>(data)->view();
     if (b.size() < 4 || b.size() > payload->max_size) return false;
     std::memcpy(payload->data, b.data(), b.size());
     payload->length = static_cast<std::uint32_t>(b.size());
@@ -72,7 +76,7 @@ class RawType final : public fdds::TopicDataType {
     return true;
   }
   std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    auto n = static_cast<std::uint32_t>(static_cast<RawSample*>(data)->bytes.size());
+    auto n = static_cast<std::uint32_t>(static_cast<RawSample*>(data)->view().size());
     return [n] { return n; };
   }
   void* createData() override { return new RawSample; }
@@ -80,7 +84,7 @@ class RawType final : public fdds::TopicDataType {
   bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) override {
     if (!support_.keyed) return false;
     msg::KeyHash k{};
-    if (!support_.key_hash(static_cast<RawSample*>(data)->bytes, k).empty()) return false;
+    if (!support_.key_hash(static_cast<RawSample*>(data)->view(), k).empty()) return false;
     std::memcpy(handle->value, k.data(), k.size());
     return true;
   }
@@ -284,8 +288,8 @@ class FastWriter final : public Writer, public fdds::DataWriterListener {
   }
 
   std::string write(std::span<const std::uint8_t> cdr) override {
-    thread_local RawSample sample;
-    sample.bytes.assign(cdr.begin(), cdr.end());
+    RawSample sample;
+    sample.out = cdr;  // Fast DDS serializes (copies) it during write()
     if (!writer_->write(&sample)) return "Fast DDS refused the sample (history full or too large)";
     return {};
   }
