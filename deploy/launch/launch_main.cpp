@@ -145,6 +145,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(swarm::cli::in_range(swarm::limits::kDomainId));
   app.add_flag("--realtime", overrides.realtime, "real time instead of lockstep (overrides the manifest)");
+  app.add_option("--network", overrides.network,
+                 "one host: every process's network profile, loopback or shm (overrides the manifest; a fleet "
+                 "host uses its fleet's)")
+      ->check(CLI::IsMember({"loopback", "shm"}));
   app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)")
       ->check(swarm::cli::in_range(swarm::limits::kSpeed));
   app.add_flag("--record", overrides.record, "record every topic into the run folder (swarm record -a)");

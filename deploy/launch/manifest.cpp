@@ -47,6 +47,7 @@ Manifest load_manifest(const std::string& path) {
   m.decision_period_s = f.number_or("decision_period_s", m.decision_period_s, limits::kDecisionPeriodS);
   m.record = f.boolean_or("record", m.record);
   m.view_port = f.integer_or("view_port", m.view_port, limits::kPort);
+  m.network = f.choice_or("network", m.network, {"loopback", "shm"});
   m.perception = f.boolean_or("perception", m.perception);
   if (auto list = f.find("onboard_perception"))
     for (const auto& v : list->items("a list of vehicle ids")) {

@@ -71,6 +71,9 @@ class Builder {
       plan_.files.push_back({profile, profile_yaml(host_profile(*fleet_, *host_))});
       net_ = {"--network", profile};
       common_.insert(common_.end(), net_.begin(), net_.end());
+    } else if (m_.network != "loopback") {
+      net_ = {"--network", m_.network};
+      common_.insert(common_.end(), net_.begin(), net_.end());
     }
   }
 
@@ -88,7 +91,8 @@ class Builder {
       if (t->model.empty() || !runs_here(Kind::center, 0, team)) continue;
       Args args{"center", "--team", team, "--model", t->model, "--backend", m_.backend, "--domain", domain(),
                 "--log-level", o_.log_level};
-      if (fleet_) args = with(with(args, {"--partition", partition(team == "red")}), net_);
+      if (fleet_) args = with(args, {"--partition", partition(team == "red")});
+      args = with(args, net_);
       add("center-" + team, secure(args, "center-" + team), false);
     }
   }
@@ -220,6 +224,7 @@ void apply_overrides(Manifest& m, const Overrides& o) {
   if (o.view_port > 0) m.view_port = o.view_port;
   if (o.realtime) m.lockstep = false;
   if (o.speed > 0) m.speed = o.speed;
+  if (!o.network.empty()) m.network = o.network;
 }
 
 std::string run_name(const Manifest& m, const Fleet* fleet, const FleetHost* host) {
@@ -228,6 +233,10 @@ std::string run_name(const Manifest& m, const Fleet* fleet, const FleetHost* hos
 
 Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, const PlanOptions& o) {
   if (fleet && !host) throw Error("make_plan: a fleet needs the host to plan for");
+  if (fleet && m.network != "loopback")
+    throw Error(fmt::format("{}: its manifest asks for network {}, which is for one host; a fleet's hosts use the "
+                            "fleet's network",
+                            fleet->source, m.network));
   if (fleet) check_fleet(m, *fleet, *host);
   Plan plan;
   plan.manifest = m;

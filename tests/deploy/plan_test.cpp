@@ -118,6 +118,21 @@ TEST(Plan, RecordRunsTheRecorderIntoTheRunFolderBeforeTheBridge) {
   EXPECT_EQ(p.processes[8].name, "bridge");
 }
 
+TEST(Plan, TheShmProfileReachesEveryProcess) {
+  auto m = manifest("deploy/manifests/3v3-pfsm.yaml");
+  EXPECT_EQ(m.network, "loopback");
+  for (const auto& q : plan_of(m).processes) EXPECT_EQ(flag(q, "--network"), "(none)") << q.name;
+  Overrides o;
+  o.network = "shm";
+  apply_overrides(m, o);
+  auto p = plan_of(m);
+  ASSERT_FALSE(p.processes.empty());
+  for (const auto& q : p.processes) EXPECT_EQ(flag(q, "--network"), "shm") << q.name;
+  swarm::test::TempDir d;
+  std::ofstream(d.file("m.yaml")) << "name: x\nnetwork: ethernet\n";
+  EXPECT_ERROR_HAS(load_manifest(d.file("m.yaml")), "field 'network'");
+}
+
 TEST(Plan, ViewRunsSwarmViewOnItsPortBeforeTheBridge) {
   auto m = manifest("deploy/manifests/3v3.yaml");
   Overrides o;

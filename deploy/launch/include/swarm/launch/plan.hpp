@@ -27,6 +27,7 @@ struct Overrides {
   int view_port = 0;      // > 0: swarm view on this port
   bool realtime = false;  // true: real time instead of lockstep
   double speed = 0;       // real time: sim seconds per wall second
+  std::string network;    // loopback or shm (one host)
 };
 
 // The one place where the flags change a manifest.
