@@ -55,7 +55,10 @@ install(TARGETS ${SWARM_SDK_TARGETS} EXPORT swarmTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev)
 foreach(t ${SWARM_SDK_TARGETS})
   get_target_property(include_dir ${t} SWARM_PUBLIC_INCLUDE)
-  install(DIRECTORY ${include_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+  # (agent/include also holds the headers of two libraries the SDK does not export: the
+  # in-process match runner and the match statistics)
+  install(DIRECTORY ${include_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
+          PATTERN "match.hpp" EXCLUDE PATTERN "stats.hpp" EXCLUDE)
 endforeach()
 install(EXPORT swarmTargets NAMESPACE swarm:: DESTINATION ${SWARM_CMAKE_DIR} COMPONENT dev)
 include(CMakePackageConfigHelpers)
