@@ -26,7 +26,7 @@ steps=200  # 20 s of match at 10 Hz
 ticks() { for p in "$@"; do awk '{print $14 + $15}' "/proc/$p/stat" 2>/dev/null; done | awk '{s += $1} END {print s + 0}'; }
 for n in $sizes; do
   run=$(mktemp -d)
-  domain=$((190 + n))
+  domain=$((n <= 40 ? 190 + n : 100 + n))  # (domain ids stop at 230)
   load=$(cut -d' ' -f1-3 /proc/loadavg)
   "$bin/swarm-launch" deploy/manifests/3v3.yaml --realtime --team-size "$n" --decision-period 0.1 --matches 1 \
     --scenario tests/agent/no-hits.yaml --max-steps $steps --domain $domain --run-dir "$run" --log-level info \
