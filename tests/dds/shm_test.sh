@@ -3,7 +3,7 @@
 # through shared memory (its segments appear in /dev/shm, owned by our processes); every UDP
 # socket of ours is on 127.0.0.1 (discovery starts there); a talker killed with kill -9 in the
 # middle of writing leaves nothing that stops the next run, started right after, from talking
-# at once; a Cyclone DDS listener on the shm profile hears a Fast DDS talker over loopback UDP
+# at once (and `fastdds shm clean` removes the segment it left); a Cyclone DDS listener on the shm profile hears a Fast DDS talker over loopback UDP
 # and says why.
 # Usage: shm_test.sh BIN_DIR SOURCE_DIR
 set -u
@@ -25,6 +25,7 @@ off=$(ss -uanp 2> /dev/null | grep "pid=$talker," | grep -vc "127.0.0.1:")
 [[ $off -eq 0 ]]
 check "every UDP socket of the talker is on 127.0.0.1 ($off elsewhere)" $?
 # kill -9 while it writes at 200 Hz, then a new pair at once.
+dead_segments=$(grep -o "/dev/shm/fastrtps_[0-9a-f]*$" "/proc/$talker/maps" | sort -u)
 kill -9 "$talker"
 wait "$talker" 2> /dev/null
 talker=
@@ -40,6 +41,15 @@ expect 0 "Cyclone DDS 0.10 stays on loopback UDP" -- "$bin/swarm-echo" swarm/moc
 kill "$talker2" 2> /dev/null
 wait "$talker2" 2> /dev/null
 talker2=
+
+# What the killed talker left in /dev/shm: Fast DDS's own tool removes it (fastdds-tools).
+if command -v fastdds > /dev/null; then
+  timeout 30 fastdds shm clean > "$run/clean.out" 2>&1
+  left=0
+  for f in $dead_segments; do [[ -e $f ]] && left=$((left + 1)); done
+  [[ -n $dead_segments && $left -eq 0 ]]
+  check "fastdds shm clean removes the killed talker's segment ($(wc -w <<< "$dead_segments") mapped, $left left)" $?
+fi
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]
