@@ -21,12 +21,15 @@ const char* env_dir() {
   return d && *d ? d : nullptr;
 }
 
-// <the running program's folder>/../share/swarm, whether it exists or not.
-fs::path installed_dir() {
-  std::error_code ec;
-  auto exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {};
-  return (exe.parent_path().parent_path() / "share" / "swarm").lexically_normal();
+// <the running program's folder>/../share/swarm, whether it exists or not; read once (the
+// program does not move while it runs).
+const fs::path& installed_dir() {
+  static const fs::path dir = [] {
+    std::error_code ec;
+    auto exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : (exe.parent_path().parent_path() / "share" / "swarm").lexically_normal();
+  }();
+  return dir;
 }
 
 }  // namespace
@@ -35,7 +38,7 @@ std::vector<fs::path> search_dirs() {
   std::vector<fs::path> dirs;
   if (const char* d = env_dir()) dirs.emplace_back(d);
   std::error_code ec;
-  if (auto d = installed_dir(); !d.empty() && fs::is_directory(d, ec)) dirs.push_back(d);
+  if (const auto& d = installed_dir(); !d.empty() && fs::is_directory(d, ec)) dirs.push_back(d);
   return dirs;
 }
 
@@ -54,7 +57,7 @@ std::string find(const std::string& name, const std::string& beside) {
 
 std::string search_text() {
   const char* env = env_dir();
-  auto installed = installed_dir();
+  const auto& installed = installed_dir();
   return fmt::format("the working directory, then $SWARM_DATA_DIR ({}), then {}", env ? env : "unset",
                      installed.empty() ? std::string("<prefix>/share/swarm") : installed.string());
 }

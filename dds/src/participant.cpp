@@ -106,10 +106,12 @@ class ParticipantCore final : public backend::PeerListener {
     std::unique_lock lock(peers_m_);
     if (e.gone) {
       peers_.erase(e.prefix);
+      count_incompatible();
       return;
     }
     auto p = parse_announcement(e);
     auto [it, fresh] = peers_.insert_or_assign(e.prefix, p);
+    count_incompatible();
     const bool warn = !p.compatible && warned_.insert(e.prefix).second;  // (once, even if it changes its QoS)
     lock.unlock();
     if (warn)
@@ -123,7 +125,9 @@ class ParticipantCore final : public backend::PeerListener {
                     prefix_text(p.prefix));
   }
 
+  // Every sample asks: without a peer of another build (the usual case) no lock is taken.
   bool refused(const GuidPrefix& g) const {
+    if (incompatible_.load(std::memory_order_acquire) == 0) return false;
     std::shared_lock lock(peers_m_);
     auto it = peers_.find(g);
     return it != peers_.end() && !it->second.compatible;
@@ -181,8 +185,16 @@ class ParticipantCore final : public backend::PeerListener {
  private:
   std::mutex m_;
   std::function<void(const Event&)> handler_;
+  // (under peers_m_, held for writing)
+  void count_incompatible() {
+    int n = 0;
+    for (const auto& [g, p] : peers_) n += !p.compatible;
+    incompatible_.store(n, std::memory_order_release);
+  }
+
   mutable std::shared_mutex peers_m_;
   std::map<GuidPrefix, Peer> peers_;
+  std::atomic<int> incompatible_{0};  // peers_ with another IDL
   std::set<GuidPrefix> warned_;  // (under peers_m_'s writers: on_peer is the only one)
 };
 

@@ -3,7 +3,8 @@
 // commands for vehicles 1..12, in the default and both team partitions, every 20 ms, for
 // --duration seconds. tests/dds/idl_mismatch_test.sh runs it beside a match.
 #include <chrono>
-#include <thread>
+#include <condition_variable>
+#include <mutex>
 
 #include <spdlog/spdlog.h>
 
@@ -34,8 +35,12 @@ int main(int argc, char** argv) {
       commands.push_back(p.writer<swarm::msg::VelocityCommand>(topic::kVelocityCmd, eo));
     }
     spdlog::info("idl-probe: announcing IDL {}, writing forged clocks and commands for {} s", idl, duration_s);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(duration_s));
     std::uint64_t written = 0;
+    std::mutex m;
+    std::condition_variable pace;  // (nobody notifies it: a timer of 20 ms per round, up to `end`)
+    auto next = std::chrono::steady_clock::now();
     while (std::chrono::steady_clock::now() < end && !swarm::cli::g_stop) {
       swarm::msg::SimClock c{};
       c.tick = 999999;
@@ -49,7 +54,9 @@ int main(int argc, char** argv) {
           v.fires_total = 1000;
           written += w.write(v);
         }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      next += std::chrono::milliseconds(20);
+      std::unique_lock lock(m);
+      pace.wait_until(lock, std::min(next, end), [] { return swarm::cli::g_stop.load(); });
     }
     std::printf("idl-probe: %llu samples written\n", static_cast<unsigned long long>(written));
     return 0;
