@@ -7,7 +7,12 @@ swarm_library(cc SOURCES src/config.cpp src/network.cpp src/ppo.cpp src/reward.c
                        src/rollout.cpp)
 target_link_libraries(swarm_cc PUBLIC swarm::match swarm::msg torch PRIVATE swarm::core fmt::fmt yaml-cpp)
 
-swarm_command(train COMPONENT center SOURCES node/train_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
+# Distributed training over the DDS layer (swarm train --workers, swarm rollout).
+swarm_library(cc_dist SOURCES src/distributed.cpp)
+target_link_libraries(swarm_cc_dist PUBLIC swarm::cc swarm::dds PRIVATE swarm::core spdlog::spdlog fmt::fmt)
+
+swarm_command(train COMPONENT center SOURCES node/train_main.cpp LIBS swarm::cc swarm::cc_dist swarm::cli spdlog::spdlog fmt::fmt)
+swarm_command(rollout COMPONENT center SOURCES node/rollout_main.cpp LIBS swarm::cc swarm::cc_dist swarm::cli spdlog::spdlog fmt::fmt)
 swarm_command(center COMPONENT center SOURCES node/center_main.cpp LIBS swarm::cc swarm::cli spdlog::spdlog fmt::fmt)
 swarm_command(eval COMPONENT center SOURCES node/eval_main.cpp LIBS swarm::cc swarm::cli swarm::launch spdlog::spdlog fmt::fmt)
 # `swarm play` (agent/node/play.cpp) with this folder's in-process networks (a build without

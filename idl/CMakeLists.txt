@@ -2,7 +2,7 @@
 # (swarm::msg, no DDS), and the vendors' generated code for the drift tests and the
 # latency benchmark's vendor baselines (the DDS layer itself is in dds/).
 
-set(SWARM_IDL_FILES Common Sensing Command Agent World Camera)
+set(SWARM_IDL_FILES Common Sensing Command Agent World Camera Training)
 set(SWARM_IDL_PATHS)
 foreach(f ${SWARM_IDL_FILES})
   list(APPEND SWARM_IDL_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/msg/${f}.idl)

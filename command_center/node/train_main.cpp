@@ -6,9 +6,12 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <memory>
 
-#include "swarm/cli/scenario_flags.hpp"
+#include "swarm/cc/distributed.hpp"
 #include "swarm/cc/trainer.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
@@ -17,7 +20,9 @@ namespace {
 
 struct Options {
   std::string config_file, out = "runs/model.pt", log_file, linear_out, model_out, log_level = "info";
-  int episodes = 0, threads = 0, matches = 0;
+  int episodes = 0, threads = 0, matches = 0, workers = 0;
+  double worker_timeout_s = 5, wait_s = 120;
+  swarm::cli::DdsFlags dds;
   std::vector<int> sizes;
   std::uint64_t seed = 0;
   bool resume = false, linear = false;
@@ -38,7 +43,18 @@ struct Options {
     app.add_flag("--linear", linear, "train PFSM-RL's linear policy instead of the network");
     app.add_option("--export-model", model_out, "also write the network alone (no optimiser state: smaller) at the end");
     app.add_option("--export-linear", linear_out, "with --linear: also write the policy for `swarm agent --policy`");
+    app.add_option("--workers", workers,
+                   "play the matches on rollout workers (`swarm rollout`, on this host or others) over DDS: wait for "
+                   "this many before the first episode (0: in process)")
+        ->check(swarm::cli::in_range(swarm::limits::kWorkers));
+    app.add_option("--worker-timeout", worker_timeout_s, "with --workers: seconds without a heartbeat after which a worker is dead")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kWorkerTimeoutS));
+    app.add_option("--wait", wait_s, "with --workers: seconds to wait for the first workers, or for any when none is left")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kDurationS));
     scenario.add(app);
+    swarm::cli::add_dds_flags(app, dds);
     swarm::cli::add_log_flag(app, log_level);
   }
 };
@@ -90,6 +106,27 @@ void log_episode(std::ofstream& csv, const swarm::cc::EpisodeLog& e, int episode
   std::fflush(stderr);
 }
 
+// With --workers: per worker its rate in this episode (decisions per second of its own
+// rollout time) and the model version it holds, the total, and what was dropped.
+void log_workers(const swarm::cc::RemoteRollout& remote, const swarm::cc::EpisodeLog& e,
+                 std::map<std::uint64_t, std::pair<std::uint64_t, double>>& last) {
+  std::string per;
+  double total = 0;
+  for (const auto& w : remote.workers()) {
+    if (w.refused) continue;
+    auto& [d0, s0] = last[w.id];
+    const double rate = w.rollout_s > s0 ? static_cast<double>(w.decisions - d0) / (w.rollout_s - s0) : 0;
+    d0 = w.decisions;
+    s0 = w.rollout_s;
+    total += rate;
+    per += fmt::format("{}{} {:.0f}/s (v{}, lag {}{})", per.empty() ? "" : ", ", w.name, rate, w.model_version,
+                       static_cast<int>(e.episode) - static_cast<int>(w.model_version), w.alive ? "" : ", dead");
+  }
+  spdlog::info("episode {}: {} decisions in {:.2f} s of rollout ({:.0f}/s); workers: {}; sum of their rates {:.0f}/s; "
+               "stale trajectories dropped {}, orders reassigned {}",
+               e.episode, e.decisions, e.rollout_seconds, e.decisions_per_s(), per, total, remote.stale(), remote.reassigned());
+}
+
 // --export-model and --export-linear.
 void export_results(const Options& o, swarm::cc::Trainer& trainer) {
   if (!o.model_out.empty()) {
@@ -114,16 +151,41 @@ int run(Options& o) {
   if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty()) swarm::cli::make_output_dir(dir.string(), "-o");
   auto csv = open_log(o);
   swarm::cc::Trainer trainer(config, s);
+  std::unique_ptr<swarm::cc::RemoteRollout> remote;
+  if (o.workers > 0) {
+    if (config.es.population > 0) throw swarm::Error(path + ": es: the evolution strategy trains in process only (no --workers)");
+    swarm::cc::LearnerOptions lo;
+    lo.workers = o.workers;
+    lo.worker_timeout_s = o.worker_timeout_s;
+    lo.wait_s = o.wait_s;
+    remote = std::make_unique<swarm::cc::RemoteRollout>(config, s, o.dds.options("swarm-train"), lo);
+    spdlog::info("learner: {}", remote->describe());
+    trainer.set_rollout_source([&](const swarm::cc::EpisodePlan& plan, swarm::cc::PolicyNet&) {
+      return remote->play(plan, trainer.ppo().model_bytes(plan.episode), &swarm::cli::g_stop);
+    });
+  }
   spdlog::info("training {} ({}), {} episodes of {} matches, sizes {}, {} threads, against {}; checkpoint {}",
                config.linear ? "the linear policy (pfsm-rl)" : "the compound network (pfsm-drl)", path, config.episodes,
                config.matches_per_episode, fmt::join(config.team_sizes, ","), config.threads, config.enemy, o.out);
   swarm::cli::install_signal_handlers();
   double total_s = 0;
-  trainer.run(o.out, o.resume, [&](const swarm::cc::EpisodeLog& e) {
-    total_s += e.seconds;
-    log_episode(csv, e, config.episodes, total_s);
-  }, &swarm::cli::g_stop);
+  std::map<std::uint64_t, std::pair<std::uint64_t, double>> last;  // per worker: decisions, rollout seconds
+  try {
+    trainer.run(o.out, o.resume, [&](const swarm::cc::EpisodeLog& e) {
+      total_s += e.seconds;
+      log_episode(csv, e, config.episodes, total_s);
+      if (remote) log_workers(*remote, e, last);
+    }, &swarm::cli::g_stop);
+  } catch (const swarm::Error& e) {
+    if (!remote) throw;
+    // The workers' side failed (none came, all died, Ctrl-C while waiting): the checkpoint
+    // holds every finished episode.
+    std::fprintf(stderr, "\n");
+    spdlog::error("{}; the checkpoint {} holds {} episode(s): continue with --resume", e.what(), o.out, trainer.next_episode());
+    return swarm::cli::kExitFailed;
+  }
   std::fprintf(stderr, "\n");
+  if (remote) remote->finish();
   if (swarm::cli::g_stop) spdlog::warn("stopped at episode {}; continue with --resume", trainer.next_episode());
   export_results(o, trainer);
   spdlog::info("{} episodes in {:.0f} s; model {}, log {}", trainer.next_episode(), total_s, o.out, o.log_file);
@@ -133,7 +195,7 @@ int run(Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Trains the network that serves P (PPO, in process, against the FSM enemy).", "swarm train"};
+  CLI::App app{"Trains the network that serves P (PPO against the FSM enemy; matches in process, or on rollout workers with --workers).", "swarm train"};
   Options o;
   o.add(app);
   return swarm::cli::run(app, argc, argv, [&] { return run(o); });

@@ -195,18 +195,35 @@ void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng)
   std::filesystem::rename(tmp, path);
 }
 
-void Ppo::save_model(const std::string& path, int episode) const {
-  torch::serialize::OutputArchive ar, net;
-  net_->save(net);
-  ar.write("net", net);
-  write_network(ar, config_.network, config_.linear);
+namespace {
+torch::serialize::OutputArchive model_archive(const PolicyNet& net, const NetworkConfig& n, bool linear, int episode) {
+  torch::serialize::OutputArchive ar, archive;
+  net->save(archive);
+  ar.write("net", archive);
+  write_network(ar, n, linear);
   ar.write("episode", scalar(episode));
+  return ar;
+}
+}  // namespace
+
+void Ppo::save_model(const std::string& path, int episode) const {
+  auto ar = model_archive(net_, config_.network, config_.linear, episode);
   auto tmp = path + ".tmp";
   guarded(path, "write the model", [&] {
     ar.save_to(tmp);
     return 0;
   });
   std::filesystem::rename(tmp, path);
+}
+
+std::string Ppo::model_bytes(int episode) const {
+  auto ar = model_archive(net_, config_.network, config_.linear, episode);
+  std::string out;
+  ar.save_to([&](const void* data, std::size_t n) {
+    out.append(static_cast<const char*>(data), n);
+    return n;
+  });
+  return out;
 }
 
 int Ppo::load(const std::string& path, std::mt19937_64& rng) {
@@ -236,18 +253,19 @@ int Ppo::load(const std::string& path, std::mt19937_64& rng) {
   });
 }
 
-LoadedModel load_model(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: no such model file", path));
-  return guarded(path, "read the model", [&] {
+namespace {
+// The model in `ar` once `load` filled it; `source` names it in errors.
+template <class Load>
+LoadedModel read_model(const std::string& source, Load&& load) {
+  return guarded(source, "read the model", [&] {
     torch::serialize::InputArchive ar, net;
-    ar.load_from(path);
+    load(ar);
     auto [n, linear] = read_network(ar);
     LoadedModel m;
     try {
       m.net = PolicyNet(n, linear);
     } catch (const Error& e) {  // a network this build cannot make (a direct path of another width)
-      throw Error(fmt::format("{}: {}", path, e.what()));
+      throw Error(fmt::format("{}: {}", source, e.what()));
     }
     ar.read("net", net);
     m.net->load(net);
@@ -255,10 +273,21 @@ LoadedModel load_model(const std::string& path) {
     // A diverged or damaged model would serve P that every agent rejects: refused here.
     for (const auto& p : m.net->named_parameters())
       if (!torch::isfinite(p.value()).all().item<bool>())
-        throw Error(fmt::format("{}: parameter '{}' holds NaN or Inf (a diverged or damaged model)", path, p.key()));
+        throw Error(fmt::format("{}: parameter '{}' holds NaN or Inf (a diverged or damaged model)", source, p.key()));
     m.version = static_cast<std::uint32_t>(read_scalar(ar, "episode"));
     return m;
   });
+}
+}  // namespace
+
+LoadedModel load_model(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: no such model file", path));
+  return read_model(path, [&](torch::serialize::InputArchive& ar) { ar.load_from(path); });
+}
+
+LoadedModel load_model_bytes(const std::string& bytes, const std::string& source) {
+  return read_model(source, [&](torch::serialize::InputArchive& ar) { ar.load_from(bytes.data(), bytes.size()); });
 }
 
 agent::LinearPolicy export_linear(PolicyNet& net) {

@@ -8,6 +8,8 @@
 #include "swarm/cc/rollout.hpp"
 #include "swarm/core/error.hpp"
 
+#include <fmt/format.h>
+
 namespace swarm::cc {
 
 std::uint64_t match_seed(std::uint64_t seed, int episode, int match) {
@@ -39,39 +41,108 @@ void tally(EpisodeLog& log, const std::vector<agent::MatchResult>& results, cons
 Trainer::Trainer(TrainConfig config, sim::Scenario scenario)
     : config_(std::move(config)), scenario_(std::move(scenario)), ppo_(config_), rng_(config_.seed) {}
 
+namespace {
+
+agent::MatchOptions rollout_options(const TrainConfig& config) {
+  agent::MatchOptions o;
+  o.red.decider = agent::DeciderKind::pfsm_drl;
+  o.red.decision_period_s = config.decision_period_s;
+  o.blue.decider = agent::parse_decider(config.enemy);
+  o.blue.decision_period_s = config.decision_period_s;
+  return o;
+}
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+}  // namespace
+
+EpisodeRollout play_rollout(const TrainConfig& config, const sim::Scenario& scenario, int team_size, PolicyNet& net,
+                            std::span<const MatchPlan> plans) {
+  auto s = scenario;
+  s.red.count = s.blue.count = team_size;
+  auto o = rollout_options(config);
+  net->eval();
+  // Every match at once: one forward per tick over all their agents.
+  std::vector<std::unique_ptr<RolloutServer>> servers;
+  std::vector<agent::MatchOptions> options;
+  for (const auto& p : plans) {
+    o.seed = p.seed;
+    servers.push_back(std::make_unique<RolloutServer>(msg::Team::red, config.reward, &net, true, p.sampler_seed));
+    o.red_server = servers.back().get();
+    options.push_back(o);
+  }
+  EpisodeRollout out;
+  auto results = play_matches(s, options, config.rollout_threads, &out.stats);
+  for (std::size_t m = 0; m < plans.size(); ++m) {
+    MatchRollout r;
+    r.match = plans[m].match;
+    r.outcome = results[m].outcome;
+    r.mean_reward = servers[m]->mean_reward();
+    r.trajectories = servers[m]->take_trajectories();
+    out.matches.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::string rollout_config_hash(const TrainConfig& c, const sim::Scenario& s) {
+  const auto& r = c.reward;
+  std::string text = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", c.decision_period_s, c.enemy, c.linear,
+                                 r.r_s, r.r_c, r.lambda_d, r.deadlock_mass, r.lambda_j, r.eta, r.hit, r.team_kill, r.death,
+                                 r.win, r.loss, c.rollout_threads);
+  text += fmt::format("|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", s.name, s.width_m, s.height_m, s.vehicle_radius_m,
+                      s.max_speed_mps, s.max_accel_mps2, s.detection_radius_m, s.attack_radius_m, s.attack_sector_deg,
+                      s.missiles, s.hit_probability, s.missile_speed_mps, s.missile_max_flight_s, s.dt_s, s.max_steps,
+                      s.obstacles.size());
+  for (const auto& poly : s.obstacles)
+    for (const auto& v : poly.vertices()) text += fmt::format("|{},{}", v.x, v.y);
+  for (const auto* team : {&s.red, &s.blue})
+    for (const auto& b : team->start)
+      text += fmt::format("|{},{},{},{},{}", b.box.min.x, b.box.min.y, b.box.max.x, b.box.max.y, b.heading_deg.value_or(-999));
+  return fmt::format("{:016x}", fnv1a(text));
+}
+
+EpisodePlan Trainer::plan(int e) {
+  EpisodePlan p;
+  p.episode = e;
+  p.team_size = config_.team_sizes[static_cast<std::size_t>(e) % config_.team_sizes.size()];
+  for (int m = 0; m < config_.matches_per_episode; ++m)
+    p.matches.push_back({static_cast<std::uint32_t>(m), match_seed(config_.seed, e, m), rng_()});
+  return p;
+}
+
 EpisodeLog Trainer::episode(int e) {
   auto t0 = std::chrono::steady_clock::now();
   EpisodeLog log;
   log.episode = e;
   log.team_size = config_.team_sizes[static_cast<std::size_t>(e) % config_.team_sizes.size()];
-  auto s = scenario_;
-  s.red.count = s.blue.count = log.team_size;
-  agent::MatchOptions o;
-  o.red.decider = agent::DeciderKind::pfsm_drl;
-  o.red.decision_period_s = config_.decision_period_s;
-  o.blue.decider = agent::parse_decider(config_.enemy);
-  o.blue.decision_period_s = config_.decision_period_s;
-  if (config_.es.population > 0) return es_episode(s, o, log, t0);
+  if (config_.es.population > 0) {
+    auto s = scenario_;
+    s.red.count = s.blue.count = log.team_size;
+    auto o = rollout_options(config_);
+    return es_episode(s, o, log, t0);
+  }
+  auto& net = ppo_.net();
+  const auto plan = this->plan(e);
+  auto rollout = source_ ? source_(plan, net) : play_rollout(config_, scenario_, plan.team_size, net, plan.matches);
+  if (rollout.matches.size() != plan.matches.size())
+    throw Error(fmt::format("episode {}: the rollout gave {} of {} matches", e, rollout.matches.size(), plan.matches.size()));
   std::vector<Trajectory> data;
   double reward = 0;
-  auto& net = ppo_.net();
-  net->eval();
-  // Every match of the episode at once: one forward per tick over all their agents.
-  std::vector<std::unique_ptr<RolloutServer>> servers;
-  std::vector<agent::MatchOptions> options;
-  for (int m = 0; m < config_.matches_per_episode; ++m) {
-    o.seed = match_seed(config_.seed, e, m);
-    servers.push_back(std::make_unique<RolloutServer>(msg::Team::red, config_.reward, &net, true, rng_()));
-    o.red_server = servers.back().get();
-    options.push_back(o);
+  for (auto& m : rollout.matches) {
+    log.wins += m.outcome == msg::MatchOutcome::red_win;
+    log.losses += m.outcome == msg::MatchOutcome::blue_win;
+    log.draws += m.outcome == msg::MatchOutcome::draw;
+    reward += m.mean_reward;
+    for (auto& t : m.trajectories) data.push_back(std::move(t));
   }
-  RolloutStats rs;
-  auto results = play_matches(s, options, config_.rollout_threads, &rs);
-  tally(log, results, rs, t0);
-  for (const auto& server : servers) {
-    reward += server->mean_reward();
-    for (auto& t : server->take_trajectories()) data.push_back(std::move(t));
-  }
+  log.matches = static_cast<int>(rollout.matches.size());
+  log.decisions = rollout.stats.decisions;
+  log.inference_ms = rollout.stats.forwards ? rollout.stats.inference_ms / static_cast<double>(rollout.stats.forwards) : 0;
+  log.rollout_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log.mean_reward = reward / log.matches;
   if (e == 0) {
     // The normaliser: mean and std of position and velocity over all agents' observed steps.

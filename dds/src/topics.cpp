@@ -22,7 +22,7 @@ const msg::TypeSupport* ts() { return &msg::type_support<T>(); }
 
 std::span<const TopicInfo> topics() {
   using namespace swarm::msg;
-  static const std::array<TopicInfo, 13> table{{
+  static const std::array<TopicInfo, 17> table{{
       {topic::kMocapPose, ts<VehiclePose>(), qos::telemetry(), false,
        "motion-capture pose of each vehicle", kPerVehicle},
       {topic::kPerceptionPose, ts<VehiclePose>(), qos::telemetry(), false,
@@ -43,6 +43,11 @@ std::span<const TopicInfo> topics() {
       {topic::kSimClock, ts<SimClock>(), [] { auto q = qos::command(); q.depth = 1; return q; }(),
        false, "simulation tick"},
       {topic::kCameraImage, ts<CameraFrame>(), qos::telemetry(), false, "camera frames"},
+      // Distributed training (command_center/: swarm train --workers, swarm rollout).
+      {topic::kTrainModel, ts<ModelChunk>(), qos::state(), false, "the learner's network, in chunks"},
+      {topic::kTrainWorker, ts<WorkerStatus>(), qos::state(), false, "rollout workers' heartbeats"},
+      {topic::kTrainOrder, ts<RolloutOrder>(), qos::state(), false, "the matches each worker is to play"},
+      {topic::kTrainTrajectory, ts<Trajectory>(), qos::command(), false, "one agent's decisions in an ordered match"},
   }};
   return table;
 }

@@ -14,6 +14,7 @@
 #include "Camera.h"
 #include "Command.h"
 #include "Sensing.h"
+#include "Training.h"
 #include "World.h"
 #include "swarm/msg/messages.hpp"
 
@@ -134,6 +135,10 @@ SWARM_GEN(MatchStatus)
 SWARM_GEN(CombatEvent)
 SWARM_GEN(SimClock)
 SWARM_GEN(CameraFrame)
+SWARM_GEN(ModelChunk)
+SWARM_GEN(WorkerStatus)
+SWARM_GEN(RolloutOrder)
+SWARM_GEN(Trajectory)
 #undef SWARM_GEN
 
 // A plain Cyclone program built on the generated C types: takes each sample and writes it back.

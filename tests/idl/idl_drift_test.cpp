@@ -19,6 +19,7 @@
 #include "fastdds/CameraPubSubTypes.h"
 #include "fastdds/CommandPubSubTypes.h"
 #include "fastdds/SensingPubSubTypes.h"
+#include "fastdds/TrainingPubSubTypes.h"
 #include "fastdds/WorldPubSubTypes.h"
 #endif
 
@@ -113,6 +114,10 @@ TEST(IdlDrift, FastddsgenCodeReencodesOurBytesExactly) {
   same_bytes_through_fastddsgen_code<CombatEvent, swarm_idl::CombatEvent, swarm_idl::CombatEventPubSubType>();
   same_bytes_through_fastddsgen_code<SimClock, swarm_idl::SimClock, swarm_idl::SimClockPubSubType>();
   same_bytes_through_fastddsgen_code<CameraFrame, swarm_idl::CameraFrame, swarm_idl::CameraFramePubSubType>();
+  same_bytes_through_fastddsgen_code<ModelChunk, swarm_idl::ModelChunk, swarm_idl::ModelChunkPubSubType>();
+  same_bytes_through_fastddsgen_code<WorkerStatus, swarm_idl::WorkerStatus, swarm_idl::WorkerStatusPubSubType>();
+  same_bytes_through_fastddsgen_code<RolloutOrder, swarm_idl::RolloutOrder, swarm_idl::RolloutOrderPubSubType>();
+  same_bytes_through_fastddsgen_code<Trajectory, swarm_idl::Trajectory, swarm_idl::TrajectoryPubSubType>();
 }
 #endif
 

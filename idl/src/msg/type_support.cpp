@@ -88,6 +88,10 @@ SWARM_TYPE_SUPPORT(MatchStatus)
 SWARM_TYPE_SUPPORT(CombatEvent)
 SWARM_TYPE_SUPPORT(SimClock)
 SWARM_TYPE_SUPPORT(CameraFrame)
+SWARM_TYPE_SUPPORT(ModelChunk)
+SWARM_TYPE_SUPPORT(WorkerStatus)
+SWARM_TYPE_SUPPORT(RolloutOrder)
+SWARM_TYPE_SUPPORT(Trajectory)
 #undef SWARM_TYPE_SUPPORT
 
 std::span<const TypeSupport* const> all_types() { return Table<AllMessages>::all(); }

@@ -38,6 +38,8 @@ class Ppo {
   void save(const std::string& path, int episode, const std::mt19937_64& rng) const;
   // The network alone (what `swarm center` and `swarm eval` read; no optimiser state).
   void save_model(const std::string& path, int episode) const;
+  // The same model file's bytes (what `swarm train --workers` sends its workers).
+  std::string model_bytes(int episode) const;
   // Returns the episode to resume from; restores `rng`.
   int load(const std::string& path, std::mt19937_64& rng);
 
@@ -54,6 +56,8 @@ struct LoadedModel {
   std::uint32_t version = 0;
 };
 LoadedModel load_model(const std::string& path);
+// The same from a model file's bytes; `source` names them in errors (e.g. "model version 3 from the learner").
+LoadedModel load_model_bytes(const std::string& bytes, const std::string& source);
 
 // The linear policy (PFSM-RL) as agent/'s LinearPolicy, for `swarm agent --policy`.
 agent::LinearPolicy export_linear(PolicyNet& net);

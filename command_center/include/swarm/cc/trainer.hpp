@@ -7,12 +7,53 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <span>
 
 #include "swarm/agent/match.hpp"
 #include "swarm/cc/ppo.hpp"
+#include "swarm/cc/rollout.hpp"
 #include "swarm/sim/scenario.hpp"
 
 namespace swarm::cc {
+
+// One match of an episode's rollout: its index in the episode and its two seeds (the
+// world's, and the sampling of its decisions).
+struct MatchPlan {
+  std::uint32_t match = 0;
+  std::uint64_t seed = 0, sampler_seed = 0;
+};
+// The matches of one PPO episode, drawn by the trainer (Trainer::plan).
+struct EpisodePlan {
+  int episode = 0, team_size = 0;
+  std::vector<MatchPlan> matches;
+};
+// What one match of a rollout gave: red's outcome, its mean reward, each agent's decisions.
+struct MatchRollout {
+  std::uint32_t match = 0;
+  msg::MatchOutcome outcome = msg::MatchOutcome::none;
+  double mean_reward = 0;
+  std::vector<Trajectory> trajectories;
+};
+struct EpisodeRollout {
+  std::vector<MatchRollout> matches;  // in the plan's order
+  RolloutStats stats;
+};
+
+// Plays `plans` (matches of `team_size` vehicles a side) with the network sampling red's
+// decisions against config.enemy: the one rollout `swarm train` runs in process and `swarm
+// rollout` runs on a worker (the same seeds give the same trajectories).
+EpisodeRollout play_rollout(const TrainConfig& config, const sim::Scenario& scenario, int team_size, PolicyNet& net,
+                            std::span<const MatchPlan> plans);
+
+// Where an episode's matches are played: in process (the default), or by workers over DDS
+// (swarm/cc/distributed.hpp). Gets the plan and the network as it is now (its version is the
+// plan's episode); returns the plan's matches, in order.
+using RolloutSource = std::function<EpisodeRollout(const EpisodePlan&, PolicyNet&)>;
+
+// What decides a rollout besides the network and the plan (the reward, the decision period,
+// the enemy, the scenario), as 16 hex digits: a worker whose hash differs from the learner's
+// is refused.
+std::string rollout_config_hash(const TrainConfig& config, const sim::Scenario& scenario);
 
 struct EpisodeLog {
   int episode = 0, team_size = 0, matches = 0, wins = 0, draws = 0, losses = 0;
@@ -37,8 +78,13 @@ class Trainer {
   // (if not empty). Stops early when `stop` becomes true (after a whole episode).
   void run(const std::string& checkpoint, bool resume, const std::function<void(const EpisodeLog&)>& on_episode,
            const std::atomic<bool>* stop = nullptr);
-  // One episode (exposed for the tests).
+  // One episode (exposed for the tests): plan(e), the rollout source, the update.
   EpisodeLog episode(int e);
+  // Episode e's matches and seeds (draws the sampler seeds from the trainer's generator).
+  EpisodePlan plan(int e);
+  void set_rollout_source(RolloutSource source) { source_ = std::move(source); }
+  const TrainConfig& config() const { return config_; }
+  const sim::Scenario& scenario() const { return scenario_; }
   int next_episode() const { return next_; }
 
  private:
@@ -50,6 +96,7 @@ class Trainer {
   Ppo ppo_;
   std::mt19937_64 rng_;
   int next_ = 0;
+  RolloutSource source_;
 };
 
 std::uint64_t match_seed(std::uint64_t seed, int episode, int match);

@@ -41,6 +41,10 @@ inline constexpr std::string_view kMatchStatus = "swarm/world/status";
 inline constexpr std::string_view kCombatEvent = "swarm/world/event";
 inline constexpr std::string_view kSimClock = "swarm/sim/clock";
 inline constexpr std::string_view kCameraImage = "swarm/camera/image";
+inline constexpr std::string_view kTrainModel = "swarm/train/model";
+inline constexpr std::string_view kTrainWorker = "swarm/train/worker";
+inline constexpr std::string_view kTrainOrder = "swarm/train/order";
+inline constexpr std::string_view kTrainTrajectory = "swarm/train/trajectory";
 }  // namespace topic
 
 std::span<const TopicInfo> topics();

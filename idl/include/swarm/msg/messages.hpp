@@ -7,12 +7,14 @@
 #include "swarm/msg/camera.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
+#include "swarm/msg/training.hpp"
 #include "swarm/msg/world.hpp"
 
 namespace swarm::msg {
 
 using AllMessages = std::tuple<VehiclePose, Detections, VelocityCommand, FireCommand, AgentState,
                                Observation, TeamSignal, TransitionMatrix, MatchStatus,
-                               CombatEvent, SimClock, CameraFrame>;
+                               CombatEvent, SimClock, CameraFrame, ModelChunk, WorkerStatus,
+                               RolloutOrder, Trajectory>;
 
 }  // namespace swarm::msg
