@@ -11,8 +11,8 @@
 
 #include "swarm/cc/distributed.hpp"
 #include "swarm/cc/trainer.hpp"
-#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/cli/scenario_flags.hpp"
 #include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 
@@ -29,28 +29,34 @@ struct Options {
   swarm::cli::ScenarioFlags scenario;
 
   void add(CLI::App& app) {
-    app.add_option("--config", config_file, "training config (default: train/ppo.yaml)")->transform(swarm::cli::data_file());
+    app.add_option("--config", config_file, "training config (default: train/ppo.yaml)")
+        ->transform(swarm::cli::data_file());
     app.add_option("-o,--output", out, "checkpoint to write after every episode")->capture_default_str();
     app.add_option("--log", log_file, "per-episode CSV log (default: OUTPUT with .csv)");
-    app.add_option("--episodes", episodes, "episodes (overrides the config)")->check(swarm::cli::in_range(swarm::limits::kEpisodes));
+    app.add_option("--episodes", episodes, "episodes (overrides the config)")
+        ->check(swarm::cli::in_range(swarm::limits::kEpisodes));
     app.add_option("--matches", matches, "matches per episode (overrides the config)")
         ->check(swarm::cli::in_range(swarm::limits::kMatches));
     app.add_option("--sizes", sizes, "team sizes, one per episode in turn (overrides the config)")
         ->check(swarm::cli::in_range(swarm::limits::kTeamSize));
     app.add_option("--seed", seed, "seed (overrides the config)");
-    app.add_option("--threads", threads, "torch threads (overrides the config)")->check(swarm::cli::in_range(swarm::limits::kThreads));
+    app.add_option("--threads", threads, "torch threads (overrides the config)")
+        ->check(swarm::cli::in_range(swarm::limits::kThreads));
     app.add_flag("--resume", resume, "continue from OUTPUT if it exists");
     app.add_flag("--linear", linear, "train PFSM-RL's linear policy instead of the network");
-    app.add_option("--export-model", model_out, "also write the network alone (no optimiser state: smaller) at the end");
+    app.add_option("--export-model", model_out,
+                   "also write the network alone (no optimiser state: smaller) at the end");
     app.add_option("--export-linear", linear_out, "with --linear: also write the policy for `swarm agent --policy`");
     app.add_option("--workers", workers,
                    "play the matches on rollout workers (`swarm rollout`, on this host or others) over DDS: wait for "
                    "this many before the first episode (0: in process)")
         ->check(swarm::cli::in_range(swarm::limits::kWorkers));
-    app.add_option("--worker-timeout", worker_timeout_s, "with --workers: seconds without a heartbeat after which a worker is dead")
+    app.add_option("--worker-timeout", worker_timeout_s,
+                   "with --workers: seconds without a heartbeat after which a worker is dead")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kWorkerTimeoutS));
-    app.add_option("--wait", wait_s, "with --workers: seconds to wait for the first workers, or for any when none is left")
+    app.add_option("--wait", wait_s,
+                   "with --workers: seconds to wait for the first workers, or for any when none is left")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kDurationS));
     scenario.add(app);
@@ -87,22 +93,25 @@ std::ofstream open_log(const Options& o) {
 // An episode's row of the CSV log and its progress line on stderr.
 void log_episode(std::ofstream& csv, const swarm::cc::EpisodeLog& e, int episodes, double total_s) {
   const double win = static_cast<double>(e.wins) / e.matches;
-  csv << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.5f},{:.6f},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.0f},{}\n", e.episode,
-                     e.team_size, e.matches, e.wins, e.draws, e.losses, win, e.mean_reward, e.update.policy_loss,
-                     e.update.value_loss, e.update.entropy, e.update.template_distance, e.update.approx_kl,
-                     e.update.minibatches, e.update.samples, e.inference_ms, e.seconds, e.update_seconds,
-                     e.rollout_seconds, e.decisions_per_s(),
-                     e.centre_matches ? fmt::format("{:.4f}", static_cast<double>(e.centre_wins) / e.centre_matches) : "");
+  csv << fmt::format(
+      "{},{},{},{},{},{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.5f},{:.6f},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.0f},{}"
+      "\n",
+      e.episode, e.team_size, e.matches, e.wins, e.draws, e.losses, win, e.mean_reward, e.update.policy_loss,
+      e.update.value_loss, e.update.entropy, e.update.template_distance, e.update.approx_kl, e.update.minibatches,
+      e.update.samples, e.inference_ms, e.seconds, e.update_seconds, e.rollout_seconds, e.decisions_per_s(),
+      e.centre_matches ? fmt::format("{:.4f}", static_cast<double>(e.centre_wins) / e.centre_matches) : "");
   csv.flush();
   const int done = e.episode + 1, width = 30;
   const int filled = width * done / episodes;
   const auto centre =
       e.centre_matches ? fmt::format("  centre win {:3.0f}%", 100.0 * e.centre_wins / e.centre_matches) : std::string();
-  std::fprintf(stderr, "\r[%s%s] %d/%d  %dv%d  win %3.0f%%  draw %3.0f%%%s  reward %+6.2f  %.1f s/episode  %.0f decisions/s  %s   ",
-               std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, episodes, e.team_size,
-               e.team_size, 100 * win, 100.0 * e.draws / e.matches, centre.c_str(), e.mean_reward, e.seconds,
-               e.decisions_per_s(), fmt::format("{:.0f} s", total_s).c_str());
+  std::fprintf(
+      stderr,
+      "\r[%s%s] %d/%d  %dv%d  win %3.0f%%  draw %3.0f%%%s  reward %+6.2f  %.1f s/episode  %.0f decisions/s  %s   ",
+      std::string(static_cast<std::size_t>(filled), '#').c_str(),
+      std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, episodes, e.team_size, e.team_size,
+      100 * win, 100.0 * e.draws / e.matches, centre.c_str(), e.mean_reward, e.seconds, e.decisions_per_s(),
+      fmt::format("{:.0f} s", total_s).c_str());
   std::fflush(stderr);
 }
 
@@ -119,12 +128,15 @@ void log_workers(const swarm::cc::RemoteRollout& remote, const swarm::cc::Episod
     d0 = w.decisions;
     s0 = w.rollout_s;
     total += rate;
-    per += fmt::format("{}{} {:.0f}/s (v{}, lag {}{})", per.empty() ? "" : ", ", w.name, rate, w.model_version,
-                       static_cast<int>(e.episode) - static_cast<int>(w.model_version), w.alive ? "" : ", dead");
+    per += fmt::format("{}{} {:.0f}/s used {} (v{}, lag {}{})", per.empty() ? "" : ", ", w.name, rate, w.used,
+                       w.model_version, static_cast<int>(e.episode) - static_cast<int>(w.model_version),
+                       w.alive ? "" : ", dead");
   }
-  spdlog::info("episode {}: {} decisions in {:.2f} s of rollout ({:.0f}/s); workers: {}; sum of their rates {:.0f}/s; "
-               "stale trajectories dropped {}, orders reassigned {}",
-               e.episode, e.decisions, e.rollout_seconds, e.decisions_per_s(), per, total, remote.stale(), remote.reassigned());
+  std::fprintf(stderr, "\n");  // below the progress line
+  spdlog::info(
+      "episode {}: {} decisions in {:.2f} s of rollout ({:.0f}/s); workers: {}; sum of their rates {:.0f}/s; "
+      "stale trajectories dropped {}, orders reassigned {}",
+      e.episode, e.decisions, e.rollout_seconds, e.decisions_per_s(), per, total, remote.stale(), remote.reassigned());
 }
 
 // --export-model and --export-linear.
@@ -148,12 +160,14 @@ int run(Options& o) {
   auto s = o.scenario.load();
   torch::set_num_threads(config.threads);
   if (o.log_file.empty()) o.log_file = o.out.substr(0, o.out.rfind('.')) + ".csv";
-  if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty()) swarm::cli::make_output_dir(dir.string(), "-o");
+  if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
+    swarm::cli::make_output_dir(dir.string(), "-o");
   auto csv = open_log(o);
   swarm::cc::Trainer trainer(config, s);
   std::unique_ptr<swarm::cc::RemoteRollout> remote;
   if (o.workers > 0) {
-    if (config.es.population > 0) throw swarm::Error(path + ": es: the evolution strategy trains in process only (no --workers)");
+    if (config.es.population > 0)
+      throw swarm::Error(path + ": es: the evolution strategy trains in process only (no --workers)");
     swarm::cc::LearnerOptions lo;
     lo.workers = o.workers;
     lo.worker_timeout_s = o.worker_timeout_s;
@@ -171,17 +185,21 @@ int run(Options& o) {
   double total_s = 0;
   std::map<std::uint64_t, std::pair<std::uint64_t, double>> last;  // per worker: decisions, rollout seconds
   try {
-    trainer.run(o.out, o.resume, [&](const swarm::cc::EpisodeLog& e) {
-      total_s += e.seconds;
-      log_episode(csv, e, config.episodes, total_s);
-      if (remote) log_workers(*remote, e, last);
-    }, &swarm::cli::g_stop);
+    trainer.run(
+        o.out, o.resume,
+        [&](const swarm::cc::EpisodeLog& e) {
+          total_s += e.seconds;
+          log_episode(csv, e, config.episodes, total_s);
+          if (remote) log_workers(*remote, e, last);
+        },
+        &swarm::cli::g_stop);
   } catch (const swarm::Error& e) {
     if (!remote) throw;
     // The workers' side failed (none came, all died, Ctrl-C while waiting): the checkpoint
     // holds every finished episode.
     std::fprintf(stderr, "\n");
-    spdlog::error("{}; the checkpoint {} holds {} episode(s): continue with --resume", e.what(), o.out, trainer.next_episode());
+    spdlog::error("{}; the checkpoint {} holds {} episode(s): continue with --resume", e.what(), o.out,
+                  trainer.next_episode());
     return swarm::cli::kExitFailed;
   }
   std::fprintf(stderr, "\n");
@@ -195,7 +213,10 @@ int run(Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Trains the network that serves P (PPO against the FSM enemy; matches in process, or on rollout workers with --workers).", "swarm train"};
+  CLI::App app{
+      "Trains the network that serves P (PPO against the FSM enemy; matches in process, or on rollout workers with "
+      "--workers).",
+      "swarm train"};
   Options o;
   o.add(app);
   return swarm::cli::run(app, argc, argv, [&] { return run(o); });

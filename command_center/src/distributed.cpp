@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <thread>
@@ -116,6 +117,12 @@ struct RemoteRollout::Impl {
     std::map<std::uint32_t, std::vector<msg::Trajectory>> parts;
     std::size_t remaining = 0;
     double inference_ms = 0;
+    // When its worker first said it had finished it (a heartbeat's order_id).
+    std::optional<Clock::time_point> finished;
+    Clock::time_point finished_at(std::uint64_t worker_done, std::uint64_t id) {
+      if (worker_done >= id && !finished) finished = Clock::now();
+      return finished.value_or(Clock::now());
+    }
   };
 
   void on_status(const msg::WorkerStatus& s) {
@@ -129,6 +136,7 @@ struct RemoteRollout::Impl {
     w.run = s.run;
     w.decisions = s.decisions;
     w.rollout_s = s.rollout_s;
+    w.order_id = s.order_id;
     w.seen = Clock::now();
     if (first) {
       w.refused = s.config_hash != hash;
@@ -262,6 +270,23 @@ EpisodeRollout RemoteRollout::play(const EpisodePlan& plan, const std::string& m
         if (!done.count(mo.match)) pending.push_back(mo), ++back;
       spdlog::warn("learner: order {} of worker {}: {} match(es) given to the others", it->first,
                    short_id(it->second.worker), back);
+      ++m.reassigned;
+      it = orders.erase(it);
+    }
+    // An order its worker says it finished, with matches still missing a while later (a
+    // trajectory that never came through): those matches are played again.
+    for (auto it = orders.begin(); it != orders.end();) {
+      auto& w = m.workers[it->second.worker];
+      if (w.run != m.run || w.order_id < it->first ||
+          seconds_since(it->second.finished_at(w.order_id, it->first)) < m.options.worker_timeout_s) {
+        ++it;
+        continue;
+      }
+      std::size_t back = 0;
+      for (const auto& mo : it->second.matches)
+        if (!done.count(mo.match)) pending.push_back(mo), ++back;
+      spdlog::warn("learner: worker {} finished order {} but {} match(es) did not arrive: played again", w.name,
+                   it->first, back);
       ++m.reassigned;
       it = orders.erase(it);
     }
@@ -420,6 +445,7 @@ struct RolloutWorker::Impl {
     // Older versions (and other learner runs) will not be asked for: a worker plays the newest.
     std::erase_if(assemblies,
                   [&](const auto& kv) { return kv.first.first != key.first || kv.first.second <= key.second; });
+    if (status.run != key.first) status.order_id = 0;  // order ids count per learner run
     status.run = key.first;
     status.model_version = key.second;
     cv.notify_all();
@@ -491,7 +517,7 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
     }
   } join{beat, quit, m};
   spdlog::info("rollout {}: worker {} (config hash {}), waiting for orders", m.options.name, short_id(m.id), m.hash);
-  std::uint64_t last = 0;
+  std::pair<std::uint64_t, std::uint64_t> last{0, 0};  // the last order taken: (learner run, order id)
   int played = 0;
   std::string hash_refused_for;
   LoadedModel model;
@@ -500,13 +526,13 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
   for (;;) {
     if (stop) break;
     if (m.options.duration_s > 0 && seconds_since(t0) >= m.options.duration_s) break;
-    if (!m.order || m.order->order_id == last) {
+    if (!m.order || std::pair{m.order->run, m.order->order_id} == last) {
       m.cv.wait_for(lock, 100ms);
       continue;
     }
     auto o = *m.order;
     if (o.matches.empty()) {
-      last = o.order_id;
+      last = {o.run, o.order_id};
       spdlog::info("rollout {}: the learner says the run is over ({} order(s) played)", m.options.name, played);
       if (m.options.exit_with_learner) break;
       continue;
@@ -516,7 +542,7 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
         spdlog::error("rollout {}: the learner's config hash {} is not ours ({}): its orders are not played",
                       m.options.name, o.config_hash, m.hash);
       hash_refused_for = o.config_hash;
-      last = o.order_id;
+      last = {o.run, o.order_id};
       continue;
     }
     const std::pair want{o.run, o.model_version};
@@ -533,12 +559,14 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
       } catch (const Error& e) {
         spdlog::error("rollout {}: {}", m.options.name, e.what());
         lock.lock();
-        last = o.order_id;
+        last = {o.run, o.order_id};
         continue;
       }
       lock.lock();
     }
     lock.unlock();
+    spdlog::info("rollout {}: order {} (episode {}, {} matches {}v{}, model version {}): playing", m.options.name,
+                 o.order_id, o.episode, o.matches.size(), o.team_size, o.team_size, o.model_version);
     std::vector<MatchPlan> plans;
     for (const auto& mo : o.matches) plans.push_back({mo.match, mo.seed, mo.sampler_seed});
     const auto r0 = Clock::now();
@@ -555,8 +583,18 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
         t.model_version = o.model_version;
         t.episode = o.episode;
         t.inference_ms = inference;
-        if (!m.traj_w.write(t))
-          spdlog::warn("rollout {}: a trajectory of match {} was not sent", m.options.name, t.match);
+        // Reliable and keep all: a write that times out is the learner not keeping up (or a
+        // dead learner whose reader has not expired yet): wait and write it again.
+        bool said = false;
+        while (!m.traj_w.write(t) && !stop) {
+          if (!said)
+            spdlog::warn(
+                "rollout {}: the learner does not take trajectories yet (flow control, or a learner that died "
+                "and has not expired): waiting",
+                m.options.name);
+          said = true;
+          m.traj_w.wait_acknowledged(1s);
+        }
         ++sent;
       }
     spdlog::info(
@@ -565,7 +603,7 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
         m.options.name, o.order_id, o.episode, plans.size(), o.team_size, o.team_size, rollout_s,
         rollout.stats.decisions, rollout_s > 0 ? static_cast<double>(rollout.stats.decisions) / rollout_s : 0.0, sent);
     ++played;
-    last = o.order_id;
+    last = {o.run, o.order_id};
     lock.lock();
     m.status.order_id = o.order_id;
     m.status.decisions += static_cast<std::uint64_t>(rollout.stats.decisions);

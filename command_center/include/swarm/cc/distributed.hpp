@@ -47,7 +47,8 @@ struct WorkerView {
   std::uint64_t id = 0;
   std::string name, config_hash;
   std::uint32_t model_version = 0;
-  std::uint64_t run = 0;
+  std::uint64_t run = 0;        // the learner run of the model it holds
+  std::uint64_t order_id = 0;   // the last order it finished
   std::uint64_t decisions = 0;  // its own count (heartbeat)
   double rollout_s = 0;
   std::chrono::steady_clock::time_point seen{};

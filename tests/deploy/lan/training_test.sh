@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# Distributed training across the namespaced LAN (tests/deploy/lan/netns.sh): the learner
+# (`swarm train --workers 2`) on "base", a rollout worker (`swarm rollout`) on each of "w1" and
+# "w2", multicast discovery on eth0 of each. Checked: both workers' samples are used; kill -9
+# of w1 while it plays an order does not stop training (the learner takes it for dead and
+# gives its matches to w2); a restarted worker rejoins and is used; kill -9 of the learner,
+# restarted with --resume, continues from its checkpoint and the workers follow the new run;
+# the run ends with every episode trained, the workers exit with the learner, and the final
+# model loads in `swarm eval`.
+# Usage: training_test.sh BIN_DIR SOURCE_DIR [BACKEND]   (exit 77: skipped)
+set -u
+source "$2/tests/support/checks.sh"
+test_init "$@"
+LAN_BIN=$bin
+source tests/deploy/lan/netns.sh
+declare -A PID
+at_exit() {
+  local p
+  for p in "${PID[@]}"; do kill -KILL "$p" 2> /dev/null; done
+  lan_down
+}
+backend=${3:-cyclone}
+CHECK_VERBOSE=1
+fleet=$run/fleet.yaml
+cat > "$fleet" << 'EOF'
+name: lan-train
+hosts:
+  - {name: base, address: 10.43.0.3}
+  - {name: w1, address: 10.43.0.11}
+  - {name: w2, address: 10.43.0.12}
+EOF
+lan_up "$fleet" || { echo "FAIL: could not build the namespaced LAN"; exit 1; }
+printf 'kind: lan\ninterface: eth0\ndiscovery: multicast\nmax_participants_per_host: 16\n' > "$run/net.yaml"
+# A small network and many short matches: episodes of a few seconds, so that a kill lands in one.
+cat > "$run/train.yaml" << 'EOF'
+seed: 7
+episodes: 9
+matches_per_episode: 12
+team_sizes: [5]
+rollout_threads: 1
+network: {stream_hidden: 16, hidden: 64}
+ppo: {minibatch: 128, epochs: 2}
+EOF
+dds=(--network "$run/net.yaml" --domain 43 --backend "$backend")
+common=(--config "$run/train.yaml" --max-steps 200 --log-level info)
+worker() {  # worker HOST NAME: a rollout worker in HOST's namespace
+  ip netns exec "$(lan_ns "$1")" "$bin/swarm-rollout" "${common[@]}" "${dds[@]}" --name "$2" --exit-with-learner \
+    --duration 300 > "$run/$2.log" 2>&1 &
+  PID[$2]=$!
+}
+learner() {  # learner NAME [FLAGS...]: the learner on base
+  local name=$1
+  shift
+  ip netns exec "$(lan_ns base)" "$bin/swarm-train" "${common[@]}" "${dds[@]}" --workers 2 --worker-timeout 2 --wait 60 \
+    -o "$run/model.pt" --export-model "$run/final.pt" "$@" > "$run/$name.log" 2>&1 &
+  PID[$name]=$!
+}
+episodes_done() { [[ -f $run/model.csv ]] && echo $(($(wc -l < "$run/model.csv") - 1)) || echo 0; }
+at_least() { [[ $(episodes_done) -ge $1 ]]; }
+# used WORKER LOG: the decisions of WORKER's trajectories the learner used (its last episode line)
+used() { tr '\r' '\n' < "$2" | grep -oE "$1 [0-9]+/s used [0-9]+" | tail -1 | awk '{print $4 + 0}'; }
+
+worker w1 w1
+worker w2 w2
+learner learner1
+wait_for 120 "two episodes" -- at_least 2
+check "training runs on the two workers (2 episodes in $SECONDS s)" $?
+[[ $(used w1 "$run/learner1.log") -gt 0 && $(used w2 "$run/learner1.log") -gt 0 ]]
+check "samples from both workers are used (w1: $(used w1 "$run/learner1.log"), w2: $(used w2 "$run/learner1.log") decisions)" $?
+
+# kill -9 of w1 while it plays an order
+playing() { [[ $(grep -c ": playing" "$run/w1.log") -gt $(grep -c " played in " "$run/w1.log") ]]; }
+wait_for 60 "w1 to be playing an order" -- playing
+before=$(episodes_done)
+kill -KILL "${PID[w1]}"
+wait "${PID[w1]}" 2> /dev/null
+unset 'PID[w1]'
+echo "w1 killed while playing ($(grep ': playing' "$run/w1.log" | tail -1 | sed 's/.*order/order/'))"
+wait_for 30 "the learner to take w1 for dead" -- log_has "$run/learner1.log" "worker w1 .* taken for dead"
+check "the learner notices the killed worker (heartbeat missing)" $?
+wait_for 60 "an episode after the kill" -- at_least $((before + 1))
+check "training goes on without w1 (episode $((before + 1)) done)" $?
+log_has "$run/learner1.log" "order [0-9]+ of worker .*given to the others"
+check "w1's unfinished order went to the others" $?
+
+# a restarted worker rejoins
+worker w1 w1-again
+wait_for 30 "w1-again to join" -- log_has "$run/learner1.log" "worker w1-again .* joined"
+check "the restarted worker joins" $?
+rejoined() { [[ $(used w1-again "$run/learner1.log") -gt 0 ]]; }
+wait_for 60 "w1-again's samples to be used" -- rejoined
+check "the restarted worker's samples are used ($(used w1-again "$run/learner1.log") decisions)" $?
+
+# kill -9 of the learner; restarted with --resume
+at_kill=$(episodes_done)
+kill -KILL "${PID[learner1]}"
+wait "${PID[learner1]}" 2> /dev/null
+unset 'PID[learner1]'
+echo "learner killed after $at_kill episodes"
+learner learner2 --resume
+wait "${PID[learner2]}"
+rc=$?
+unset 'PID[learner2]'
+[[ $rc -eq 0 ]]
+check "the restarted learner finishes (exit $rc)" $?
+[[ $(episodes_done) -eq 9 ]]
+check "every episode was trained ($(episodes_done) of 9 in the log)" $?
+log_has "$run/learner2.log" "worker w2 .* joined" && log_has "$run/learner2.log" "worker w1-again .* joined"
+check "the workers follow the restarted learner" $?
+tr '\r' '\n' < "$run/learner2.log" | grep -q "^\[.*episode $at_kill: "
+check "the restarted learner resumed at episode $at_kill (its checkpoint)" $?
+for w in w2 w1-again; do
+  wait_for 20 "$w to exit with the learner" -- eval '! kill -0 "${PID[$w]}" 2> /dev/null'
+  wait "${PID[$w]}"
+  rc=$?
+  unset "PID[$w]"
+  [[ $rc -eq 0 ]] && log_has "$run/$w.log" "the learner says the run is over"
+  check "$w exits 0 with the learner (exit $rc)" $?
+done
+
+timeout 120 "$bin/swarm-eval" --deciders pfsm-drl --model "$run/final.pt" --sizes 3 --games 2 --seed 1 -o "$run/eval" \
+  --no-plots --log-level warn > "$run/eval.log" 2>&1
+check "the final model loads in swarm eval" $?
+[[ -n ${SWL_VERBOSE:-} ]] && tail -5 "$run"/*.log
+echo "$passes passed, $failures failed"
+exit $((failures > 0))
