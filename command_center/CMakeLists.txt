@@ -7,8 +7,9 @@ swarm_library(cc SOURCES src/config.cpp src/network.cpp src/ppo.cpp src/reward.c
                        src/rollout.cpp)
 target_link_libraries(swarm_cc PUBLIC swarm::match swarm::msg torch PRIVATE swarm::core fmt::fmt yaml-cpp)
 
-# Distributed training over the DDS layer (swarm train --workers, swarm rollout).
-swarm_library(cc_dist SOURCES src/distributed.cpp)
+# Distributed training: rollout workers over the DDS layer (swarm train --workers, swarm rollout),
+# data-parallel learners over c10d/Gloo (swarm train --learners; Gloo headers: libgloo-dev).
+swarm_library(cc_dist SOURCES src/distributed.cpp src/learners.cpp)
 target_link_libraries(swarm_cc_dist PUBLIC swarm::cc swarm::dds PRIVATE swarm::core spdlog::spdlog fmt::fmt)
 
 swarm_command(train COMPONENT center SOURCES node/train_main.cpp LIBS swarm::cc swarm::cc_dist swarm::cli spdlog::spdlog fmt::fmt)

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "swarm/cc/distributed.hpp"
+#include "swarm/cc/learners.hpp"
 #include "swarm/cc/trainer.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/cli/scenario_flags.hpp"
@@ -20,7 +21,8 @@ namespace {
 
 struct Options {
   std::string config_file, out = "runs/model.pt", log_file, linear_out, model_out, log_level = "info";
-  int episodes = 0, threads = 0, matches = 0, workers = 0;
+  int episodes = 0, threads = 0, matches = 0, workers = 0, learners = 1, rank = 0;
+  std::string store = "127.0.0.1:29500", learner_interface = "lo";
   double worker_timeout_s = 5, wait_s = 120;
   swarm::cli::DdsFlags dds;
   std::vector<int> sizes;
@@ -59,6 +61,21 @@ struct Options {
                    "with --workers: seconds to wait for the first workers, or for any when none is left")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kDurationS));
+    app.add_option("--learners", learners,
+                   "data-parallel learners: this many `swarm train` processes (one per --rank) share each update's "
+                   "gradients (c10d, Gloo)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kLearners));
+    app.add_option("--rank", rank,
+                   "with --learners: this process's rank (0: the lead, which plays or has workers play, "
+                   "writes the checkpoint and the log)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kLearners.hi - 1}));
+    app.add_option("--store", store, "with --learners: HOST:PORT of the rendezvous store (rank 0 serves it)")
+        ->capture_default_str();
+    app.add_option("--learner-interface", learner_interface,
+                   "with --learners: the network interface the gradients travel on")
+        ->capture_default_str();
     scenario.add(app);
     swarm::cli::add_dds_flags(app, dds);
     swarm::cli::add_log_flag(app, log_level);
@@ -152,61 +169,130 @@ void export_results(const Options& o, swarm::cc::Trainer& trainer) {
   }
 }
 
+// "HOST:PORT" of --store.
+std::pair<std::string, int> store_address(const std::string& text) {
+  const auto colon = text.rfind(':');
+  int port = -1;
+  if (colon != std::string::npos && colon > 0) {
+    try {
+      std::size_t used = 0;
+      port = std::stoi(text.substr(colon + 1), &used);
+      if (used != text.size() - colon - 1) port = -1;
+    } catch (const std::exception&) {
+      port = -1;
+    }
+  }
+  if (port < 1 || port > 65535)
+    throw swarm::Error(fmt::format("--store: '{}' is not HOST:PORT (a port 1-65535)", text));
+  return {text.substr(0, colon), port};
+}
+
 int run(Options& o) {
   swarm::cli::setup_logging(o.log_level);
   const std::string path = o.config_file.empty() ? swarm::data::find("train/ppo.yaml") : o.config_file;
   const auto config = train_config(o, path);
+  const bool lead = o.rank == 0;
+  if (o.rank >= o.learners)
+    throw swarm::Error(fmt::format("--rank: {} is not below --learners {}", o.rank, o.learners));
+  if (!lead && o.workers > 0) throw swarm::Error("--workers: only rank 0 (the lead learner) has workers");
+  if ((o.workers > 0 || o.learners > 1) && config.es.population > 0)
+    throw swarm::Error(path + ": es: the evolution strategy trains in one process only (no --workers, no --learners)");
   if (!config.scenario.empty() && o.scenario.file.empty()) o.scenario.file = config.scenario;
   auto s = o.scenario.load();
   torch::set_num_threads(config.threads);
   if (o.log_file.empty()) o.log_file = o.out.substr(0, o.out.rfind('.')) + ".csv";
-  if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
-    swarm::cli::make_output_dir(dir.string(), "-o");
-  auto csv = open_log(o);
+  std::ofstream csv;
+  if (lead) {
+    if (auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
+      swarm::cli::make_output_dir(dir.string(), "-o");
+    csv = open_log(o);
+  }
   swarm::cc::Trainer trainer(config, s);
+  std::unique_ptr<swarm::cc::LearnerGroup> group;
+  if (o.learners > 1) {
+    swarm::cc::LearnerGroupOptions go;
+    std::tie(go.store_host, go.store_port) = store_address(o.store);
+    go.rank = o.rank;
+    go.size = o.learners;
+    go.interface = o.learner_interface;
+    go.timeout_s = o.wait_s;
+    spdlog::info("learners: rank {} of {}, joining at {} (gradients on {})", o.rank, o.learners, o.store,
+                 o.learner_interface);
+    group = std::make_unique<swarm::cc::LearnerGroup>(go);
+    trainer.ppo().set_sync(group.get());
+    spdlog::info("learners: all {} ranks are in", o.learners);
+  }
   std::unique_ptr<swarm::cc::RemoteRollout> remote;
   if (o.workers > 0) {
-    if (config.es.population > 0)
-      throw swarm::Error(path + ": es: the evolution strategy trains in process only (no --workers)");
     swarm::cc::LearnerOptions lo;
     lo.workers = o.workers;
     lo.worker_timeout_s = o.worker_timeout_s;
     lo.wait_s = o.wait_s;
     remote = std::make_unique<swarm::cc::RemoteRollout>(config, s, o.dds.options("swarm-train"), lo);
     spdlog::info("learner: {}", remote->describe());
-    trainer.set_rollout_source([&](const swarm::cc::EpisodePlan& plan, swarm::cc::PolicyNet&) {
-      return remote->play(plan, trainer.ppo().model_bytes(plan.episode), &swarm::cli::g_stop);
-    });
   }
-  spdlog::info("training {} ({}), {} episodes of {} matches, sizes {}, {} threads, against {}; checkpoint {}",
-               config.linear ? "the linear policy (pfsm-rl)" : "the compound network (pfsm-drl)", path, config.episodes,
-               config.matches_per_episode, fmt::join(config.team_sizes, ","), config.threads, config.enemy, o.out);
+  // Where the episodes' matches are played: on the workers, or here; the other ranks get the
+  // lead's rollout.
+  auto play = [&](const swarm::cc::EpisodePlan& plan, swarm::cc::PolicyNet& net) {
+    if (remote) return remote->play(plan, trainer.ppo().model_bytes(plan.episode), &swarm::cli::g_stop);
+    return swarm::cc::play_rollout(trainer.config(), trainer.scenario(), plan.team_size, net, plan.matches);
+  };
+  if (!group && remote) trainer.set_rollout_source(play);
+  if (group && lead)
+    trainer.set_rollout_source([&](const swarm::cc::EpisodePlan& plan, swarm::cc::PolicyNet& net) {
+      auto r = play(plan, net);
+      group->broadcast(swarm::cc::encode_rollout(r));
+      return r;
+    });
+  if (group && !lead)
+    trainer.set_rollout_source([&](const swarm::cc::EpisodePlan&, swarm::cc::PolicyNet&) {
+      return swarm::cc::decode_rollout(group->broadcast({}));
+    });
+  if (lead && o.resume && std::filesystem::exists(o.out)) trainer.resume(o.out);
+  if (group) {
+    const auto state = group->broadcast(lead ? trainer.state() : std::string());
+    if (!lead) trainer.set_state(state, "rank 0's state");
+  }
+  spdlog::info("training {} ({}), episodes {} to {} of {} matches, sizes {}, {} threads, against {}; checkpoint {}",
+               config.linear ? "the linear policy (pfsm-rl)" : "the compound network (pfsm-drl)", path,
+               trainer.next_episode(), config.episodes, config.matches_per_episode, fmt::join(config.team_sizes, ","),
+               config.threads, config.enemy, lead ? o.out : "(rank 0's)");
   swarm::cli::install_signal_handlers();
   double total_s = 0;
   std::map<std::uint64_t, std::pair<std::uint64_t, double>> last;  // per worker: decisions, rollout seconds
   try {
     trainer.run(
-        o.out, o.resume,
+        lead ? o.out : "", false,
         [&](const swarm::cc::EpisodeLog& e) {
           total_s += e.seconds;
+          if (!lead) {
+            spdlog::info("rank {}: episode {} updated in {:.2f} s ({} samples)", o.rank, e.episode, e.update_seconds,
+                         e.update.samples);
+            return;
+          }
           log_episode(csv, e, config.episodes, total_s);
+          if (group) {
+            std::fprintf(stderr, "\n");
+            spdlog::info("episode {}: update {:.2f} s over {} learners", e.episode, e.update_seconds, o.learners);
+          }
           if (remote) log_workers(*remote, e, last);
         },
         &swarm::cli::g_stop);
   } catch (const swarm::Error& e) {
-    if (!remote) throw;
-    // The workers' side failed (none came, all died, Ctrl-C while waiting): the checkpoint
-    // holds every finished episode.
+    if (!remote && !group) throw;
+    // The workers' or the other learners' side failed (none came, all died, Ctrl-C while
+    // waiting): the checkpoint holds every finished episode.
     std::fprintf(stderr, "\n");
-    spdlog::error("{}; the checkpoint {} holds {} episode(s): continue with --resume", e.what(), o.out,
-                  trainer.next_episode());
+    spdlog::error("{}; {} episode(s) trained{}", e.what(), trainer.next_episode(),
+                  lead ? fmt::format(", in the checkpoint {}: continue with --resume", o.out) : "");
     return swarm::cli::kExitFailed;
   }
-  std::fprintf(stderr, "\n");
+  if (lead) std::fprintf(stderr, "\n");
   if (remote) remote->finish();
   if (swarm::cli::g_stop) spdlog::warn("stopped at episode {}; continue with --resume", trainer.next_episode());
-  export_results(o, trainer);
-  spdlog::info("{} episodes in {:.0f} s; model {}, log {}", trainer.next_episode(), total_s, o.out, o.log_file);
+  if (lead) export_results(o, trainer);
+  spdlog::info("{} episodes in {:.0f} s{}", trainer.next_episode(), total_s,
+               lead ? fmt::format("; model {}, log {}", o.out, o.log_file) : "");
   return swarm::cli::g_stop ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
 }
 

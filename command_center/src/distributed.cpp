@@ -88,6 +88,23 @@ std::vector<msg::Trajectory> to_messages(const MatchRollout& m) {
   return out;
 }
 
+MatchRollout from_messages(std::vector<msg::Trajectory> parts) {
+  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.agent < b.agent; });
+  MatchRollout r;
+  if (parts.empty()) return r;
+  r.match = parts.front().match;
+  r.outcome = parts.front().outcome;
+  r.mean_reward = parts.front().mean_reward;
+  for (const auto& p : parts) {
+    if (p.agents == 0) continue;
+    Trajectory traj;
+    traj.reserve(p.decisions.size());
+    for (const auto& d : p.decisions) traj.push_back(from_message(d));
+    r.trajectories.push_back(std::move(traj));
+  }
+  return r;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The learner's side
 
@@ -331,19 +348,10 @@ EpisodeRollout RemoteRollout::play(const EpisodePlan& plan, const std::string& m
       o.inference_ms = t.inference_ms;
       parts.push_back(std::move(t));
       if (parts.size() < want) continue;
-      std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.agent < b.agent; });
-      MatchRollout r;
-      r.match = match;
-      r.outcome = parts.front().outcome;
-      r.mean_reward = parts.front().mean_reward;
-      for (const auto& p : parts) {
-        if (p.agents == 0) continue;
-        Trajectory traj;
-        traj.reserve(p.decisions.size());
-        for (const auto& d : p.decisions) traj.push_back(from_message(d));
+      auto r = from_messages(std::move(parts));
+      for (const auto& traj : r.trajectories) {
         decisions += traj.size();
         m.workers[o.worker].used += traj.size();
-        r.trajectories.push_back(std::move(traj));
       }
       done.emplace(match, std::move(r));
       o.parts.erase(match);

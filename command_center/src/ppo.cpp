@@ -134,31 +134,61 @@ UpdateStats Ppo::update(const std::vector<Trajectory>& data, std::mt19937_64& rn
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
     for (std::size_t at = 0; at < order.size(); at += static_cast<std::size_t>(c.minibatch)) {
-      auto n = std::min<std::size_t>(static_cast<std::size_t>(c.minibatch), order.size() - at);
-      auto idx = torch::tensor(std::vector<std::int64_t>(order.begin() + static_cast<std::ptrdiff_t>(at),
-                                                         order.begin() + static_cast<std::ptrdiff_t>(at + n)), torch::kInt64);
-      auto l = loss(all.index(idx), t_actions.index_select(0, idx), t_old.index_select(0, idx), t_adv.index_select(0, idx),
-                    t_ret.index_select(0, idx));
+      const auto n = std::min<std::size_t>(static_cast<std::size_t>(c.minibatch), order.size() - at);
+      // With data-parallel learners each takes its share of the minibatch, scaled by the share's
+      // size: the summed gradients are the whole minibatch's mean gradient.
+      const auto ranks = static_cast<std::size_t>(sync_ ? sync_->size() : 1), rank = static_cast<std::size_t>(sync_ ? sync_->rank() : 0);
+      const auto from = at + n * rank / ranks, to = at + n * (rank + 1) / ranks;
+      const double share = static_cast<double>(to - from) / static_cast<double>(n);
       actor_->zero_grad();
       critic_->zero_grad();
-      l.total.backward();
+      torch::Tensor idx;
+      Loss l;
+      if (to > from) {
+        idx = torch::tensor(std::vector<std::int64_t>(order.begin() + static_cast<std::ptrdiff_t>(from),
+                                                      order.begin() + static_cast<std::ptrdiff_t>(to)), torch::kInt64);
+        l = loss(all.index(idx), t_actions.index_select(0, idx), t_old.index_select(0, idx), t_adv.index_select(0, idx),
+                 t_ret.index_select(0, idx));
+        (sync_ ? l.total * share : l.total).backward();
+      }
+      double terms[5] = {0, 0, 0, 0, 0};  // policy, value, entropy, template distance, KL (this share's part)
+      if (to > from) {
+        terms[0] = l.policy.item<double>() * share;
+        terms[1] = l.value.item<double>() * share;
+        terms[2] = l.entropy.item<double>() * share;
+        terms[3] = l.template_distance.item<double>() * share;
+      }
+      if (sync_) {
+        std::vector<torch::Tensor> grads;
+        for (auto& p : net_->parameters()) {
+          if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+          grads.push_back(p.grad());
+        }
+        sync_->allreduce(grads);
+      }
       // Apart: a large critic gradient must not scale the actor's step down.
       torch::nn::utils::clip_grad_norm_(net_->actor_parameters(), c.max_grad_norm);
       torch::nn::utils::clip_grad_norm_(net_->critic_parameters(), c.max_grad_norm);
       actor_->step();
       critic_->step();
-      {
+      if (to > from) {
         torch::NoGradGuard g;
         auto out = net_->forward(all.index(idx));
         auto logp = out.logp_row.gather(1, t_actions.index_select(0, idx).view({-1, 1})).squeeze(1);
-        double kl = (t_old.index_select(0, idx) - logp).mean().item<double>();
-        st.approx_kl += kl;
-        stop = c.target_kl > 0 && kl > c.target_kl;
+        terms[4] = (t_old.index_select(0, idx) - logp).mean().item<double>() * share;
       }
-      st.policy_loss += l.policy.item<double>();
-      st.value_loss += l.value.item<double>();
-      st.entropy += l.entropy.item<double>();
-      st.template_distance += l.template_distance.item<double>();
+      if (sync_) {
+        auto t = torch::from_blob(terms, {5}, torch::kFloat64).clone();
+        std::vector<torch::Tensor> v{t};
+        sync_->allreduce(v);
+        for (int k = 0; k < 5; ++k) terms[k] = t[k].item<double>();
+      }
+      st.policy_loss += terms[0];
+      st.value_loss += terms[1];
+      st.entropy += terms[2];
+      st.template_distance += terms[3];
+      st.approx_kl += terms[4];
+      stop = c.target_kl > 0 && terms[4] > c.target_kl;
       ++batches;
       if (stop) break;
     }
@@ -168,7 +198,7 @@ UpdateStats Ppo::update(const std::vector<Trajectory>& data, std::mt19937_64& rn
   return st;
 }
 
-void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng) const {
+torch::serialize::OutputArchive Ppo::checkpoint_archive(int episode, const std::mt19937_64& rng) const {
   torch::serialize::OutputArchive ar, net, actor, critic;
   net_->save(net);
   actor_->save(actor);
@@ -187,12 +217,27 @@ void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng)
   r << rng;
   auto text = r.str();
   ar.write("rng", torch::from_blob(text.data(), {static_cast<std::int64_t>(text.size())}, torch::kUInt8).clone());
+  return ar;
+}
+
+void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng) const {
+  auto ar = checkpoint_archive(episode, rng);
   auto tmp = path + ".tmp";
   guarded(path, "write the checkpoint", [&] {
     ar.save_to(tmp);
     return 0;
   });
   std::filesystem::rename(tmp, path);
+}
+
+std::string Ppo::checkpoint_bytes(int episode, const std::mt19937_64& rng) const {
+  auto ar = checkpoint_archive(episode, rng);
+  std::string out;
+  ar.save_to([&](const void* data, std::size_t n) {
+    out.append(static_cast<const char*>(data), n);
+    return n;
+  });
+  return out;
 }
 
 namespace {
@@ -227,9 +272,18 @@ std::string Ppo::model_bytes(int episode) const {
 }
 
 int Ppo::load(const std::string& path, std::mt19937_64& rng) {
+  return load_archive(path, rng, [&](torch::serialize::InputArchive& ar) { ar.load_from(path); });
+}
+
+int Ppo::load_bytes(const std::string& bytes, const std::string& source, std::mt19937_64& rng) {
+  return load_archive(source, rng, [&](torch::serialize::InputArchive& ar) { ar.load_from(bytes.data(), bytes.size()); });
+}
+
+int Ppo::load_archive(const std::string& path, std::mt19937_64& rng,
+                      const std::function<void(torch::serialize::InputArchive&)>& fill) {
   return guarded(path, "read the checkpoint", [&] {
     torch::serialize::InputArchive ar, net, actor, critic;
-    ar.load_from(path);
+    fill(ar);
     auto [n, linear] = read_network(ar);
     if (n.stream_hidden != config_.network.stream_hidden || n.hidden != config_.network.hidden || linear != config_.linear ||
         (!linear && n.direct != config_.network.direct) || (!linear && n.direct && n.direct_inputs != config_.network.direct_inputs))

@@ -1,5 +1,6 @@
 // Distributed training over the DDS layer (loopback): a learner and one rollout worker (each
 // its own participant) train exactly what `swarm train` trains in process on the same seeds;
+// two data-parallel learners (c10d, Gloo) step together;
 // a worker of another config is refused and the run goes on with the others; the messages
 // carry a match's trajectories whole. The kill -9 and multi-host cases are in
 // tests/deploy/lan/training_test.sh.
@@ -10,6 +11,7 @@
 #include <thread>
 
 #include "support/dds_helpers.hpp"
+#include "swarm/cc/learners.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/sim/scenario.hpp"
 
@@ -166,6 +168,93 @@ TEST(Distributed, AWorkerOfAnotherConfigIsRefusedAndTheOthersTrain) {
     EXPECT_EQ(v.refused, v.name == "other-config");
     EXPECT_EQ(v.used > 0, v.name == "good");
   }
+}
+
+// Two data-parallel learners (threads here, processes in `swarm train --learners 2`): rank 0
+// plays in process and hands the rollout to rank 1; both step the same way (equal networks),
+// and what they learn is the single learner's up to the rounding of the summed gradients.
+TEST(Learners, TwoRanksStepTogetherAndLearnWhatOneLearns) {
+  torch::set_num_threads(1);
+  auto c = tiny();
+  c.episodes = 2;
+  c.ppo.minibatch = 100;  // odd shares: 50 and 50, and a last minibatch split unevenly
+  const auto s = scenario();
+  const auto local = in_process(c, s);
+  std::vector<cc::EpisodeLog> logs[2];
+  std::vector<torch::Tensor> params[2];
+  std::string error[2];
+  // Made here, one after the other: a network's initialisation draws from libtorch's global
+  // generator, which two threads must not share at once (two processes do not).
+  std::unique_ptr<cc::Trainer> trainers[2] = {std::make_unique<cc::Trainer>(c, s), std::make_unique<cc::Trainer>(c, s)};
+  auto rank = [&](int r) {
+    try {
+      cc::LearnerGroupOptions go;
+      go.rank = r;
+      go.size = 2;
+      go.store_port = 29731;
+      go.timeout_s = 60;
+      cc::LearnerGroup group(go);
+      auto& t = *trainers[r];
+      t.ppo().set_sync(&group);
+      if (r == 0)
+        t.set_rollout_source([&](const cc::EpisodePlan& plan, cc::PolicyNet& net) {
+          auto out = cc::play_rollout(c, s, plan.team_size, net, plan.matches);
+          group.broadcast(cc::encode_rollout(out));
+          return out;
+        });
+      else
+        t.set_rollout_source(
+            [&](const cc::EpisodePlan&, cc::PolicyNet&) { return cc::decode_rollout(group.broadcast({})); });
+      const auto state = group.broadcast(r == 0 ? t.state() : std::string());
+      if (r != 0) t.set_state(state, "rank 0's state");
+      t.run("", false, [&](const cc::EpisodeLog& e) { logs[r].push_back(e); });
+      for (auto& p : t.ppo().net()->parameters()) params[r].push_back(p.detach().clone());
+    } catch (const std::exception& e) {
+      error[r] = e.what();
+    }
+  };
+  std::thread other(rank, 1);
+  rank(0);
+  other.join();
+  ASSERT_EQ(error[0], "");
+  ASSERT_EQ(error[1], "");
+  ASSERT_EQ(logs[0].size(), 2u);
+  ASSERT_EQ(logs[1].size(), 2u);
+  for (std::size_t e = 0; e < 2; ++e) {
+    EXPECT_EQ(logs[0][e].wins, local.logs[e].wins);
+    EXPECT_EQ(logs[1][e].update.samples, local.logs[e].update.samples);
+    EXPECT_NEAR(logs[0][e].update.policy_loss, local.logs[e].update.policy_loss, 1e-5);
+    EXPECT_EQ(logs[0][e].update.minibatches, logs[1][e].update.minibatches);
+  }
+  ASSERT_EQ(params[0].size(), local.parameters.size());
+  for (std::size_t i = 0; i < params[0].size(); ++i) {
+    EXPECT_TRUE(torch::equal(params[0][i], params[1][i])) << "parameter " << i << ": the ranks differ";
+    EXPECT_TRUE(torch::allclose(params[0][i], local.parameters[i], 1e-4, 1e-6)) << "parameter " << i;
+  }
+}
+
+TEST(Learners, ARolloutSurvivesItsBytes) {
+  cc::EpisodeRollout r;
+  r.stats.decisions = 3;
+  r.stats.forwards = 2;
+  r.stats.inference_ms = 1.25;
+  cc::Sample smp;
+  smp.obs.vehicle_id = 5;
+  smp.action = 2;
+  r.matches.push_back({4, msg::MatchOutcome::red_win, 0.5, {{smp, smp}, {smp}}});
+  r.matches.push_back({9, msg::MatchOutcome::draw, -0.25, {}});
+  auto bytes = cc::encode_rollout(r);
+  auto back = cc::decode_rollout(bytes);
+  ASSERT_EQ(back.matches.size(), 2u);
+  EXPECT_EQ(back.matches[0].match, 4u);
+  EXPECT_EQ(back.matches[0].trajectories.size(), 2u);
+  EXPECT_EQ(back.matches[0].trajectories[0][1].obs, smp.obs);
+  EXPECT_EQ(back.matches[1].outcome, msg::MatchOutcome::draw);
+  EXPECT_EQ(back.matches[1].mean_reward, -0.25);
+  EXPECT_TRUE(back.matches[1].trajectories.empty());
+  EXPECT_EQ(back.stats.inference_ms, 1.25);
+  bytes.resize(bytes.size() - 3);
+  EXPECT_THROW(cc::decode_rollout(bytes), Error);
 }
 
 TEST(Distributed, AMatchTravelsAsOneMessagePerAgent) {

@@ -32,6 +32,8 @@ namespace swarm::cc {
 // The Trajectory messages of one match (one per agent; one without decisions when the
 // network served nobody), and back. Exposed for the tests.
 std::vector<msg::Trajectory> to_messages(const MatchRollout& m);
+// A match's messages (in any order) as the match: its trajectories in agent order.
+MatchRollout from_messages(std::vector<msg::Trajectory> parts);
 // Sample <-> Decision.
 msg::Decision to_message(const Sample& s);
 Sample from_message(const msg::Decision& d);

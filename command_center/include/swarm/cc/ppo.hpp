@@ -3,6 +3,7 @@
 // random generator and episode). Not thread-safe.
 #pragma once
 
+#include <functional>
 #include <random>
 #include <string>
 
@@ -16,6 +17,17 @@ struct UpdateStats {
   std::int64_t samples = 0;
 };
 
+// Data-parallel learners (`swarm train --learners K`): each rank computes the gradient of its
+// share of every minibatch; allreduce sums them in place over the ranks (c10d with Gloo,
+// command_center/src/learners.cpp).
+class GradientSync {
+ public:
+  virtual ~GradientSync() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  virtual void allreduce(std::vector<torch::Tensor>& tensors) = 0;
+};
+
 class Ppo {
  public:
   explicit Ppo(const TrainConfig& config);
@@ -23,6 +35,10 @@ class Ppo {
   // The evolution strategy's optimiser, over the direct path (null without one).
   torch::optim::Adam* es_optimiser() { return es_.get(); }
   const TrainConfig& config() const { return config_; }
+
+  // With `sync` (not owned; null: alone) update() takes this rank's share of each minibatch and
+  // sums the gradients over the ranks before the step: every rank steps the same way.
+  void set_sync(GradientSync* sync) { sync_ = sync; }
 
   // Advantages by GAE over each trajectory, then `epochs` passes of minibatch updates.
   UpdateStats update(const std::vector<Trajectory>& data, std::mt19937_64& rng);
@@ -42,11 +58,18 @@ class Ppo {
   std::string model_bytes(int episode) const;
   // Returns the episode to resume from; restores `rng`.
   int load(const std::string& path, std::mt19937_64& rng);
+  // The checkpoint as bytes, and back (the lead learner hands its state to the other ranks).
+  std::string checkpoint_bytes(int episode, const std::mt19937_64& rng) const;
+  int load_bytes(const std::string& bytes, const std::string& source, std::mt19937_64& rng);
 
  private:
+  torch::serialize::OutputArchive checkpoint_archive(int episode, const std::mt19937_64& rng) const;
+  int load_archive(const std::string& source, std::mt19937_64& rng,
+                   const std::function<void(torch::serialize::InputArchive&)>& fill);
   TrainConfig config_;
   PolicyNet net_;
   std::unique_ptr<torch::optim::Adam> actor_, critic_, es_;
+  GradientSync* sync_ = nullptr;
 };
 
 // The network alone from a checkpoint (for serving and evaluation), and its version (the

@@ -86,6 +86,12 @@ class Trainer {
   const TrainConfig& config() const { return config_; }
   const sim::Scenario& scenario() const { return scenario_; }
   int next_episode() const { return next_; }
+  // Continues from a checkpoint file (what run() does with `resume`).
+  void resume(const std::string& checkpoint) { next_ = ppo_.load(checkpoint, rng_); }
+  // Everything to continue from (network, optimisers, generator, episode), as bytes, and back:
+  // the lead learner hands it to the other ranks.
+  std::string state() const { return ppo_.checkpoint_bytes(next_, rng_); }
+  void set_state(const std::string& bytes, const std::string& source) { next_ = ppo_.load_bytes(bytes, source, rng_); }
 
  private:
   // An episode of the evolution strategy (config.es.population > 0) instead of PPO's update.

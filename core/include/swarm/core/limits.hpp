@@ -41,6 +41,7 @@ inline constexpr Range<int> kPort{0, 65535};                     // a TCP port (
 inline constexpr Range<double> kRateHz{0.01, 10000.0};          // a message rate, per second
 inline constexpr Range<int> kQueueMessages{1, 100000};         // a bounded queue's length
 inline constexpr Range<int> kWorkers{1, 1000};                  // rollout workers of a learner
+inline constexpr Range<int> kLearners{1, 64};                   // data-parallel learner processes
 inline constexpr Range<double> kHeartbeatS{0.05, 10.0};         // a rollout worker's heartbeat period
 inline constexpr Range<double> kWorkerTimeoutS{0.2, 3600.0};    // silence after which a worker is dead
 inline constexpr Range<int> kDomainId{0, 230};                  // DDS domain (dds::kMaxDomainId: the RTPS port mapping)
