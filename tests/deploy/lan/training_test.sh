@@ -6,7 +6,8 @@
 # gives its matches to w2); a restarted worker rejoins and is used; kill -9 of the learner,
 # restarted with --resume, continues from its checkpoint and the workers follow the new run;
 # the run ends with every episode trained, the workers exit with the learner, and the final
-# model loads in `swarm eval`.
+# model loads in `swarm eval`. Then two data-parallel learners (`--learners 2`, c10d over
+# Gloo) on base and w2 train with a worker on w1.
 # Usage: training_test.sh BIN_DIR SOURCE_DIR [BACKEND]   (exit 77: skipped)
 set -u
 source "$2/tests/support/checks.sh"
@@ -121,6 +122,23 @@ done
 timeout 120 "$bin/swarm-eval" --deciders pfsm-drl --model "$run/final.pt" --sizes 3 --games 2 --seed 1 -o "$run/eval" \
   --no-plots --log-level warn > "$run/eval.log" 2>&1
 check "the final model loads in swarm eval" $?
+
+# Two data-parallel learners on two hosts (rank 0 on base serves the rendezvous store; rank 1 on
+# w2; the gradients over eth0) with a worker on w1.
+worker w1 w1-for-two
+ip netns exec "$(lan_ns w2)" "$bin/swarm-train" "${common[@]}" --episodes 2 --learners 2 --rank 1 \
+  --store 10.43.0.3:29500 --learner-interface eth0 --wait 60 -o "$run/rank1.pt" > "$run/rank1.log" 2>&1 &
+PID[rank1]=$!
+ip netns exec "$(lan_ns base)" timeout 120 "$bin/swarm-train" "${common[@]}" "${dds[@]}" --episodes 2 --workers 1 \
+  --learners 2 --rank 0 --store 10.43.0.3:29500 --learner-interface eth0 --wait 60 -o "$run/two.pt" > "$run/rank0.log" 2>&1
+rc0=$?
+wait "${PID[rank1]}"
+rc1=$?
+unset 'PID[rank1]'
+[[ $rc0 -eq 0 && $rc1 -eq 0 ]] && log_has "$run/rank1.log" "rank 1: episode 1 updated" && [[ ! -e $run/rank1.pt ]]
+check "two learners on two hosts train together (exit $rc0 and $rc1; rank 1 writes no checkpoint)" $?
+log_has "$run/w1-for-two.log" "order [0-9]+ .*played in"
+check "the lead learner's worker played its matches" $?
 [[ -n ${SWL_VERBOSE:-} ]] && tail -5 "$run"/*.log
 echo "$passes passed, $failures failed"
 exit $((failures > 0))
