@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
@@ -21,7 +22,8 @@ bool is_ipv4(const std::string& a) {
   return inet_pton(AF_INET, a.c_str(), &addr) == 1;
 }
 
-constexpr const char* kProcesses = "bridge, record, monitor, view [PORT], center red|blue, agent N, perception CAMERA [vehicle=N]";
+constexpr const char* kProcesses =
+    "bridge, record, monitor, view [PORT], center red|blue, agent N, perception CAMERA [vehicle=N], rollout, train [RANK]";
 
 // "perception CAMERA [config=FILE] [calibration=FILE] [vehicle=N]": the rest of the entry after
 // the word.
@@ -72,6 +74,12 @@ FleetProcess parse_process(const yaml::Value& n) {
   } else if (word == "agent") {
     p.kind = FleetProcess::Kind::agent;
     if (!(ss >> p.id) || p.id < 1) n.fail(fmt::format("'agent N' needs a vehicle id N >= 1, got '{}'", text));
+  } else if (word == "rollout") {
+    p.kind = FleetProcess::Kind::rollout;
+  } else if (word == "train") {
+    p.kind = FleetProcess::Kind::train;
+    if (!(ss >> std::ws).eof() && (!(ss >> p.rank) || !limits::kLearners.contains(p.rank + 1)))
+      n.fail(fmt::format("'train RANK' needs a rank from 0 to {}, got '{}'", limits::kLearners.hi - 1, text));
   } else if (word == "perception") {
     p.kind = FleetProcess::Kind::perception;
     parse_perception(n, ss, p);
@@ -119,7 +127,8 @@ void read_hosts(yaml::Fields& root, Fleet& f) {
   std::set<std::string> names, addresses;
   std::set<int> agents, onboard;
   std::set<std::string> centers;
-  int bridges = 0, perceptions = 0;
+  std::set<int> ranks;
+  int bridges = 0, perceptions = 0, rollouts = 0;
   for (const auto& item : root.get("hosts").items("a non-empty list of {name, address, run}", 1)) {
     auto n = item.fields("{name, address, run}");
     FleetHost h;
@@ -140,6 +149,9 @@ void read_hosts(yaml::Fields& root, Fleet& f) {
           r.fail(fmt::format("agent {} runs on two hosts", p.id));
         if (p.kind == FleetProcess::Kind::center && !centers.insert(p.team).second)
           r.fail(fmt::format("team {}'s command center runs twice", p.team));
+        if (p.kind == FleetProcess::Kind::train && !ranks.insert(p.rank).second)
+          r.fail(fmt::format("learner rank {} runs twice", p.rank));
+        rollouts += p.kind == FleetProcess::Kind::rollout;
         // One fixed camera's poses per fleet (its security identity is "perception"), and one
         // onboard camera's per vehicle ("perception-N").
         if (p.kind == FleetProcess::Kind::perception && p.vehicle == 0 && ++perceptions > 1)
@@ -151,7 +163,27 @@ void read_hosts(yaml::Fields& root, Fleet& f) {
     }
     f.hosts.push_back(std::move(h));
   }
-  if (bridges != 1) throw Error(fmt::format("{}: a fleet runs exactly one bridge; this one has {}", f.source, bridges));
+  f.trains = !ranks.empty();
+  if (rollouts > 0 && !f.trains)
+    throw Error(fmt::format("{}: {} host(s) run 'rollout', but no host runs 'train' (the learner they serve)", f.source,
+                            rollouts));
+  if (f.trains && (!ranks.count(0) || *ranks.rbegin() != static_cast<int>(ranks.size()) - 1))
+    throw Error(fmt::format("{}: the learners' ranks must be 0 ('train', the lead) to K-1, one each; they are {}",
+                            f.source, fmt::join(ranks, ", ")));
+  // A fleet plays matches (one bridge) or trains (no bridge needed), or both.
+  if (bridges > 1 || (bridges == 0 && !f.trains))
+    throw Error(fmt::format("{}: a fleet runs exactly one bridge (or, a training fleet, none); this one has {}", f.source,
+                            bridges));
+}
+
+void read_training(yaml::Fields& root, Fleet& f) {
+  if (!root.has("training")) return;
+  auto n = root.sub("training", "{config: train/ppo.yaml, checkpoint: model.pt}");
+  f.training.config = data::find(n.text_or("config", f.training.config), f.source);
+  f.training.checkpoint = n.text_or("checkpoint", f.training.checkpoint);
+  f.training.episodes = n.integer_or("episodes", 0, 0, limits::kEpisodes.hi);
+  f.training.store_port = n.integer_or("store_port", f.training.store_port, 1, 65535);
+  f.training.resume = n.boolean_or("resume", f.training.resume);
 }
 
 Fleet read_fleet(const YAML::Node& node, const std::string& source) {
@@ -168,7 +200,13 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
   marks.security = root.find("security");
   if (marks.security) f.security = marks.security->text();
   if (f.security == "none" || f.security == "off") f.security.clear();
+  const bool has_training = root.has("training");
+  read_training(root, f);
   read_hosts(root, f);
+  if (has_training && !f.trains) throw Error(fmt::format("{}: field 'training': no host runs 'train'", f.source));
+  // The training topics are not in the permissions `swarm security init` writes (yet).
+  if (f.trains && !f.security.empty())
+    marks.security->fail("a training fleet runs without DDS Security for now (its topics have no permissions yet)");
   if (f.discovery == Fleet::Discovery::server) {
     if (!f.host(f.server_host)) marks.server->fail(fmt::format("no host named '{}' in 'hosts'", f.server_host));
     if (f.backend != "fast")

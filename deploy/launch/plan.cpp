@@ -160,6 +160,47 @@ class Builder {
     }
   }
 
+  // A training fleet: this host's rollout workers and learner (the lead has every rollout host's
+  // worker; the others rendezvous at the lead's address). Their exit ends the host's run.
+  void training() {
+    if (!fleet_ || !fleet_->trains) return;
+    const auto& t = fleet_->training;
+    const Args dds = with({"--backend", m_.backend, "--domain", domain(), "--log-level", o_.log_level}, net_);
+    int workers = 0, learners = 0;
+    const FleetHost* lead = nullptr;
+    for (const auto& h : fleet_->hosts)
+      for (const auto& p : h.processes) {
+        workers += p.kind == Kind::rollout;
+        learners += p.kind == Kind::train;
+        if (p.kind == Kind::train && p.rank == 0) lead = &h;
+      }
+    int n = 0;
+    for (const auto& p : host_->processes) {
+      if (p.kind == Kind::rollout) {
+        const auto name = n++ ? fmt::format("rollout-{}", n) : std::string("rollout");
+        add(name, with({"rollout", "--config", t.config, "--name", host_->name + "/" + name, "--exit-with-learner"}, dds),
+            true);
+      }
+      if (p.kind != Kind::train) continue;
+      Args args{"train", "--config", t.config};
+      if (t.episodes > 0) args = with(args, {"--episodes", std::to_string(t.episodes)});
+      if (p.rank == 0) {
+        const auto checkpoint = fs::path(t.checkpoint).is_absolute() ? t.checkpoint
+                                                                     : (fs::path(o_.run_dir) / t.checkpoint).string();
+        args = with(args, {"-o", checkpoint});
+        if (t.resume) args.push_back("--resume");
+        if (workers > 0) args = with(args, {"--workers", std::to_string(workers)});
+      } else {
+        args = with(args, {"-o", (fs::path(o_.run_dir) / fmt::format("rank-{}.pt", p.rank)).string()});
+      }
+      if (learners > 1)
+        args = with(args, {"--learners", std::to_string(learners), "--rank", std::to_string(p.rank), "--store",
+                           fmt::format("{}:{}", lead->address, t.store_port), "--learner-interface",
+                           host_->interface_name});
+      add(p.rank ? fmt::format("train-{}", p.rank) : std::string("train"), with(args, dds), true);
+    }
+  }
+
   // Last: in lockstep it waits for every agent's first command, in real time it starts them together.
   void bridge() {
     plan_.has_bridge = runs_here(Kind::bridge);
@@ -255,6 +296,7 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
   b.viewer();
   b.monitor();
   b.perception();
+  b.training();
   b.bridge();
   // Each process is a DDS participant; one host holds about 120 in a domain (the RTPS port
   // mapping; our Cyclone profile probes participant indices up to 127).

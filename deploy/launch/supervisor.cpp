@@ -100,7 +100,7 @@ void stop(std::vector<Child>& children, Which which) {
 bool ended(const Child& c, bool keep_going, int& rc) {
   if (c.essential) {
     if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) {
-      spdlog::error("launch: the bridge ended with {} (see {})", describe_exit(c.status), c.log);
+      spdlog::error("launch: {} ended with {} (see {})", c.name, describe_exit(c.status), c.log);
       rc = cli::kExitFailed;
     }
     return true;

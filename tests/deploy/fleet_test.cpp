@@ -11,6 +11,7 @@
 
 #include "swarm/launch/fleet.hpp"
 #include "swarm/security/access.hpp"
+#include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/dds/security.hpp"
 
@@ -54,7 +55,8 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [agent]}\n", "f.yaml"),
                    "'agent N' needs a vehicle id N >= 1");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: r1, address: 10.0.0.3, run: [rocket]}\n", "f.yaml"),
-                   "unknown process 'rocket' (bridge, record, monitor, view [PORT], center red|blue, agent N, perception CAMERA [vehicle=N])");
+                   "unknown process 'rocket' (bridge, record, monitor, view [PORT], center red|blue, agent N, perception CAMERA "
+                   "[vehicle=N], rollout, train [RANK])");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception]}\n", "f.yaml"),
                    "f.yaml:4:40: field 'hosts[1].run[0]': 'perception CAMERA' needs a camera");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: b, address: 10.0.0.3, run: [perception topic threads=2]}\n", "f.yaml"),
@@ -70,10 +72,33 @@ TEST(Fleet, ErrorsNameFileLineAndField) {
                                        "  - {name: c, address: 10.0.0.4, run: [center red]}\n", "f.yaml"),
                    "f.yaml:5:40: field 'hosts[2].run[0]': team red's command center runs twice");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "  - {name: s2, address: 10.0.0.3, run: [bridge]}\n", "f.yaml"),
-                   "a fleet runs exactly one bridge; this one has 2");
+                   "a fleet runs exactly one bridge (or, a training fleet, none); this one has 2");
   EXPECT_ERROR_HAS(parse_fleet(kHead + "partitions: {red: a, blue: a}\n", "f.yaml"), "two different, non-empty partitions");
   EXPECT_ERROR_HAS(parse_fleet("name: f\n", "f.yaml"), "f.yaml:1:1: field 'hosts': missing");
   EXPECT_ERROR_HAS(load_fleet("/nonexistent.yaml"), "fleet /nonexistent.yaml: cannot open the file");
+}
+
+TEST(Fleet, ATrainingFleetPlacesTheLearnersAndTheWorkers) {
+  auto f = load_fleet(std::string(SWARM_SOURCE_DIR) + "/deploy/fleets/lan-train.yaml");
+  EXPECT_TRUE(f.trains);
+  EXPECT_EQ(f.training.config, data::find("train/ppo.yaml"));
+  ASSERT_NE(f.host("base"), nullptr);
+  EXPECT_EQ(f.host("base")->processes[0].kind, FleetProcess::Kind::train);
+  EXPECT_EQ(f.host("w1")->processes[0].kind, FleetProcess::Kind::rollout);
+  const std::string head = "name: t\nhosts:\n  - {name: base, address: 10.0.0.3, run: [train]}\n";
+  EXPECT_EQ(parse_fleet(head + "  - {name: l2, address: 10.0.0.4, run: [train 1]}\n", "t.yaml").host("l2")->processes[0].rank, 1);
+  EXPECT_ERROR_HAS(parse_fleet("name: t\nhosts:\n  - {name: w, address: 10.0.0.3, run: [rollout]}\n", "t.yaml"),
+                   "t.yaml: 1 host(s) run 'rollout', but no host runs 'train'");
+  EXPECT_ERROR_HAS(parse_fleet(head + "  - {name: l2, address: 10.0.0.4, run: [train 2]}\n", "t.yaml"),
+                   "the learners' ranks must be 0 ('train', the lead) to K-1, one each; they are 0, 2");
+  EXPECT_ERROR_HAS(parse_fleet(head + "  - {name: l2, address: 10.0.0.4, run: [train 0]}\n", "t.yaml"),
+                   "field 'hosts[1].run[0]': learner rank 0 runs twice");
+  EXPECT_ERROR_HAS(parse_fleet(head + "  - {name: l2, address: 10.0.0.4, run: [train x]}\n", "t.yaml"),
+                   "'train RANK' needs a rank from 0 to 63, got 'train x'");
+  EXPECT_ERROR_HAS(parse_fleet(head + "security: /sec\n", "t.yaml"), "a training fleet runs without DDS Security for now");
+  EXPECT_ERROR_HAS(parse_fleet(kHead + "training: {config: train/ppo.yaml}\n", "t.yaml"),
+                   "t.yaml: field 'training': no host runs 'train'");
+  EXPECT_ERROR_HAS(parse_fleet(head + "training: {episodes: -1}\n", "t.yaml"), "field 'training.episodes'");
 }
 
 TEST(Fleet, OnboardPerceptionNamesItsVehicle) {

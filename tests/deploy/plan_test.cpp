@@ -326,6 +326,42 @@ TEST(FleetPlanText, TheViewRunsOnTheBaseStationOnItsLanAddress) {
   EXPECT_EQ(flag(make_plan(m, &secure, secure.host("base"), options()).processes[1], "--security"), "/sec/view");
 }
 
+TEST(FleetPlanText, ATrainingFleetRunsTheLeadWithEveryWorkerAndTheOtherRanks) {
+  const std::string text =
+      "name: t\nbackend: fast\ndomain: 9\nnetwork: {interface: eth0}\ntraining: {config: train/ppo.yaml, episodes: 3}\n"
+      "hosts:\n  - {name: base, address: 10.0.0.3, run: [train]}\n"
+      "  - {name: l2, address: 10.0.0.4, run: [train 1]}\n"
+      "  - {name: w1, address: 10.0.0.11, run: [rollout, rollout]}\n"
+      "  - {name: w2, address: 10.0.0.12, run: [rollout]}\n";
+  auto f = parse_fleet(text, "t.yaml");
+  auto m = load_manifest(source_path(f.manifest));
+  auto base = make_plan(m, &f, f.host("base"), options());
+  ASSERT_EQ(names(base), (Args{"train"}));
+  const auto& lead = base.processes[0];
+  EXPECT_TRUE(lead.essential);
+  EXPECT_EQ(flag(lead, "--workers"), "3");
+  EXPECT_EQ(flag(lead, "--learners"), "2");
+  EXPECT_EQ(flag(lead, "--rank"), "0");
+  EXPECT_EQ(flag(lead, "--store"), "10.0.0.3:29500");
+  EXPECT_EQ(flag(lead, "--learner-interface"), "eth0");
+  EXPECT_EQ(flag(lead, "--episodes"), "3");
+  EXPECT_EQ(flag(lead, "--backend"), "fast");
+  EXPECT_EQ(flag(lead, "--domain"), "9");
+  EXPECT_TRUE(has(lead, "--resume"));
+  EXPECT_TRUE(has(lead, "--network"));
+  auto other = make_plan(m, &f, f.host("l2"), options());
+  ASSERT_EQ(names(other), (Args{"train-1"}));
+  EXPECT_EQ(flag(other.processes[0], "--rank"), "1");
+  EXPECT_EQ(flag(other.processes[0], "--store"), "10.0.0.3:29500");
+  EXPECT_FALSE(has(other.processes[0], "--workers"));
+  auto w1 = make_plan(m, &f, f.host("w1"), options());
+  ASSERT_EQ(names(w1), (Args{"rollout", "rollout-2"}));
+  EXPECT_EQ(flag(w1.processes[1], "--name"), "w1/rollout-2");
+  EXPECT_TRUE(has(w1.processes[0], "--exit-with-learner"));
+  EXPECT_EQ(flag(w1.processes[0], "--config"), data::find("train/ppo.yaml"));
+  EXPECT_FALSE(w1.has_bridge);
+}
+
 TEST(FleetPlanText, PerceptionRunsWhereTheFleetPlacesIt) {
   const std::string text =
       "name: f\nmanifest: deploy/manifests/3v3-dropout.yaml\nsecurity: /sec\n"

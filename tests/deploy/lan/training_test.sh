@@ -7,7 +7,8 @@
 # restarted with --resume, continues from its checkpoint and the workers follow the new run;
 # the run ends with every episode trained, the workers exit with the learner, and the final
 # model loads in `swarm eval`. Then two data-parallel learners (`--learners 2`, c10d over
-# Gloo) on base and w2 train with a worker on w1.
+# Gloo) on base and w2 train with a worker on w1; and the shipped training fleet file
+# (deploy/fleets/lan-train.yaml) runs by `swarm launch --host` on each host.
 # Usage: training_test.sh BIN_DIR SOURCE_DIR [BACKEND]   (exit 77: skipped)
 set -u
 source "$2/tests/support/checks.sh"
@@ -139,6 +140,23 @@ unset 'PID[rank1]'
 check "two learners on two hosts train together (exit $rc0 and $rc1; rank 1 writes no checkpoint)" $?
 log_has "$run/w1-for-two.log" "order [0-9]+ .*played in"
 check "the lead learner's worker played its matches" $?
+
+# The shipped training fleet (deploy/fleets/lan-train.yaml: the learner on base, a worker on w1
+# and on w2, the same addresses), with the test's small config: `swarm launch --host` on each.
+sed -e "s|^  config: .*|  config: $run/train.yaml|" -e "s|^  checkpoint: .*|  checkpoint: $run/fleet.pt\n  episodes: 2|" \
+  deploy/fleets/lan-train.yaml > "$run/train-fleet.yaml"
+for h in w1 w2 base; do
+  lan_start "$h" "$run/train-fleet.yaml" --run-dir "$run/fleet-$h" --log-level info --timeout 150
+done
+for h in base w1 w2; do
+  wait "${LAN_PID[$h]}"
+  rc=$?
+  LAN_PID[$h]=
+  [[ $rc -eq 0 ]]
+  check "the training fleet: host $h's launch exits 0 (exit $rc)" $?
+done
+[[ -f $run/fleet.pt ]] && log_has "$run/fleet-base/train.log" "episode 1: .*w1/rollout [0-9]+/s used [1-9]"
+check "the fleet's learner trained 2 episodes with both hosts' workers" $?
 [[ -n ${SWL_VERBOSE:-} ]] && tail -5 "$run"/*.log
 echo "$passes passed, $failures failed"
 exit $((failures > 0))

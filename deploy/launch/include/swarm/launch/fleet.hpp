@@ -14,8 +14,9 @@
 namespace swarm::launch {
 
 struct FleetProcess {
-  // monitor: `swarm alive`; center: `swarm center`; perception: `swarm perception` (camera poses)
-  enum class Kind { bridge, agent, record, monitor, center, perception, view };
+  // monitor: `swarm alive`; center: `swarm center`; perception: `swarm perception` (camera poses);
+  // rollout: a rollout worker (`swarm rollout`); train: a learner (`swarm train`, rank 0 the lead)
+  enum class Kind { bridge, agent, record, monitor, center, perception, view, rollout, train };
   Kind kind = Kind::agent;
   int id = 0;        // agent: the vehicle id (1..2 * team_size, red first)
   std::string team;  // center: red or blue (a pfsm-drl team with a model in the manifest)
@@ -24,6 +25,7 @@ struct FleetProcess {
   std::string camera, config, calibration;
   int vehicle = 0;   // perception: an onboard camera's vehicle (--vehicle; 0: a fixed camera)
   int port = 8765;   // view: its --port
+  int rank = 0;      // train: its rank (0: the lead, which has the workers; 1..K-1: data-parallel learners)
 };
 
 struct FleetHost {
@@ -31,6 +33,17 @@ struct FleetHost {
   std::string address;         // IPv4 of `interface_name` on that host
   std::string interface_name;  // default: the fleet's
   std::vector<FleetProcess> processes;
+};
+
+// What a training fleet trains (`training:`; with `train` and `rollout` in the hosts' run lists):
+// the lead learner (`train`) has every `rollout` host's worker; `train R` hosts are its
+// data-parallel learners (rendezvous at the lead's address, port `store_port`).
+struct FleetTraining {
+  std::string config = "train/ppo.yaml";  // the training config, the same for every process
+  std::string checkpoint = "model.pt";    // the lead's checkpoint, in its run folder unless absolute
+  int episodes = 0;                       // 0: the config's
+  int store_port = 29500;
+  bool resume = true;                     // a restarted lead continues from its checkpoint
 };
 
 struct Fleet {
@@ -46,6 +59,8 @@ struct Fleet {
   int max_participants_per_host = 16;
   std::string red_partition = "red", blue_partition = "blue";
   std::string security;  // a folder made by `swarm security init`; "" is off
+  FleetTraining training;
+  bool trains = false;   // a host runs `train`
   std::vector<FleetHost> hosts;
 
   const FleetHost* host(const std::string& name) const;

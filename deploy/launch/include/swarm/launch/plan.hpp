@@ -49,7 +49,7 @@ struct Process {
   // (none so far: every setting travels as a flag).
   std::vector<std::pair<std::string, std::string>> env;
   std::string log;         // run_dir/NAME.log: the child's stdout and stderr
-  bool essential = false;  // the bridge: when it ends, the run ends
+  bool essential = false;  // the bridge, a learner, a rollout worker: when it ends, the run ends
 };
 
 struct PlanFile {
