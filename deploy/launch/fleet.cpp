@@ -204,9 +204,6 @@ Fleet read_fleet(const YAML::Node& node, const std::string& source) {
   read_training(root, f);
   read_hosts(root, f);
   if (has_training && !f.trains) throw Error(fmt::format("{}: field 'training': no host runs 'train'", f.source));
-  // The training topics are not in the permissions `swarm security init` writes (yet).
-  if (f.trains && !f.security.empty())
-    marks.security->fail("a training fleet runs without DDS Security for now (its topics have no permissions yet)");
   if (f.discovery == Fleet::Discovery::server) {
     if (!f.host(f.server_host)) marks.server->fail(fmt::format("no host named '{}' in 'hosts'", f.server_host));
     if (f.backend != "fast")

@@ -178,7 +178,9 @@ class Builder {
     for (const auto& p : host_->processes) {
       if (p.kind == Kind::rollout) {
         const auto name = n++ ? fmt::format("rollout-{}", n) : std::string("rollout");
-        add(name, with({"rollout", "--config", t.config, "--name", host_->name + "/" + name, "--exit-with-learner"}, dds),
+        add(name,
+            secure(with({"rollout", "--config", t.config, "--name", host_->name + "/" + name, "--exit-with-learner"}, dds),
+                   "rollout"),
             true);
       }
       if (p.kind != Kind::train) continue;
@@ -197,7 +199,10 @@ class Builder {
         args = with(args, {"--learners", std::to_string(learners), "--rank", std::to_string(p.rank), "--store",
                            fmt::format("{}:{}", lead->address, t.store_port), "--learner-interface",
                            host_->interface_name});
-      add(p.rank ? fmt::format("train-{}", p.rank) : std::string("train"), with(args, dds), true);
+      // The other ranks have no DDS participant (they talk c10d with the lead).
+      if (p.rank == 0) args = secure(with(args, dds), "train");
+      else args = with(args, {"--log-level", o_.log_level});
+      add(p.rank ? fmt::format("train-{}", p.rank) : std::string("train"), args, true);
     }
   }
 

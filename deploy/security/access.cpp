@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "swarm/dds/topics.hpp"
 
 namespace swarm::security {
@@ -63,6 +65,17 @@ std::vector<Participant> participants(const launch::Fleet& f, int team_size) {
       } else if (p.kind == launch::FleetProcess::Kind::perception) {
         // writes the camera poses of every vehicle (each in its own partition), reads the frames
         out.push_back({"perception", "", {{{s(t::kPerceptionPose)}, {vehicles}}}, {{{s(t::kCameraImage)}, {""}}}});
+      } else if (p.kind == launch::FleetProcess::Kind::rollout) {
+        // a rollout worker (one identity for all of them): reads the model and its orders,
+        // writes heartbeats and trajectories
+        if (std::none_of(out.begin(), out.end(), [](const Participant& x) { return x.name == "rollout"; }))
+          out.push_back({"rollout", "", {{{s(t::kTrainWorker), s(t::kTrainTrajectory)}, {""}}},
+                         {{{s(t::kTrainModel), s(t::kTrainOrder)}, {""}}}});
+      } else if (p.kind == launch::FleetProcess::Kind::train && p.rank == 0) {
+        // the lead learner (the other ranks talk c10d, not DDS): the model and the orders out,
+        // heartbeats and trajectories in
+        out.push_back({"train", "", {{{s(t::kTrainModel), s(t::kTrainOrder)}, {""}}},
+                       {{{s(t::kTrainWorker), s(t::kTrainTrajectory)}, {""}}}});
       } else if (p.kind == launch::FleetProcess::Kind::agent) {
         bool red = p.id <= team_size;
         const auto& part = red ? f.red_partition : f.blue_partition;

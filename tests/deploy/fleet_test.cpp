@@ -95,7 +95,21 @@ TEST(Fleet, ATrainingFleetPlacesTheLearnersAndTheWorkers) {
                    "field 'hosts[1].run[0]': learner rank 0 runs twice");
   EXPECT_ERROR_HAS(parse_fleet(head + "  - {name: l2, address: 10.0.0.4, run: [train x]}\n", "t.yaml"),
                    "'train RANK' needs a rank from 0 to 63, got 'train x'");
-  EXPECT_ERROR_HAS(parse_fleet(head + "security: /sec\n", "t.yaml"), "a training fleet runs without DDS Security for now");
+  // With DDS Security: the lead learner writes the model and the orders, the workers (one
+  // identity) their heartbeats and trajectories; the other ranks need none (c10d).
+  auto secure = parse_fleet(head + "  - {name: w, address: 10.0.0.5, run: [rollout, rollout]}\n"
+                                   "  - {name: l2, address: 10.0.0.4, run: [train 1]}\nsecurity: /sec\n", "t.yaml");
+  auto ps = security::participants(secure, 3);
+  auto find = [&](const std::string& name) {
+    return std::count_if(ps.begin(), ps.end(), [&](const auto& x) { return x.name == name; });
+  };
+  EXPECT_EQ(find("train"), 1);
+  EXPECT_EQ(find("rollout"), 1);
+  for (const auto& x : ps)
+    if (x.name == "rollout") {
+      ASSERT_EQ(x.publish.size(), 1u);
+      EXPECT_EQ(x.publish[0].topics, (std::vector<std::string>{"swarm/train/worker", "swarm/train/trajectory"}));
+    }
   EXPECT_ERROR_HAS(parse_fleet(kHead + "training: {config: train/ppo.yaml}\n", "t.yaml"),
                    "t.yaml: field 'training': no host runs 'train'");
   EXPECT_ERROR_HAS(parse_fleet(head + "training: {episodes: -1}\n", "t.yaml"), "field 'training.episodes'");

@@ -148,6 +148,10 @@ sed -e "s|^  config: .*|  config: $run/train.yaml|" -e "s|^  checkpoint: .*|  ch
 for h in w1 w2 base; do
   lan_start "$h" "$run/train-fleet.yaml" --run-dir "$run/fleet-$h" --log-level info --timeout 150
 done
+# the positive control of the eavesdropper below: without security it reads trajectories
+ip netns exec "$(lan_ns base)" timeout 40 "$bin/swarm-echo" swarm/train/trajectory --count 1 --timeout 30 \
+  --network "$run/net.yaml" --domain 43 > "$run/listen.out" 2>&1
+listen=$?
 for h in base w1 w2; do
   wait "${LAN_PID[$h]}"
   rc=$?
@@ -157,6 +161,34 @@ for h in base w1 w2; do
 done
 [[ -f $run/fleet.pt ]] && log_has "$run/fleet-base/train.log" "episode 1: .*w1/rollout [0-9]+/s used [1-9]"
 check "the fleet's learner trained 2 episodes with both hosts' workers" $?
+[[ $listen -eq 0 ]] && grep -q "^decisions:" "$run/listen.out"
+check "without security any participant reads the trajectories (swarm echo exit $listen)" $?
+
+# The same fleet with DDS Security (`swarm security init`: the learner's and the workers' own
+# permissions); a participant without a certificate reads no trajectory meanwhile.
+sed -e "s|^  checkpoint: .*|  checkpoint: $run/secure.pt|" "$run/train-fleet.yaml" > "$run/plain.yaml"
+timeout 60 "$bin/swarm-security" init "$run/plain.yaml" --out "$run/sec" > "$run/sec.out" 2>&1
+[[ -f $run/sec/train/permissions.xml && -f $run/sec/rollout/permissions.xml ]]
+check "swarm security init makes the learner's and the workers' material" $?
+sed "s|^hosts:|security: $run/sec\nhosts:|" "$run/plain.yaml" > "$run/secure.yaml"
+for h in w1 w2 base; do
+  lan_start "$h" "$run/secure.yaml" --run-dir "$run/secure-$h" --log-level info --timeout 150
+done
+ip netns exec "$(lan_ns base)" timeout 20 "$bin/swarm-echo" swarm/train/trajectory --count 1 --timeout 15 \
+  --network "$run/net.yaml" --domain 43 > "$run/eavesdrop.out" 2>&1
+eavesdrop=$?
+for h in base w1 w2; do
+  wait "${LAN_PID[$h]}"
+  rc=$?
+  LAN_PID[$h]=
+  [[ $rc -eq 0 ]]
+  check "the secure training fleet: host $h's launch exits 0 (exit $rc)" $?
+done
+[[ -f $run/secure.pt ]] && log_has "$run/secure-base/train.log" "episode 1: .*w2/rollout [0-9]+/s used [1-9]" &&
+  log_has "$run/secure-base/train.log" "security on|security .*sec/train"
+check "the secure fleet trained with both workers (their participants authenticated)" $?
+[[ $eavesdrop -ne 0 ]] && ! grep -q "^decisions:" "$run/eavesdrop.out"
+check "a participant without a certificate read no trajectory (swarm echo exit $eavesdrop)" $?
 [[ -n ${SWL_VERBOSE:-} ]] && tail -5 "$run"/*.log
 echo "$passes passed, $failures failed"
 exit $((failures > 0))
