@@ -141,6 +141,13 @@ check "two learners on two hosts train together (exit $rc0 and $rc1; rank 1 writ
 log_has "$run/w1-for-two.log" "order [0-9]+ .*played in"
 check "the lead learner's worker played its matches" $?
 
+# The fleet phases run once, on the shipped fleet's vendor (Cyclone): training_test_fast
+# covers the commands above on Fast DDS.
+if [[ $backend != cyclone ]]; then
+  echo "$passes passed, $failures failed"
+  exit $((failures > 0))
+fi
+
 # The shipped training fleet (deploy/fleets/lan-train.yaml: the learner on base, a worker on w1
 # and on w2, the same addresses), with the test's small config: `swarm launch --host` on each.
 sed -e "s|^  config: .*|  config: $run/train.yaml|" -e "s|^  checkpoint: .*|  checkpoint: $run/fleet.pt\n  episodes: 2|" \
