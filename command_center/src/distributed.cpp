@@ -428,7 +428,9 @@ struct RolloutWorker::Impl {
   // The newest whole model: (run, version) and its bytes.
   std::pair<std::uint64_t, std::uint32_t> whole_key{0, 0};
   std::string whole;
-  std::optional<msg::RolloutOrder> order;
+  // Orders in arrival order: a learner may give a busy worker a second one (matches of a dead
+  // worker) before it took the first.
+  std::deque<msg::RolloutOrder> orders;
 
   void on_chunk(const msg::ModelChunk& c) {
     std::lock_guard lock(mu);
@@ -462,7 +464,8 @@ struct RolloutWorker::Impl {
   void on_order(const msg::RolloutOrder& o) {
     std::lock_guard lock(mu);
     if (o.worker != id) return;
-    order = o;
+    if (!orders.empty() && orders.back().run == o.run && orders.back().order_id == o.order_id) return;
+    orders.push_back(o);
     cv.notify_all();
   }
 };
@@ -534,11 +537,30 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
   for (;;) {
     if (stop) break;
     if (m.options.duration_s > 0 && seconds_since(t0) >= m.options.duration_s) break;
-    if (!m.order || std::pair{m.order->run, m.order->order_id} == last) {
+    // Orders of a learner that has since restarted (a newer run's order is queued) are skipped.
+    while (m.orders.size() > 1 && m.orders.front().run != m.orders.back().run) m.orders.pop_front();
+    if (!m.orders.empty() && std::pair{m.orders.front().run, m.orders.front().order_id} == last) m.orders.pop_front();
+    if (m.orders.empty()) {
       m.cv.wait_for(lock, 100ms);
       continue;
     }
-    auto o = *m.order;
+    auto o = m.orders.front();
+    const std::pair want{o.run, o.model_version};
+    // An order for an older model of the same run: the learner has moved on (it had those
+    // matches played elsewhere), so nobody waits for it.
+    if (!o.matches.empty() && m.whole_key.first == o.run && m.whole_key.second > o.model_version) {
+      spdlog::info("rollout {}: order {} is for model version {}, the learner is at {}: skipped", m.options.name,
+                   o.order_id, o.model_version, m.whole_key.second);
+      last = {o.run, o.order_id};
+      m.orders.pop_front();
+      continue;
+    }
+    if (!o.matches.empty() && o.config_hash == m.hash && model_key != want &&
+        (m.whole.empty() || m.whole_key != want)) {
+      m.cv.wait_for(lock, 100ms);  // its model is not here yet
+      continue;
+    }
+    m.orders.pop_front();
     if (o.matches.empty()) {
       last = {o.run, o.order_id};
       spdlog::info("rollout {}: the learner says the run is over ({} order(s) played)", m.options.name, played);
@@ -553,12 +575,7 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
       last = {o.run, o.order_id};
       continue;
     }
-    const std::pair want{o.run, o.model_version};
     if (model_key != want) {
-      if (m.whole.empty() || m.whole_key != want) {  // not here yet
-        m.cv.wait_for(lock, 100ms);
-        continue;
-      }
       auto bytes = m.whole;
       lock.unlock();
       try {
