@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include "support/dds_helpers.hpp"
@@ -255,6 +258,65 @@ TEST(Learners, ARolloutSurvivesItsBytes) {
   EXPECT_EQ(back.stats.inference_ms, 1.25);
   bytes.resize(bytes.size() - 3);
   EXPECT_THROW(cc::decode_rollout(bytes), Error);
+}
+
+// The worker's side of the protocol, driven by hand: two orders written back to back (a learner
+// giving a busy worker a dead worker's matches) are both played; trajectories carry each order.
+TEST(Distributed, AWorkerPlaysTwoOrdersWrittenBackToBack) {
+  torch::set_num_threads(1);
+  const auto c = tiny();
+  const auto s = scenario();
+  const int domain = 177;
+  WorkerThread w(c, s, domain, "queued");
+  auto p = dds::Participant::create(test::options(backend(), domain, "test-learner"));
+  std::mutex mu;
+  std::map<std::uint64_t, std::set<std::uint32_t>> matches;  // order -> matches seen
+  std::optional<msg::WorkerStatus> status;
+  auto sr = p.reader<msg::WorkerStatus>(dds::topic::kTrainWorker, {},
+                                        [&](const msg::WorkerStatus& x, const dds::SampleInfo&) {
+                                          std::lock_guard lock(mu);
+                                          status = x;
+                                        });
+  auto tr = p.reader<msg::Trajectory>(dds::topic::kTrainTrajectory, {},
+                                      [&](const msg::Trajectory& t, const dds::SampleInfo&) {
+                                        std::lock_guard lock(mu);
+                                        matches[t.order_id].insert(t.match);
+                                      });
+  auto mw = p.writer<msg::ModelChunk>(dds::topic::kTrainModel);
+  auto ow = p.writer<msg::RolloutOrder>(dds::topic::kTrainOrder);
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        std::lock_guard lock(mu);
+        return status.has_value();
+      },
+      30s));
+  cc::Ppo ppo(c);
+  const auto bytes = ppo.model_bytes(0);
+  ASSERT_LE(bytes.size(), msg::ModelChunk::kMaxBytes);
+  msg::ModelChunk chunk;
+  chunk.run = 42;
+  chunk.count = 1;
+  chunk.size = static_cast<std::uint32_t>(bytes.size());
+  chunk.data.assign(bytes.begin(), bytes.end());
+  ASSERT_TRUE(mw.write(chunk));
+  msg::RolloutOrder o;
+  o.worker = status->worker;
+  o.run = 42;
+  o.team_size = 2;
+  o.config_hash = cc::rollout_config_hash(c, s);
+  o.order_id = 1;
+  o.matches = {{0, 11, 12}, {1, 13, 14}};
+  ASSERT_TRUE(ow.write(o));
+  o.order_id = 2;
+  o.matches = {{2, 15, 16}};
+  ASSERT_TRUE(ow.write(o));
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        std::lock_guard lock(mu);
+        return matches[1] == std::set<std::uint32_t>{0, 1} && matches[2] == std::set<std::uint32_t>{2};
+      },
+      60s))
+      << "both orders' matches";
 }
 
 TEST(Distributed, AMatchTravelsAsOneMessagePerAgent) {
