@@ -48,13 +48,15 @@ back=0
 for i in 1 2 3 4 5 6; do
   log=$(ls "$run/${hosts[$((i - 1))]}"/agent-0$i.log)
   k=$(kill_tick $i)
-  if [[ -z "$k" || "$k" -ge 54 ]]; then  # alive at 5.4 s
+  # "Alive at" with a second's margin: a vehicle destroyed on the very tick the source
+  # changes never decides on the new one.
+  if [[ -z "$k" || "$k" -ge 60 ]]; then  # alive at 6 s (the dropout starts at 5 s)
     grep -q "agent $i: pose source mocap -> camera at 5\.[0-9] s" "$log"
     check "agent $i (on ${hosts[$((i - 1))]}) switches to the base station's camera poses at the dropout" $?
   fi
-  if [[ -z "$k" || "$k" -ge 150 ]]; then  # alive at 15 s
+  if [[ -z "$k" || "$k" -ge 160 ]]; then  # alive at 16 s (the dropout ends at 15 s)
     grep -q "agent $i: pose source camera -> mocap at 15\.[0-9] s" "$log"
-    check "agent $i (alive at 15 s) switches back to mocap" $?
+    check "agent $i (alive at 16 s) switches back to mocap" $?
     back=$((back + 1))
   fi
 done
