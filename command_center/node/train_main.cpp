@@ -132,8 +132,10 @@ void log_episode(std::ofstream& csv, const swarm::cc::EpisodeLog& e, int episode
   std::fflush(stderr);
 }
 
-// With --workers: per worker its rate in this episode (decisions per second of its own
-// rollout time) and the model version it holds, the total, and what was dropped.
+// With --workers: per worker its rate in this episode (the decisions the learner used from it
+// per second of the rollout time it reported for those orders), what it used in all, the
+// model version it holds (its heartbeat) and the lag behind the episode's, the sum, and what
+// was dropped.
 void log_workers(const swarm::cc::RemoteRollout& remote, const swarm::cc::EpisodeLog& e,
                  std::map<std::uint64_t, std::pair<std::uint64_t, double>>& last) {
   std::string per;
@@ -141,9 +143,9 @@ void log_workers(const swarm::cc::RemoteRollout& remote, const swarm::cc::Episod
   for (const auto& w : remote.workers()) {
     if (w.refused) continue;
     auto& [d0, s0] = last[w.id];
-    const double rate = w.rollout_s > s0 ? static_cast<double>(w.decisions - d0) / (w.rollout_s - s0) : 0;
-    d0 = w.decisions;
-    s0 = w.rollout_s;
+    const double rate = w.used_s > s0 ? static_cast<double>(w.used - d0) / (w.used_s - s0) : 0;
+    d0 = w.used;
+    s0 = w.used_s;
     total += rate;
     per += fmt::format("{}{} {:.0f}/s used {} (v{}, lag {}{})", per.empty() ? "" : ", ", w.name, rate, w.used,
                        w.model_version, static_cast<int>(e.episode) - static_cast<int>(w.model_version),

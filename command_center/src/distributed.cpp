@@ -133,7 +133,7 @@ struct RemoteRollout::Impl {
     std::vector<msg::MatchOrder> matches;
     std::map<std::uint32_t, std::vector<msg::Trajectory>> parts;
     std::size_t remaining = 0;
-    double inference_ms = 0;
+    double inference_ms = 0, rollout_s = 0;
     // When its worker first said it had finished it (a heartbeat's order_id).
     std::optional<Clock::time_point> finished;
     Clock::time_point finished_at(std::uint64_t worker_done, std::uint64_t id) {
@@ -346,6 +346,7 @@ EpisodeRollout RemoteRollout::play(const EpisodePlan& plan, const std::string& m
       const std::uint32_t match = t.match;
       const std::size_t want = std::max<std::size_t>(t.agents, 1);
       o.inference_ms = t.inference_ms;
+      o.rollout_s = t.rollout_s;
       parts.push_back(std::move(t));
       if (parts.size() < want) continue;
       auto r = from_messages(std::move(parts));
@@ -357,6 +358,7 @@ EpisodeRollout RemoteRollout::play(const EpisodePlan& plan, const std::string& m
       o.parts.erase(match);
       if (--o.remaining == 0) {
         inference_ms += o.inference_ms;
+        m.workers[o.worker].used_s += o.rollout_s;
         ++answered_orders;
         orders.erase(it);
       }
@@ -503,6 +505,7 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
   auto& m = *impl_;
   const auto t0 = Clock::now();
   std::atomic<bool> quit{false};
+  bool beat_now = false;  // under m.mu: an order just finished, say so at once
   // Heartbeats on their own thread: a long rollout must not look like a dead worker.
   std::thread beat([&] {
     std::unique_lock lock(m.mu);
@@ -511,7 +514,9 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
       lock.unlock();
       m.status_w.write(s);
       lock.lock();
-      m.cv.wait_for(lock, std::chrono::duration<double>(m.options.heartbeat_s), [&] { return quit.load(); });
+      m.cv.wait_for(lock, std::chrono::duration<double>(m.options.heartbeat_s),
+                    [&] { return quit.load() || beat_now; });
+      beat_now = false;
     }
   });
   struct Join {
@@ -608,6 +613,7 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
         t.model_version = o.model_version;
         t.episode = o.episode;
         t.inference_ms = inference;
+        t.rollout_s = rollout_s;
         // Reliable and keep all: a write that times out is the learner not keeping up (or a
         // dead learner whose reader has not expired yet): wait and write it again.
         bool said = false;
@@ -633,6 +639,8 @@ int RolloutWorker::run(const std::atomic<bool>& stop) {
     m.status.order_id = o.order_id;
     m.status.decisions += static_cast<std::uint64_t>(rollout.stats.decisions);
     m.status.rollout_s += rollout_s;
+    beat_now = true;
+    m.cv.notify_all();
   }
   lock.unlock();
   m.traj_w.wait_acknowledged(2s);

@@ -56,6 +56,7 @@ struct WorkerView {
   std::chrono::steady_clock::time_point seen{};
   bool refused = false;    // another config hash
   std::uint64_t used = 0;  // decisions of its trajectories the learner used
+  double used_s = 0;       // the rollout seconds of the orders those came from (its reports)
   bool alive = false;
 };
 

@@ -127,6 +127,7 @@ struct Trajectory {
   MatchOutcome outcome = MatchOutcome::none;
   double mean_reward = 0;
   double inference_ms = 0;
+  double rollout_s = 0;
   static constexpr std::uint32_t kMaxDecisions = 2048;
   std::vector<Decision> decisions;
 
@@ -143,6 +144,7 @@ struct Trajectory {
     v.field("outcome", m.outcome);
     v.field("mean_reward", m.mean_reward);
     v.field("inference_ms", m.inference_ms);
+    v.field("rollout_s", m.rollout_s);
     v.field("decisions", m.decisions, Bound{kMaxDecisions});
   }
   bool operator==(const Trajectory&) const = default;
