@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/host.hpp"
 #include "swarm/dds/topics.hpp"
 #include "swarm/msg/training.hpp"
 
@@ -30,11 +31,7 @@ std::uint64_t random_id() {
   return id ? id : 1;
 }
 
-std::string host_pid() {
-  char host[256] = {};
-  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
-  return fmt::format("{}:{}", host, ::getpid());
-}
+std::string host_pid() { return fmt::format("{}:{}", host_name(), ::getpid()); }
 
 std::string short_id(std::uint64_t id) { return fmt::format("{:08x}", static_cast<std::uint32_t>(id >> 32)); }
 
@@ -151,8 +148,6 @@ struct RemoteRollout::Impl {
     w.config_hash = s.config_hash;
     w.model_version = s.model_version;
     w.run = s.run;
-    w.decisions = s.decisions;
-    w.rollout_s = s.rollout_s;
     w.order_id = s.order_id;
     w.seen = Clock::now();
     if (first) {
@@ -276,34 +271,28 @@ EpisodeRollout RemoteRollout::play(const EpisodePlan& plan, const std::string& m
   while (done.size() < total) {
     if (stopped()) throw Error(fmt::format("learner: stopped in episode {}", plan.episode));
     auto live = m.live();
-    // Orders of dead workers: what they sent is dropped, their matches go back to the pool.
+    // Orders taken back: what came of them is dropped, their unfinished matches go back to the
+    // pool. Those of dead workers, and those their worker says it finished with matches still
+    // missing a while later (a trajectory that never came through).
     for (auto it = orders.begin(); it != orders.end();) {
-      if (std::find(live.begin(), live.end(), it->second.worker) != live.end()) {
+      const auto& o = it->second;
+      const auto& w = m.workers[o.worker];
+      const bool dead = std::find(live.begin(), live.end(), o.worker) == live.end();
+      const bool lost = !dead && w.run == m.run && w.order_id >= it->first &&
+                        seconds_since(it->second.finished_at(w.order_id, it->first)) >= m.options.worker_timeout_s;
+      if (!dead && !lost) {
         ++it;
         continue;
       }
       std::size_t back = 0;
-      for (const auto& mo : it->second.matches)
+      for (const auto& mo : o.matches)
         if (!done.count(mo.match)) pending.push_back(mo), ++back;
-      spdlog::warn("learner: order {} of worker {}: {} match(es) given to the others", it->first,
-                   short_id(it->second.worker), back);
-      ++m.reassigned;
-      it = orders.erase(it);
-    }
-    // An order its worker says it finished, with matches still missing a while later (a
-    // trajectory that never came through): those matches are played again.
-    for (auto it = orders.begin(); it != orders.end();) {
-      auto& w = m.workers[it->second.worker];
-      if (w.run != m.run || w.order_id < it->first ||
-          seconds_since(it->second.finished_at(w.order_id, it->first)) < m.options.worker_timeout_s) {
-        ++it;
-        continue;
-      }
-      std::size_t back = 0;
-      for (const auto& mo : it->second.matches)
-        if (!done.count(mo.match)) pending.push_back(mo), ++back;
-      spdlog::warn("learner: worker {} finished order {} but {} match(es) did not arrive: played again", w.name,
-                   it->first, back);
+      if (dead)
+        spdlog::warn("learner: order {} of worker {}: {} match(es) given to the others", it->first, short_id(o.worker),
+                     back);
+      else
+        spdlog::warn("learner: worker {} finished order {} but {} match(es) did not arrive: played again", w.name,
+                     it->first, back);
       ++m.reassigned;
       it = orders.erase(it);
     }

@@ -7,22 +7,10 @@
 #include "swarm/cc/distributed.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/msg/type_support.hpp"
+#include "torch_errors.hpp"
 
 namespace swarm::cc {
 namespace {
-
-// c10d's failures (a rank that never came, a peer gone mid-collective) as swarm::Error.
-template <class F>
-auto guarded(const char* what, F&& f) {
-  try {
-    return f();
-  } catch (const c10::Error& e) {
-    std::string msg = e.what_without_backtrace();
-    throw Error(fmt::format("learners: {}: {}", what, msg.substr(0, msg.find('\n'))));
-  } catch (const std::exception& e) {
-    throw Error(fmt::format("learners: {}: {}", what, e.what()));
-  }
-}
 
 void put_u64(std::string& out, std::uint64_t v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
 std::uint64_t get_u64(const std::string& in, std::size_t& at) {
@@ -45,7 +33,7 @@ LearnerGroup::LearnerGroup(const LearnerGroupOptions& o) : impl_(std::make_uniqu
   impl_->rank = o.rank;
   impl_->size = o.size;
   const auto timeout = std::chrono::milliseconds(static_cast<std::int64_t>(o.timeout_s * 1000));
-  guarded("rendezvous", [&] {
+  guarded("learners", "join the group", [&] {
     c10d::TCPStoreOptions so;
     so.port = static_cast<std::uint16_t>(o.store_port);
     so.isServer = o.rank == 0;
@@ -70,7 +58,7 @@ void LearnerGroup::allreduce(std::vector<torch::Tensor>& tensors) {
   std::vector<torch::Tensor> flat;
   for (const auto& t : tensors) flat.push_back(t.reshape({-1}));
   std::vector<torch::Tensor> buffer{torch::cat(flat)};
-  guarded("allreduce", [&] {
+  guarded("learners", "sum the gradients", [&] {
     impl_->group->allreduce(buffer)->wait();
     return 0;
   });
@@ -83,7 +71,7 @@ void LearnerGroup::allreduce(std::vector<torch::Tensor>& tensors) {
 }
 
 std::string LearnerGroup::broadcast(const std::string& bytes) {
-  return guarded("broadcast", [&] {
+  return guarded("learners", "broadcast rank 0's data", [&] {
     auto n = torch::tensor({static_cast<std::int64_t>(impl_->rank == 0 ? bytes.size() : 0)}, torch::kInt64);
     std::vector<torch::Tensor> v{n};
     impl_->group->broadcast(v)->wait();

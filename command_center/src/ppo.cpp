@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "swarm/core/error.hpp"
+#include "torch_errors.hpp"
 
 namespace swarm::cc {
 namespace {
@@ -41,28 +42,6 @@ std::pair<NetworkConfig, bool> read_network(torch::serialize::InputArchive& ar) 
   torch::Tensor inputs;  // models before the clock input have none
   n.direct_inputs = ar.try_read("direct_inputs", inputs) ? static_cast<int>(inputs.item<double>()) : kDirectWithoutClock;
   return {n, read_scalar(ar, "linear") != 0};
-}
-
-// The first non-empty line of a libtorch message (they run on with source excerpts).
-std::string first_line(const std::string& msg) {
-  const auto start = msg.find_first_not_of(" \n");
-  if (start == std::string::npos) return "no reason given";
-  return msg.substr(start, msg.find('\n', start) - start);
-}
-
-// libtorch's failures as swarm::Error naming the file: c10::Error, and the others its readers
-// throw (torch::jit::ErrorReport for an unknown type in a damaged archive, found by fuzzing).
-template <class F>
-auto guarded(const std::string& path, const char* what, F&& f) {
-  try {
-    return f();
-  } catch (const c10::Error& e) {
-    throw Error(fmt::format("{}: cannot {} ({})", path, what, first_line(e.what_without_backtrace())));
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw Error(fmt::format("{}: cannot {} ({})", path, what, first_line(e.what())));
-  }
 }
 
 }  // namespace
@@ -198,6 +177,27 @@ UpdateStats Ppo::update(const std::vector<Trajectory>& data, std::mt19937_64& rn
   return st;
 }
 
+namespace {
+// An archive as a file, written atomically (a reader never sees half a file), and as bytes.
+void write_archive(torch::serialize::OutputArchive& ar, const std::string& path, const char* what) {
+  auto tmp = path + ".tmp";
+  guarded(path, what, [&] {
+    ar.save_to(tmp);
+    return 0;
+  });
+  std::filesystem::rename(tmp, path);
+}
+
+std::string archive_bytes(torch::serialize::OutputArchive& ar) {
+  std::string out;
+  ar.save_to([&](const void* data, std::size_t n) {
+    out.append(static_cast<const char*>(data), n);
+    return n;
+  });
+  return out;
+}
+}  // namespace
+
 torch::serialize::OutputArchive Ppo::checkpoint_archive(int episode, const std::mt19937_64& rng) const {
   torch::serialize::OutputArchive ar, net, actor, critic;
   net_->save(net);
@@ -222,22 +222,12 @@ torch::serialize::OutputArchive Ppo::checkpoint_archive(int episode, const std::
 
 void Ppo::save(const std::string& path, int episode, const std::mt19937_64& rng) const {
   auto ar = checkpoint_archive(episode, rng);
-  auto tmp = path + ".tmp";
-  guarded(path, "write the checkpoint", [&] {
-    ar.save_to(tmp);
-    return 0;
-  });
-  std::filesystem::rename(tmp, path);
+  write_archive(ar, path, "write the checkpoint");
 }
 
 std::string Ppo::checkpoint_bytes(int episode, const std::mt19937_64& rng) const {
   auto ar = checkpoint_archive(episode, rng);
-  std::string out;
-  ar.save_to([&](const void* data, std::size_t n) {
-    out.append(static_cast<const char*>(data), n);
-    return n;
-  });
-  return out;
+  return archive_bytes(ar);
 }
 
 namespace {
@@ -253,22 +243,12 @@ torch::serialize::OutputArchive model_archive(const PolicyNet& net, const Networ
 
 void Ppo::save_model(const std::string& path, int episode) const {
   auto ar = model_archive(net_, config_.network, config_.linear, episode);
-  auto tmp = path + ".tmp";
-  guarded(path, "write the model", [&] {
-    ar.save_to(tmp);
-    return 0;
-  });
-  std::filesystem::rename(tmp, path);
+  write_archive(ar, path, "write the model");
 }
 
 std::string Ppo::model_bytes(int episode) const {
   auto ar = model_archive(net_, config_.network, config_.linear, episode);
-  std::string out;
-  ar.save_to([&](const void* data, std::size_t n) {
-    out.append(static_cast<const char*>(data), n);
-    return n;
-  });
-  return out;
+  return archive_bytes(ar);
 }
 
 int Ppo::load(const std::string& path, std::mt19937_64& rng) {

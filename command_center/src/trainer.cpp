@@ -22,15 +22,17 @@ std::uint64_t match_seed(std::uint64_t seed, int episode, int match) {
 
 namespace {
 
-// An episode's rollout in its log: red's outcomes, decisions, the mean forward, the time so far.
-void tally(EpisodeLog& log, const std::vector<agent::MatchResult>& results, const RolloutStats& rs,
+// An episode's rollout in its log: red's outcomes (`outcome(m)` of each of `matches`),
+// decisions, the mean forward, the time so far.
+template <class Matches, class Outcome>
+void tally(EpisodeLog& log, const Matches& matches, Outcome outcome, const RolloutStats& rs,
            std::chrono::steady_clock::time_point t0) {
-  for (const auto& r : results) {
-    log.wins += r.outcome == msg::MatchOutcome::red_win;
-    log.losses += r.outcome == msg::MatchOutcome::blue_win;
-    log.draws += r.outcome == msg::MatchOutcome::draw;
+  for (const auto& m : matches) {
+    log.wins += outcome(m) == msg::MatchOutcome::red_win;
+    log.losses += outcome(m) == msg::MatchOutcome::blue_win;
+    log.draws += outcome(m) == msg::MatchOutcome::draw;
   }
-  log.matches = static_cast<int>(results.size());
+  log.matches = static_cast<int>(matches.size());
   log.decisions = rs.decisions;
   log.inference_ms = rs.forwards ? rs.inference_ms / static_cast<double>(rs.forwards) : 0;
   log.rollout_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -105,10 +107,12 @@ std::string rollout_config_hash(const TrainConfig& c, const sim::Scenario& s) {
   return fmt::format("{:016x}", fnv1a(text));
 }
 
+int Trainer::team_size(int e) const { return config_.team_sizes[static_cast<std::size_t>(e) % config_.team_sizes.size()]; }
+
 EpisodePlan Trainer::plan(int e) {
   EpisodePlan p;
   p.episode = e;
-  p.team_size = config_.team_sizes[static_cast<std::size_t>(e) % config_.team_sizes.size()];
+  p.team_size = team_size(e);
   for (int m = 0; m < config_.matches_per_episode; ++m)
     p.matches.push_back({static_cast<std::uint32_t>(m), match_seed(config_.seed, e, m), rng_()});
   return p;
@@ -118,7 +122,7 @@ EpisodeLog Trainer::episode(int e) {
   auto t0 = std::chrono::steady_clock::now();
   EpisodeLog log;
   log.episode = e;
-  log.team_size = config_.team_sizes[static_cast<std::size_t>(e) % config_.team_sizes.size()];
+  log.team_size = team_size(e);
   if (config_.es.population > 0) {
     auto s = scenario_;
     s.red.count = s.blue.count = log.team_size;
@@ -130,19 +134,13 @@ EpisodeLog Trainer::episode(int e) {
   auto rollout = source_ ? source_(plan, net) : play_rollout(config_, scenario_, plan.team_size, net, plan.matches);
   if (rollout.matches.size() != plan.matches.size())
     throw Error(fmt::format("episode {}: the rollout gave {} of {} matches", e, rollout.matches.size(), plan.matches.size()));
+  tally(log, rollout.matches, [](const MatchRollout& m) { return m.outcome; }, rollout.stats, t0);
   std::vector<Trajectory> data;
   double reward = 0;
   for (auto& m : rollout.matches) {
-    log.wins += m.outcome == msg::MatchOutcome::red_win;
-    log.losses += m.outcome == msg::MatchOutcome::blue_win;
-    log.draws += m.outcome == msg::MatchOutcome::draw;
     reward += m.mean_reward;
     for (auto& t : m.trajectories) data.push_back(std::move(t));
   }
-  log.matches = static_cast<int>(rollout.matches.size());
-  log.decisions = rollout.stats.decisions;
-  log.inference_ms = rollout.stats.forwards ? rollout.stats.inference_ms / static_cast<double>(rollout.stats.forwards) : 0;
-  log.rollout_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log.mean_reward = reward / log.matches;
   if (e == 0) {
     // The normaliser: mean and std of position and velocity over all agents' observed steps.
@@ -233,7 +231,7 @@ EpisodeLog Trainer::es_episode(const sim::Scenario& s, agent::MatchOptions o, Ep
     log.centre_wins += r->outcome == msg::MatchOutcome::red_win;
   }
   results.resize(static_cast<std::size_t>(population));
-  tally(log, results, rs, t0);
+  tally(log, results, [](const agent::MatchResult& r) { return r.outcome; }, rs, t0);
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& r = results[k];
     const bool won = r.outcome == msg::MatchOutcome::red_win, lost = r.outcome == msg::MatchOutcome::blue_win;

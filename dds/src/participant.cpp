@@ -18,6 +18,7 @@
 
 #include "backend.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/core/host.hpp"
 
 namespace swarm::dds {
 
@@ -61,10 +62,8 @@ bool worth_logging(int total) {
 
 // "swarm/1 version=V idl=H name=N host=HOST" (Peer): what every participant announces.
 std::string announcement_of(const ParticipantOptions& o) {
-  char host[256] = {};
-  if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "?");
   return fmt::format("swarm/1 version={} idl={} name={} host={}", SWARM_VERSION,
-                     o.idl_hash.empty() ? msg::idl_hash() : std::string_view(o.idl_hash), o.name, host);
+                     o.idl_hash.empty() ? msg::idl_hash() : std::string_view(o.idl_hash), o.name, host_name());
 }
 
 Peer parse_announcement(const backend::PeerEvent& e) {

@@ -150,22 +150,33 @@ fi
 
 # The shipped training fleet (deploy/fleets/lan-train.yaml: the learner on base, a worker on w1
 # and on w2, the same addresses), with the test's small config: `swarm launch --host` on each.
+fleet_start() {  # fleet_start FLEET PREFIX: `swarm launch --host` of every host, run folders PREFIX-HOST
+  local h
+  for h in w1 w2 base; do
+    lan_start "$h" "$1" --run-dir "$run/$2-$h" --log-level info --timeout 150
+  done
+}
+fleet_wait() {  # fleet_wait WHAT: every host's launch exits 0
+  local h rc
+  for h in base w1 w2; do
+    wait "${LAN_PID[$h]}"
+    rc=$?
+    LAN_PID[$h]=
+    [[ $rc -eq 0 ]]
+    check "$1: host $h's launch exits 0 (exit $rc)" $?
+  done
+}
+# listen OUT SECONDS: a participant without a certificate on base reads one trajectory (exit 0) or none
+listen() {
+  ip netns exec "$(lan_ns base)" timeout $(($2 + 10)) "$bin/swarm-echo" swarm/train/trajectory --count 1 --timeout "$2" \
+    --network "$run/net.yaml" --domain 43 > "$1" 2>&1
+}
 sed -e "s|^  config: .*|  config: $run/train.yaml|" -e "s|^  checkpoint: .*|  checkpoint: $run/fleet.pt\n  episodes: 2|" \
   deploy/fleets/lan-train.yaml > "$run/train-fleet.yaml"
-for h in w1 w2 base; do
-  lan_start "$h" "$run/train-fleet.yaml" --run-dir "$run/fleet-$h" --log-level info --timeout 150
-done
-# the positive control of the eavesdropper below: without security it reads trajectories
-ip netns exec "$(lan_ns base)" timeout 40 "$bin/swarm-echo" swarm/train/trajectory --count 1 --timeout 30 \
-  --network "$run/net.yaml" --domain 43 > "$run/listen.out" 2>&1
+fleet_start "$run/train-fleet.yaml" fleet
+listen "$run/listen.out" 30  # the positive control of the eavesdropper below
 listen=$?
-for h in base w1 w2; do
-  wait "${LAN_PID[$h]}"
-  rc=$?
-  LAN_PID[$h]=
-  [[ $rc -eq 0 ]]
-  check "the training fleet: host $h's launch exits 0 (exit $rc)" $?
-done
+fleet_wait "the training fleet"
 [[ -f $run/fleet.pt ]] && log_has "$run/fleet-base/train.log" "episode 1: .*w1/rollout [0-9]+/s used [1-9]"
 check "the fleet's learner trained 2 episodes with both hosts' workers" $?
 [[ $listen -eq 0 ]] && grep -q "^decisions:" "$run/listen.out"
@@ -178,19 +189,10 @@ timeout 60 "$bin/swarm-security" init "$run/plain.yaml" --out "$run/sec" > "$run
 [[ -f $run/sec/train/permissions.xml && -f $run/sec/rollout/permissions.xml ]]
 check "swarm security init makes the learner's and the workers' material" $?
 sed "s|^hosts:|security: $run/sec\nhosts:|" "$run/plain.yaml" > "$run/secure.yaml"
-for h in w1 w2 base; do
-  lan_start "$h" "$run/secure.yaml" --run-dir "$run/secure-$h" --log-level info --timeout 150
-done
-ip netns exec "$(lan_ns base)" timeout 20 "$bin/swarm-echo" swarm/train/trajectory --count 1 --timeout 15 \
-  --network "$run/net.yaml" --domain 43 > "$run/eavesdrop.out" 2>&1
+fleet_start "$run/secure.yaml" secure
+listen "$run/eavesdrop.out" 15
 eavesdrop=$?
-for h in base w1 w2; do
-  wait "${LAN_PID[$h]}"
-  rc=$?
-  LAN_PID[$h]=
-  [[ $rc -eq 0 ]]
-  check "the secure training fleet: host $h's launch exits 0 (exit $rc)" $?
-done
+fleet_wait "the secure training fleet"
 [[ -f $run/secure.pt ]] && log_has "$run/secure-base/train.log" "episode 1: .*w2/rollout [0-9]+/s used [1-9]" &&
   log_has "$run/secure-base/train.log" "security on|security .*sec/train"
 check "the secure fleet trained with both workers (their participants authenticated)" $?

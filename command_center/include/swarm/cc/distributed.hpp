@@ -51,8 +51,6 @@ struct WorkerView {
   std::uint32_t model_version = 0;
   std::uint64_t run = 0;        // the learner run of the model it holds
   std::uint64_t order_id = 0;   // the last order it finished
-  std::uint64_t decisions = 0;  // its own count (heartbeat)
-  double rollout_s = 0;
   std::chrono::steady_clock::time_point seen{};
   bool refused = false;    // another config hash
   std::uint64_t used = 0;  // decisions of its trajectories the learner used

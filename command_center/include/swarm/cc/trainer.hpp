@@ -82,6 +82,7 @@ class Trainer {
   EpisodeLog episode(int e);
   // Episode e's matches and seeds (draws the sampler seeds from the trainer's generator).
   EpisodePlan plan(int e);
+  int team_size(int e) const;  // the curriculum's: team_sizes[e % n]
   void set_rollout_source(RolloutSource source) { source_ = std::move(source); }
   const TrainConfig& config() const { return config_; }
   const sim::Scenario& scenario() const { return scenario_; }
