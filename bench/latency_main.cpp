@@ -512,7 +512,9 @@ struct Commands {
     latency->add_option("--warmup", warmup, "round trips discarded first")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kSamples.hi}));
-    latency->add_option("--domain", domain, "first DDS domain id used (one per pair)")->capture_default_str();
+    latency->add_option("--domain", domain, "first DDS domain id used (one per pair, 6 per profile: 12 in all)")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 12}));
     latency->add_option("--profiles", profiles, "network profiles measured, in turn: loopback, shm")
         ->delimiter(',')
         ->capture_default_str()
@@ -541,7 +543,9 @@ struct Commands {
     perception->add_option("--frames", perception_frames, "frames per measurement")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kSamples));
-    perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")->capture_default_str();
+    perception->add_option("--domain", perception_domain, "DDS domain of the latency measurement")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kDomainId));
     compare = app.add_subcommand("replay-compare",
                                  "a recording vs a recording of its replay: same sample stream? timing errors");
     compare->add_option("recorded", recorded, "the original recording")->required();

@@ -86,7 +86,9 @@ int play_command(int argc, char** argv, NetworkServers* networks) {
   std::string trace_path;
   red.add(app);
   blue.add(app);
-  app.add_option("--seed", seed, "seed of the first match")->capture_default_str();
+  app.add_option("--seed", seed, "seed of the first match")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kSeed));
   app.add_option("--matches", matches, "matches to play")->capture_default_str()->check(swarm::cli::in_range(swarm::limits::kMatches));
   app.add_option("--decision-period", period_s, "seconds of sim time between decisions")
       ->capture_default_str()

@@ -25,16 +25,20 @@ int main(int argc, char** argv) {
   swarm::cli::DdsFlags dds;
   std::string log_level = "warn", red_partition = "red", blue_partition = "blue";
   double period_s = 1, stale_s = 1, duration_s = 0;
-  app.add_option("--period", period_s, "seconds between reports")->capture_default_str();
-  app.add_option("--stale", stale_s, "a vehicle without a state for this many seconds is down")->capture_default_str();
-  app.add_option("--duration", duration_s, "stop after this many seconds (0: until Ctrl-C)");
+  app.add_option("--period", period_s, "seconds between reports")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kPeriodS));
+  app.add_option("--stale", stale_s, "a vehicle without a state for this many seconds is down")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kPeriodS));
+  app.add_option("--duration", duration_s, "stop after this many seconds (0: until Ctrl-C)")
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--red-partition", red_partition, "red's partition")->capture_default_str();
   app.add_option("--blue-partition", blue_partition, "blue's partition")->capture_default_str();
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&] {
     swarm::cli::setup_logging(log_level);
-    if (period_s <= 0 || stale_s <= 0) throw swarm::Error("--period and --stale must be positive");
     auto p = swarm::dds::Participant::create(dds.options("swarm-alive"));
     struct Seen {
       swarm::msg::AgentState state;

@@ -72,16 +72,23 @@ int main(int argc, char** argv) {
   int count = 5;
   double timeout_s = 20;
   std::string talker_backend = "fast", listener_backend = "cyclone";
-  app.add_option("--count", count, "samples the listener must print")->capture_default_str();
-  app.add_option("--timeout", timeout_s, "seconds before giving up")->capture_default_str();
+  app.add_option("--count", count, "samples the listener must print")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kSamples));
+  app.add_option("--timeout", timeout_s, "seconds before giving up")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--talker", talker_backend, "talker's backend")->capture_default_str();
   app.add_option("--listener", listener_backend, "listener's backend")->capture_default_str();
   swarm::cli::add_log_flag(app, log_level);
   auto* talk_cmd = app.add_subcommand("talk", "publish vehicle poses on swarm/mocap/pose");
   int talk_count = 0;
   double rate_hz = 10;
-  talk_cmd->add_option("--count", talk_count, "samples to publish (0: until Ctrl-C)");
-  talk_cmd->add_option("--rate", rate_hz, "samples per second")->capture_default_str();
+  talk_cmd->add_option("--count", talk_count, "samples to publish (0: until Ctrl-C)")
+      ->check(swarm::cli::in_range(swarm::limits::kCount));
+  talk_cmd->add_option("--rate", rate_hz, "samples per second")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kRateHz));
   swarm::cli::add_dds_flags(*talk_cmd, dds);
   return swarm::cli::run(app, argc, argv, [&]() -> int {
     swarm::cli::setup_logging(log_level);

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   dds.backend = "fast";
   std::string log_level = "info";
   double duration_s = 0;
-  app.add_option("--duration", duration_s, "stop after this many seconds (0: until Ctrl-C)");
+  app.add_option("--duration", duration_s, "stop after this many seconds (0: until Ctrl-C)")
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&] {

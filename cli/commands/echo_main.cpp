@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
   app.add_option("--partition", partition,
                  "DDS partition or pattern (default: every one; team topics red, blue or '*', per-vehicle topics "
                  "vehicle/<id>)");
-  app.add_option("--count", count, "exit after this many samples (0: until Ctrl-C)");
-  app.add_option("--timeout", timeout_s, "give up after this many seconds (0: never); exit 1 if --count was not reached");
+  app.add_option("--count", count, "exit after this many samples (0: until Ctrl-C)")
+      ->check(swarm::cli::in_range(swarm::limits::kCount));
+  app.add_option("--timeout", timeout_s, "give up after this many seconds (0: never); exit 1 if --count was not reached")
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&] {

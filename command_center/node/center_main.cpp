@@ -87,11 +87,18 @@ struct Options {
     app.add_option("--team", team_name, "red or blue (required unless --bench)");
     app.add_flag("--bench", bench, "measure batched inference for teams of 3, 5, 10 and 20 (1 and 2 threads) and exit");
     app.add_option("--model", model_file, "checkpoint written by swarm train")->required()->transform(swarm::cli::data_file());
-    app.add_option("--batch-window", window_ms, "milliseconds to gather a batch after its first observation")->capture_default_str();
-    app.add_option("--reload-period", reload_s, "seconds between checks of the model file for a new version")->capture_default_str();
+    app.add_option("--batch-window", window_ms, "milliseconds to gather a batch after its first observation")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kWaitMs));
+    app.add_option("--reload-period", reload_s, "seconds between checks of the model file for a new version")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kPeriodS));
     app.add_option("--threads", threads, "torch threads")->capture_default_str()->check(swarm::cli::in_range(swarm::limits::kThreads));
-    app.add_option("--stats-period", stats_s, "seconds between inference-latency log lines")->capture_default_str();
-    app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
+    app.add_option("--stats-period", stats_s, "seconds between inference-latency log lines")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kPeriodS));
+    app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)")
+        ->check(swarm::cli::in_range(swarm::limits::kDurationS));
     app.add_option("--partition", partition, "DDS partition of the team's topics (default: the team's name)");
     swarm::cli::add_dds_flags(app, dds);
     swarm::cli::add_log_flag(app, log_level);

@@ -74,7 +74,9 @@ struct Options {
     app.add_option("--games", games, "games per player and size (seeds SEED, SEED+1, ...)")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kMatches));
-    app.add_option("--seed", seed, "first game's seed")->capture_default_str();
+    app.add_option("--seed", seed, "first game's seed")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kSeed));
     app.add_option("--sides", sides,
                    "the tested player's colour: red, blue, or both (game g as red when g is even, as blue when odd, on the "
                    "same seeds). Default: both in process; red with --dds, which plays one side per run");
@@ -95,7 +97,9 @@ struct Options {
     app.add_flag("--dds", dds,
                  "play through the DDS processes (swarm launch of a generated manifest, lockstep) instead of in process; "
                  "the tested player takes one side for all the games of a run (--sides red, the default, or blue)");
-    app.add_option("--domain", domain, "--dds: the DDS domain id")->capture_default_str();
+    app.add_option("--domain", domain, "--dds: the DDS domain id")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kDomainId));
     scenario.add(app);
     swarm::cli::add_log_flag(app, log_level);
   }

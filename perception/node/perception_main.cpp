@@ -68,10 +68,15 @@ struct Options {
                    "an onboard camera: the vehicle carrying it, localised from the scenario's wall tags (default config: "
                    "the scenario's onboard_camera's, camera: topic:ID of that vehicle's camera)")
         ->check(CLI::Range(1, 65535));
-    app.add_option("--folder-rate", folder_rate_hz, "a folder's frames: their time stamps' rate in Hz")->capture_default_str();
-    app.add_option("--count", count, "stop after this many frames (0: no limit)");
-    app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C or the end of the source)");
-    app.add_option("--timeout", timeout_s, "exit 1 when no frame comes for this many seconds (0: wait)");
+    app.add_option("--folder-rate", folder_rate_hz, "a folder's frames: their time stamps' rate in Hz")
+        ->capture_default_str()
+        ->check(swarm::cli::in_range(swarm::limits::kRateHz));
+    app.add_option("--count", count, "stop after this many frames (0: no limit)")
+        ->check(swarm::cli::in_range(swarm::limits::kCount));
+    app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C or the end of the source)")
+        ->check(swarm::cli::in_range(swarm::limits::kDurationS));
+    app.add_option("--timeout", timeout_s, "exit 1 when no frame comes for this many seconds (0: wait)")
+        ->check(swarm::cli::in_range(swarm::limits::kDurationS));
     scenario.add(app);
     swarm::cli::add_dds_flags(app, dds);
     swarm::cli::add_log_flag(app, log_level);

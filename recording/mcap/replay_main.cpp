@@ -17,19 +17,26 @@ int main(int argc, char** argv) {
   swarm::mcap::PlayerOptions po;
   bool require_match = false;
   app.add_option("file", path, "the .mcap file")->required();
-  app.add_option("--rate", po.rate, "playback speed factor (2: twice as fast)")->capture_default_str();
+  app.add_option("--rate", po.rate, "playback speed factor (2: twice as fast)")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kSpeed));
   app.add_flag("--loop", po.loop, "start again at the end, until Ctrl-C");
-  app.add_option("--start-offset", po.start_offset_s, "skip the first seconds of the file")->capture_default_str();
+  app.add_option("--start-offset", po.start_offset_s, "skip the first seconds of the file")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--topics", po.topics, "replay only these topics");
   app.add_option("--wait-match", po.wait_match_s, "seconds to wait for a subscriber on each topic")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--settle", po.settle_s,
                  "seconds to wait after the matches before the first message (matching is one-sided: "
                  "a reader may accept samples a little after the writer sees it)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--spin", po.spin_s,
                  "seconds before each message's time to stop sleeping and spin (sleeps wake late; 0: sleep only)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_flag("--require-match", require_match, "exit 1 if a topic has no subscriber after --wait-match");
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);

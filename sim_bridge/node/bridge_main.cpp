@@ -16,10 +16,15 @@ int main(int argc, char** argv) {
   swarm::sim::BridgeOptions o;
   std::string log_level = "info";
   app.add_flag("--lockstep", o.lockstep, "step as soon as every live vehicle's command for the tick has arrived");
-  app.add_option("--matches", o.matches, "matches to play in a row")->capture_default_str();
-  app.add_option("--seed", o.seed, "seed of the first match (match k uses seed + k)")->capture_default_str();
+  app.add_option("--matches", o.matches, "matches to play in a row")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kMatches));
+  app.add_option("--seed", o.seed, "seed of the first match (match k uses seed + k)")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kSeed));
   app.add_option("--start-timeout", o.start_timeout_s, "lockstep and --start-together: seconds the first tick waits for every vehicle")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--red-partition", o.red_partition, "partition of red's commands")->capture_default_str();
   app.add_option("--blue-partition", o.blue_partition, "partition of blue's commands")->capture_default_str();
   app.add_option("--speed", o.speed, "real time: sim seconds per wall second")

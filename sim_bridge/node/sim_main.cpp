@@ -18,8 +18,12 @@ int main(int argc, char** argv) {
   int matches = 1;
   app.add_option("--script", script, "chase (head for the nearest enemy, fire when legal), wander, random")
       ->capture_default_str();
-  app.add_option("--seed", seed, "seed of the first match")->capture_default_str();
-  app.add_option("--matches", matches, "matches to play")->capture_default_str();
+  app.add_option("--seed", seed, "seed of the first match")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kSeed));
+  app.add_option("--matches", matches, "matches to play")
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kMatches));
   scenario.add(app);
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&] {

@@ -90,6 +90,33 @@ expect 2 "--sizes: -3 is out of range [1, 500]" -- "$bin/swarm" eval --sizes 3,-
 expect 2 "--episodes: 0 is out of range [1, 10000000]" -- "$bin/swarm" train --episodes 0 -o "$run/t0.pt"
 expect 2 "--threads: 0 is out of range [1, 64]" -- "$bin/swarm" center --team red --threads 0 --model deploy/models/pfsm-drl.pt
 expect 2 "--samples: -1 is out of range [1, 100000000]" -- "$bin/swarm" bench latency --samples -1
+expect 2 "--matches: 0 is out of range [1, 10000000]" -- "$bin/swarm" bridge --matches 0
+expect 2 "--seed: must be at least 0, got -1" -- "$bin/swarm" bridge --seed -1
+expect 2 "--start-timeout: -1 is out of range [0, 10000000]" -- "$bin/swarm" bridge --start-timeout -1
+expect 2 "--matches: -2 is out of range [1, 10000000]" -- "$bin/swarm" sim --matches -2
+expect 2 "--count: -1 is out of range [0, 1000000000]" -- "$bin/swarm" echo swarm/mocap/pose --count -1
+expect 2 "--timeout: -0.5 is out of range [0, 10000000]" -- "$bin/swarm" echo swarm/mocap/pose --timeout -0.5
+expect 2 "--fusion-blend: -1 is out of range [0, 3600]" -- "$bin/swarm" agent --id 1 --team red --fusion-blend -1
+expect 2 "--matrix-wait: 70000 is out of range [0, 60000]" -- "$bin/swarm" agent --id 1 --team red --matrix-wait 70000
+expect 2 "--pose-timeout: 'nan' is not a finite number" -- "$bin/swarm" agent --id 1 --team red --pose-timeout nan
+expect 2 "--duration: -1 is out of range [0, 10000000]" -- "$bin/swarm" agent --id 1 --team red --duration -1
+expect 2 "--reload-period: 0 is out of range [0.01, 3600]" -- \
+  "$bin/swarm" center --team red --reload-period 0 --model deploy/models/pfsm-drl.pt
+expect 2 "--batch-window: -1 is out of range [0, 60000]" -- \
+  "$bin/swarm" center --team red --batch-window -1 --model deploy/models/pfsm-drl.pt
+expect 2 "--period: 0 is out of range [0.01, 3600]" -- "$bin/swarm" alive --period 0
+expect 2 "--stale: 'nan' is not a finite number" -- "$bin/swarm" alive --stale nan
+expect 2 "--duration: -1 is out of range [0, 10000000]" -- "$bin/swarm" discovery-server --duration -1
+expect 2 "--domain: 999 is out of range [0, 230]" -- "$bin/swarm" eval --dds --domain 999 --no-plots -o "$run/ev"
+expect 2 "--domain: 225 is out of range [0, 218]" -- "$bin/swarm" bench latency --domain 225
+expect 2 "--domain: -1 is out of range [0, 230]" -- "$bin/swarm" bench perception --domain -1
+expect 2 "--folder-rate: 0 is out of range [0.01, 10000]" -- "$bin/swarm" perception --folder-rate 0
+expect 2 "--count: 0 is out of range [1, 100000000]" -- "$bin/swarm" demo --count 0
+expect 2 "--rate: 0 is out of range [0.01, 10000]" -- "$bin/swarm" demo talk --rate 0
+expect 2 "--settle: -1 is out of range [0, 10000000]" -- "$bin/swarm" replay "$run/none.mcap" --settle -1
+expect 2 "--rate: 0 is out of range [0.01, 1000]" -- "$bin/swarm" replay "$run/none.mcap" --rate 0
+expect 2 "--timeout: -1 is out of range [0, 10000000]" -- "$bin/swarm" perception --timeout -1
+expect 2 "--count: -5 is out of range [0, 1000000000]" -- "$bin/swarm" perception --count -5
 expect 2 "-o $run/no/such/x: the folder $run/no/such does not exist" -- "$bin/swarm" eval -o "$run/no/such/x" --no-plots
 [[ ! -e $run/no ]]
 check "a refused output folder creates nothing" $?

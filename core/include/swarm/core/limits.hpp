@@ -44,6 +44,10 @@ inline constexpr Range<int> kWorkers{1, 1000};                  // rollout worke
 inline constexpr Range<int> kLearners{1, 64};                   // data-parallel learner processes
 inline constexpr Range<double> kHeartbeatS{0.05, 10.0};         // a rollout worker's heartbeat period
 inline constexpr Range<double> kWorkerTimeoutS{0.2, 3600.0};    // silence after which a worker is dead
+inline constexpr Range<double> kAgeS{0.0, 3600.0};              // an age limit or a fade in sim seconds (pose fusion)
+inline constexpr Range<double> kWaitMs{0.0, 60000.0};           // a wait in milliseconds (0: none)
+inline constexpr Range<double> kPeriodS{0.01, 3600.0};          // seconds between periodic checks or reports
+inline constexpr Range<int> kCount{0, 1'000'000'000};           // messages or frames to take or send (0: no limit)
 inline constexpr Range<int> kDomainId{0, 230};                  // DDS domain (dds::kMaxDomainId: the RTPS port mapping)
 }  // namespace limits
 
