@@ -26,19 +26,25 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(swarm::cli::in_range(swarm::limits::kDecisionPeriodS));
   app.add_option("--pose-timeout", o.fusion.mocap_timeout_s, "mocap older than this (sim s) falls back to the camera pose")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kAgeS));
   app.add_option("--camera-timeout", o.fusion.camera_timeout_s, "a camera pose older than this (sim s) is not used")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kAgeS));
   app.add_option("--fusion-blend", o.fusion.blend_s,
                  "after a pose source switch, the sources' offset fades out over this long (sim s)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kAgeS));
   app.add_option("--matrix-wait", o.matrix_wait_ms,
                  "pfsm-drl: milliseconds to wait for the command center's P at a decision (then P^t; lockstep waits 300)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kWaitMs));
   app.add_option("--wait-center", o.center_wait_s, "pfsm-drl: seconds to wait at start for the team's command center")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   app.add_option("--partition", o.partition, "DDS partition of the team's topics (default: the team's name)");
-  app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)");
+  app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)")
+      ->check(swarm::cli::in_range(swarm::limits::kDurationS));
   scenario.add(app);
   swarm::cli::add_dds_flags(app, dds);
   swarm::cli::add_log_flag(app, log_level);
@@ -59,9 +65,17 @@ int main(int argc, char** argv) {
       spdlog::info("decider plugin {} (decider interface version {})", o.config.decider_config.plugin->path(),
                    swarm::plugin::kDeciderAbiVersion);
     }
-    auto p = swarm::dds::Participant::create(dds.options(fmt::format("swarm-agent-{}", o.id)));
-    ag::AgentNode node(p, std::move(s), std::move(o));
-    node.run(swarm::cli::g_stop, run_s);
-    return 0;
+    const auto options = dds.options(fmt::format("swarm-agent-{}", o.id));
+    // With DDS Security, a participant that never gets the bridge's clock writer is made
+    // again, twice at most (AgentNodeOptions::remake_without_clock_s).
+    constexpr int kTries = 3;
+    if (options.security.enabled()) o.remake_without_clock_s = 12;
+    for (int attempt = 1;; ++attempt) {
+      if (attempt == kTries) o.remake_without_clock_s = 0;
+      auto p = swarm::dds::Participant::create(options);
+      ag::AgentNode node(p, s, o);
+      if (node.run(swarm::cli::g_stop, run_s)) return 0;
+      spdlog::warn("agent {}: making its DDS participant again ({} of {})", o.id, attempt + 1, kTries);
+    }
   });
 }

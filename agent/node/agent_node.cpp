@@ -29,6 +29,7 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 std::chrono::milliseconds ms(double x) { return std::chrono::milliseconds(static_cast<long>(x)); }
+const std::chrono::milliseconds kLockstepWait = ms(1000 * msg::kLockstepWaitS);
 
 // Endpoint::wait_matched in slices of 100 ms, so that SIGTERM or SIGINT (`stop`) ends the
 // wait at once; false when stopped or timed out.
@@ -75,6 +76,7 @@ struct AgentNode::Impl {
     std::vector<msg::CombatEvent> early;  // events of a match whose clock has not come yet
   };
 
+  dds::Participant& participant;
   const sim::Scenario s;
   const AgentNodeOptions o;
   const std::uint16_t uid;
@@ -107,7 +109,8 @@ struct AgentNode::Impl {
   bool said_destroyed = false;
 
   Impl(dds::Participant& p, sim::Scenario scenario, AgentNodeOptions options)
-      : s(std::move(scenario)), o(std::move(options)), uid(static_cast<std::uint16_t>(o.id)), team_name(team_label(o.team)),
+      : participant(p),
+        s(std::move(scenario)), o(std::move(options)), uid(static_cast<std::uint16_t>(o.id)), team_name(team_label(o.team)),
         decider_name(to_string(o.config.decider)), fusion(o.fusion) {
     check_id(s, o);
     std::tie(first, size) = team_ids(s, o.team);
@@ -281,7 +284,7 @@ struct AgentNode::Impl {
   void wait_for_sensors(const msg::SimClock& c, std::unique_lock<std::mutex>& lock) {
     const auto tick_ns = static_cast<std::int64_t>(c.sim_time_s * 1e9);
     // (Lockstep waits longer: there a late sample changes the match, in real time it is news.)
-    const auto sensor_wait = c.lockstep ? 300ms : 20ms;
+    const auto sensor_wait = c.lockstep ? kLockstepWait : ms(20);
     // Once mocap has missed a tick (it is out, or on the camera already), this tick's camera
     // pose is as good a reason to stop waiting as this tick's mocap.
     const bool mocap_out = (mocap_missed && in.camera) || fusion.choice() == PoseChoice::camera;
@@ -289,7 +292,8 @@ struct AgentNode::Impl {
     if (!in.cv.wait_for(lock, sensor_wait, [&] {
           return in.detections && in.detections->tick == c.tick && (pose_now(in.mocap) || (mocap_out && pose_now(in.camera)));
         }) && c.lockstep && !mocap_out)
-      spdlog::warn("agent {}: tick {}: no fresh detections or pose after 300 ms; deciding on older ones", uid, c.tick);
+      spdlog::warn("agent {}: tick {}: no fresh detections or pose after {} ms; deciding on older ones", uid, c.tick,
+                   kLockstepWait.count());
     mocap_missed = !pose_now(in.mocap);
   }
 
@@ -301,17 +305,19 @@ struct AgentNode::Impl {
         std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(o.config.decision_period_s / s.dt_s)));
     const std::uint32_t last_decision = c.tick == 0 ? 0 : (c.tick - 1) / period_ticks * period_ticks;
     in.waiting_for_reports = c.lockstep && c.tick > 0;
-    if (in.waiting_for_reports &&
-        !in.cv.wait_for(lock, 300ms, [&] { return in.reports.all_reported(static_cast<std::uint16_t>(first), size, uid, last_decision); }))
+    if (in.waiting_for_reports && !in.cv.wait_for(lock, kLockstepWait, [&] {
+          return in.reports.all_reported(static_cast<std::uint16_t>(first), size, uid, last_decision);
+        }))
       // (in real time nobody waits: stale reports are what a real radio gives)
-      spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after 300 ms", uid, c.tick, last_decision);
+      spdlog::warn("agent {}: tick {}: a teammate's report of tick {} is missing after {} ms", uid, c.tick,
+                   last_decision, kLockstepWait.count());
     in.waiting_for_reports = false;
   }
 
   // pfsm-drl: wait (bounded) for the command center's P for this tick's observation; the
   // decision is on P^t without one.
   void wait_for_matrix(const msg::SimClock& c, std::unique_lock<std::mutex>& lock) {
-    const auto wait = c.lockstep ? 300ms : ms(o.matrix_wait_ms);
+    const auto wait = c.lockstep ? kLockstepWait : ms(o.matrix_wait_ms);
     if (in.cv.wait_for(lock, wait, [&] { return in.matrix && in.matrix->tick == c.tick; })) {
       Matrix m;
       std::copy(in.matrix->p.begin(), in.matrix->p.end(), m.begin());
@@ -334,8 +340,9 @@ struct AgentNode::Impl {
   // One tick of the clock (called with the inbox locked; returns with it unlocked or not).
   void answer(const msg::SimClock& c, std::unique_lock<std::mutex>& lock) {
     // Lockstep barrier: what the referee said before this tick (kills, shots) first.
-    if (c.lockstep && !in.cv.wait_for(lock, 300ms, [&] { return in.events >= c.events_total; }))
-      spdlog::warn("agent {}: tick {}: {} of {} combat events after 300 ms", uid, c.tick, in.events, c.events_total);
+    if (c.lockstep && !in.cv.wait_for(lock, kLockstepWait, [&] { return in.events >= c.events_total; }))
+      spdlog::warn("agent {}: tick {}: {} of {} combat events after {} ms", uid, c.tick, in.events, c.events_total,
+                   kLockstepWait.count());
     if (destroyed_now(lock, c.tick)) return;
     wait_for_sensors(c, lock);
     if (destroyed_now(lock, c.tick)) return;
@@ -383,7 +390,13 @@ struct AgentNode::Impl {
     if (out.decided) state_w.write(step->report(out));
   }
 
-  void run(const std::atomic<bool>& stop, double duration_s) {
+  // The bridge's participant is among those discovery has announced.
+  bool bridge_known() const {
+    const auto peers = participant.peers();
+    return std::any_of(peers.begin(), peers.end(), [](const dds::Peer& p) { return p.name == "swarm-bridge"; });
+  }
+
+  bool run(const std::atomic<bool>& stop, double duration_s) {
     start_up(stop);
     const auto end = Clock::now() + ms(duration_s * 1000);
     // A start-up failure's trace: no clock at all after 10 s (what DDS matched by then).
@@ -396,6 +409,14 @@ struct AgentNode::Impl {
           said_no_clock = true;
           spdlog::warn("agent {}: no clock from the bridge after 10 s (clock writers matched {}, velocity readers matched {})",
                        uid, clock_r.matched(), vel_w.matched());
+        }
+        if (o.remake_without_clock_s > 0 && in.match_id == 0 && clock_r.matched() == 0 &&
+            Clock::now() - started > ms(o.remake_without_clock_s * 1000) && bridge_known()) {
+          spdlog::warn("agent {}: the bridge's participant is known but none of its clock writers matched in {} s: "
+                       "giving up this participant (DDS discovery left this pair unmatched)",
+                       uid, o.remake_without_clock_s);
+          finish();
+          return false;
         }
         continue;
       }
@@ -410,6 +431,7 @@ struct AgentNode::Impl {
       answer(c, lock);
     }
     finish();
+    return true;
   }
 
   void finish() {
@@ -439,6 +461,6 @@ AgentNode::AgentNode(dds::Participant& p, sim::Scenario s, AgentNodeOptions o)
     : impl_(std::make_unique<Impl>(p, std::move(s), std::move(o))) {}
 AgentNode::~AgentNode() = default;
 
-void AgentNode::run(const std::atomic<bool>& stop, double duration_s) { impl_->run(stop, duration_s); }
+bool AgentNode::run(const std::atomic<bool>& stop, double duration_s) { return impl_->run(stop, duration_s); }
 
 }  // namespace swarm::agent

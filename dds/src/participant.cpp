@@ -2,9 +2,11 @@
 // logging, written once for every backend.
 #include "swarm/dds/participant.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <condition_variable>
@@ -13,8 +15,6 @@
 #include <set>
 #include <shared_mutex>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "backend.hpp"
 #include "swarm/core/error.hpp"
@@ -66,6 +66,19 @@ std::string announcement_of(const ParticipantOptions& o) {
                      o.idl_hash.empty() ? msg::idl_hash() : std::string_view(o.idl_hash), o.name, host_name());
 }
 
+// Discovery data is not authenticated (DDS Security protects everything but the participant
+// announcements): a value from it is logged only as printable ASCII, at most 64 characters.
+std::string printable(std::string_view v) {
+  std::string out;
+  for (char c : v.substr(0, 64)) out += (c >= 0x21 && c <= 0x7e) ? c : '?';
+  return out;
+}
+
+bool is_hash(std::string_view h) {
+  return h.size() == 16 &&
+         std::all_of(h.begin(), h.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
 Peer parse_announcement(const backend::PeerEvent& e) {
   Peer p;
   p.prefix = e.prefix;
@@ -76,7 +89,7 @@ Peer parse_announcement(const backend::PeerEvent& e) {
   while (in >> word) {
     auto eq = word.find('=');
     if (eq == std::string::npos) continue;
-    auto key = word.substr(0, eq), value = word.substr(eq + 1);
+    auto key = word.substr(0, eq), value = printable(word.substr(eq + 1));
     if (key == "version") p.version = value;
     if (key == "idl") p.idl_hash = value;
     if (key == "name") p.name = value;
@@ -84,6 +97,19 @@ Peer parse_announcement(const backend::PeerEvent& e) {
   }
   p.compatible = p.idl_hash == msg::idl_hash();
   return p;
+}
+
+// What one more announcement from a participant already known changes. A participant's
+// announcement never changes (USER_DATA is set once, at creation), so a different one is
+// forged or damaged discovery data: one that is not well formed (not "swarm/1", or an IDL
+// hash that is not 16 hex digits) is ignored, and a participant that has announced this
+// build's hash once stays readable whatever is announced in its name afterwards. One that
+// was refused becomes readable when it announces this build's hash (the first was forged).
+// Returns false when `next` is ignored.
+bool take_announcement(const Peer& known, Peer& next) {
+  if (!next.swarm || !is_hash(next.idl_hash)) return false;
+  if (known.compatible && known.swarm && !next.compatible) return false;
+  return true;
 }
 
 std::string prefix_text(const GuidPrefix& g) {
@@ -109,14 +135,41 @@ class ParticipantCore final : public backend::PeerListener {
       return;
     }
     auto p = parse_announcement(e);
-    auto [it, fresh] = peers_.insert_or_assign(e.prefix, p);
+    auto known = peers_.find(e.prefix);
+    const bool fresh = known == peers_.end();
+    if (fresh && p.swarm && !is_hash(p.idl_hash)) {  // unreadable: read as any DDS peer, until a readable one
+      p.swarm = false;
+      p.compatible = true;
+    }
+    if (!fresh && !take_announcement(known->second, p)) {
+      const bool say = ignored_.insert(e.prefix).second;
+      lock.unlock();
+      if (say)
+        spdlog::warn(
+            "participant {} (GUID prefix {}): an announcement unlike its first ('{}'), ignored: forged or "
+            "damaged discovery data (said once per participant)",
+            known->second.name, prefix_text(e.prefix), printable(e.user_data));
+      return;
+    }
+    const bool now_readable = !fresh && !known->second.compatible && p.compatible;
+    peers_.insert_or_assign(e.prefix, p);
     count_incompatible();
     const bool warn = !p.compatible && warned_.insert(e.prefix).second;  // (once, even if it changes its QoS)
     lock.unlock();
+    if (now_readable)
+      spdlog::warn(
+          "participant {} on host {} (GUID prefix {}) now announces this build's IDL hash: its samples are "
+          "read (the other announcement was forged or damaged)",
+          p.name, p.host, prefix_text(p.prefix));
     if (warn)
-      spdlog::error("participant {} on host {} (swarm {}, GUID prefix {}) has IDL hash {}, this one {}: its samples "
-                    "are not read (a fleet must run one build of the message types)",
-                    p.name, p.host, p.version, prefix_text(p.prefix), p.idl_hash, msg::idl_hash());
+      spdlog::error(
+          "participant {} on host {} (swarm {}, GUID prefix {}) has IDL hash {}, this one {}: {} (a fleet "
+          "must run one build of the message types)",
+          p.name, p.host, p.version, prefix_text(p.prefix), p.idl_hash, msg::idl_hash(),
+          options.security.enabled() ? "its samples are read all the same: with DDS Security an "
+                                       "announcement is not authenticated, and refusing on it would let "
+                                       "anyone on the network silence a participant"
+                                     : "its samples are not read");
     else if (fresh && p.swarm)
       spdlog::debug("participant {} on host {}: swarm {}, IDL {}", p.name, p.host, p.version, p.idl_hash);
     else if (fresh && !p.swarm)
@@ -125,8 +178,11 @@ class ParticipantCore final : public backend::PeerListener {
   }
 
   // Every sample asks: without a peer of another build (the usual case) no lock is taken.
+  // With DDS Security nothing is refused on an announcement (on_peer's log says why): the
+  // vendor has authenticated every participant whose samples arrive, the announcement is
+  // the one thing it has not (DDS Security 1.1 leaves participant discovery unprotected).
   bool refused(const GuidPrefix& g) const {
-    if (incompatible_.load(std::memory_order_acquire) == 0) return false;
+    if (incompatible_.load(std::memory_order_acquire) == 0 || options.security.enabled()) return false;
     std::shared_lock lock(peers_m_);
     auto it = peers_.find(g);
     return it != peers_.end() && !it->second.compatible;
@@ -195,6 +251,7 @@ class ParticipantCore final : public backend::PeerListener {
   std::map<GuidPrefix, Peer> peers_;
   std::atomic<int> incompatible_{0};  // peers_ with another IDL
   std::set<GuidPrefix> warned_;  // (under peers_m_'s writers: on_peer is the only one)
+  std::set<GuidPrefix> ignored_;  // participants whose announcement changed (said once each)
 };
 
 // What writers and readers share: identity, matching, counters, event routing.

@@ -101,6 +101,11 @@ int run_plan(const launch::Plan& plan, const std::string& run_dir, const launch:
   for (const auto& why : results.skipped) spdlog::warn("results: line left out: {}", why);
   if (!results_path.empty()) launch::write_results(results_path, results);
   if (!launch::print_results(results, run_dir) && rc == swarm::cli::kExitOk) rc = swarm::cli::kExitFailed;
+  for (const auto& why : results.unfinished) spdlog::error("launch: {}", why);
+  for (const auto& why : results.foreign) {
+    spdlog::error("launch: {}", why);
+    rc = swarm::cli::kExitFailed;
+  }
   for (const auto& why : launch::stalled_matches(results)) {
     spdlog::error("launch: {}", why);
     rc = swarm::cli::kExitFailed;

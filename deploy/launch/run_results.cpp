@@ -12,6 +12,7 @@
 #include "swarm/cli/cli.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/launch/results.hpp"
+#include "swarm/msg/world.hpp"
 
 namespace swarm::launch {
 namespace {
@@ -158,6 +159,15 @@ RunResults gather_results(const Manifest& m, const std::string& bridge_log,
       MatchResult r;
       r.match = field<std::uint32_t>(f, "match", where);
       r.seed = field<std::uint64_t>(f, "seed", where);
+      if (field<std::string>(f, "outcome", where) == "OUTCOME_NONE") {  // stopped before its end
+        out.unfinished.push_back(fmt::format(
+            "match {} did not finish: stopped at tick {}, {} of its ticks on the lockstep timeout, median command "
+            "{:.1f} ms "
+            "after the clock",
+            field<std::uint32_t>(f, "match", where), field<std::uint32_t>(f, "ticks", where),
+            field<int>(f, "late_ticks", where), f.count("rtt_p50_ms") ? field<double>(f, "rtt_p50_ms", where) : 0.0));
+        continue;
+      }
       r.outcome = outcome_name(field<std::string>(f, "outcome", where), where);
       r.ticks = field<std::uint32_t>(f, "ticks", where);
       r.sim_s = field<double>(f, "sim_s", where);
@@ -167,12 +177,23 @@ RunResults gather_results(const Manifest& m, const std::string& bridge_log,
       r.blue_shots = field<int>(f, "blue_shots", where);
       r.late_commands = field<int>(f, "late_commands", where);
       r.commands_due = field<int>(f, "commands_due", where);
-      if (auto it = agents.find(r.match); it != agents.end()) r.agents = std::move(it->second);
+      r.late_ticks = field<int>(f, "late_ticks", where);
+      if (f.count("rtt_p50_ms")) r.rtt_p50_ms = field<double>(f, "rtt_p50_ms", where);
+      if (auto it = agents.find(r.match); it != agents.end()) r.agents = it->second;
       out.matches.push_back(std::move(r));
     } catch (const Error& e) {
       out.skipped.emplace_back(e.what());
     }
   }
+  // The bridge numbers this run's matches 1..matches: figures of any other match came from a
+  // clock this run's bridge never wrote.
+  for (const auto& [match, list] : agents)
+    if (match < 1 || match > static_cast<std::uint32_t>(m.matches))
+      for (const auto& a : list)
+        out.foreign.push_back(
+            fmt::format("agent {} reported figures of match {}, which this run's bridge (matches 1 to "
+                        "{}) did not play: a clock of another run on the domain, or forged",
+                        a.id, match, m.matches));
   return out;
 }
 
@@ -182,6 +203,17 @@ std::vector<std::string> stalled_matches(const RunResults& r) {
     if (m.commands_due > 0 && 2 * static_cast<long>(m.late_commands) > m.commands_due)
       out.push_back(fmt::format("match {} stalled: {} of {} commands late ({:.0f}%); its result is not a normal one",
                                 m.match, m.late_commands, m.commands_due, 100.0 * m.late_commands / m.commands_due));
+    else if (m.ticks > 0 && 2 * static_cast<long>(m.late_ticks) > static_cast<long>(m.ticks))
+      out.push_back(
+          fmt::format("match {} stalled: {} of {} lockstep ticks ran on the timeout ({:.0f}%); its result is "
+                      "not a normal one",
+                      m.match, m.late_ticks, m.ticks, 100.0 * m.late_ticks / m.ticks));
+    else if (m.rtt_p50_ms >= 1000 * msg::kLockstepWaitS)
+      out.push_back(
+          fmt::format("match {} stalled: its median command came {:.1f} ms after the clock (the agents wait "
+                      "{:.0f} ms for a teammate's report or P before deciding without it); its result is not "
+                      "a normal one",
+                      m.match, m.rtt_p50_ms, 1000 * msg::kLockstepWaitS));
   return out;
 }
 
@@ -212,6 +244,8 @@ std::string to_json(const RunResults& r) {
                        {"blue_shots", x.blue_shots},
                        {"late_commands", x.late_commands},
                        {"commands_due", x.commands_due},
+                       {"late_ticks", x.late_ticks},
+                       {"rtt_p50_ms", x.rtt_p50_ms},
                        {"agents", std::move(agents)}});
   }
   Json j = {{"format", kFormat},
@@ -285,6 +319,8 @@ RunResults read_results(const std::string& path) {
     mr.blue_shots = r.get<int>(x, "blue_shots", p);
     mr.late_commands = r.get<int>(x, "late_commands", p);
     mr.commands_due = r.get<int>(x, "commands_due", p);
+    if (x.contains("late_ticks")) mr.late_ticks = r.get<int>(x, "late_ticks", p);  // (not in the first files)
+    if (x.contains("rtt_p50_ms")) mr.rtt_p50_ms = r.get<double>(x, "rtt_p50_ms", p);
     const Json& as = r.array(x, "agents", p);
     for (std::size_t k = 0; k < as.size(); ++k) {
       const auto q = fmt::format("{}.agents[{}]", p, k);

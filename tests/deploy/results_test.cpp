@@ -92,6 +92,66 @@ TEST(Results, AMatchWithMostCommandsLateStalled) {
   EXPECT_EQ(stalled[0], "match 3 stalled: 2873 of 3066 commands late (94%); its result is not a normal one");
 }
 
+TEST(Results, ALockstepMatchWithMostTicksOnTheTimeoutStalled) {
+  test::TempDir d;
+  // match 2: 3 of 512 ticks late (fine); match 3: 90 of 150 (agents that never answer).
+  write(d.file("bridge.log"), kMatch1 + kMatch2 +
+                                  "match 3 seed 9 outcome OUTCOME_DRAW ticks 150 hash 00ef sim_s 15 red_alive 3 "
+                                  "blue_alive 3 red_shots 0 blue_shots 0 late_ticks 90 commands_due 0 "
+                                  "late_commands 0 deadline_missed 0 commands 420\n");
+  const auto r = gather_results(manifest(), d.file("bridge.log"), {});
+  ASSERT_EQ(r.matches.size(), 3u);
+  EXPECT_EQ(r.matches[1].late_ticks, 3);
+  const auto stalled = stalled_matches(r);
+  ASSERT_EQ(stalled.size(), 1u);
+  EXPECT_EQ(stalled[0], "match 3 stalled: 90 of 150 lockstep ticks ran on the timeout (60%); its result is not a normal one");
+}
+
+TEST(Results, AMatchWhoseMedianCommandWaitedOutTheAgentsWaitStalled) {
+  test::TempDir d;
+  // The forged-packet run on the LAN: every tick answered in time for the bridge (1 s), but
+  // the agents waited 300 ms for teammates' reports or P on most of them.
+  write(d.file("bridge.log"), kMatch1 +
+                                  "match 2 seed 8 outcome OUTCOME_DRAW ticks 200 hash 00cd sim_s 20.0 red_alive 2 "
+                                  "blue_alive 3 red_shots 0 blue_shots 1 late_ticks 1 commands_due 0 late_commands 0 "
+                                  "deadline_missed 189 commands 329 rtt_p50_ms 300.703 rtt_p99_ms 602.106\n");
+  const auto r = gather_results(manifest(), d.file("bridge.log"), {});
+  ASSERT_EQ(r.matches.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.matches[1].rtt_p50_ms, 300.703);
+  const auto stalled = stalled_matches(r);
+  ASSERT_EQ(stalled.size(), 1u);
+  EXPECT_EQ(stalled[0], "match 2 stalled: its median command came 300.7 ms after the clock (the agents wait 300 ms for "
+                        "a teammate's report or P before deciding without it); its result is not a normal one");
+}
+
+TEST(Results, FiguresOfAMatchTheBridgeDidNotPlayAreNamed) {
+  test::TempDir d;
+  write(d.file("bridge.log"), kMatch1 + kMatch2);
+  // Agent 5 took forged clocks for new matches (the LAN forged-packet run).
+  write(d.file("agent-05.log"), figures(1, 5, "blue", 2.0) + figures(13631489, 5, "blue", 0.0) + figures(2, 5, "blue", 1.0));
+  const auto r = gather_results(manifest(), d.file("bridge.log"), {d.file("agent-05.log")});
+  ASSERT_EQ(r.matches.size(), 2u);
+  EXPECT_EQ(r.matches[0].agents.size(), 1u);
+  ASSERT_EQ(r.foreign.size(), 1u);
+  EXPECT_EQ(r.foreign[0], "agent 5 reported figures of match 13631489, which this run's bridge (matches 1 to 2) did not "
+                          "play: a clock of another run on the domain, or forged");
+  EXPECT_TRUE(gather_results(manifest(), d.file("bridge.log"), {}).foreign.empty());
+}
+
+TEST(Results, AMatchStoppedBeforeItsEndIsNamedNotSkipped) {
+  test::TempDir d;
+  write(d.file("bridge.log"), kMatch1 +
+                                  "match 2 seed 8 outcome OUTCOME_NONE ticks 71 hash 00cd sim_s 7.1 red_alive 3 "
+                                  "blue_alive 3 red_shots 0 blue_shots 0 late_ticks 71 commands_due 0 late_commands 0 "
+                                  "deadline_missed 599 commands 49 rtt_p50_ms 301.792\n");
+  const auto r = gather_results(manifest(), d.file("bridge.log"), {});
+  ASSERT_EQ(r.matches.size(), 1u);
+  EXPECT_TRUE(r.skipped.empty());
+  ASSERT_EQ(r.unfinished.size(), 1u);
+  EXPECT_EQ(r.unfinished[0], "match 2 did not finish: stopped at tick 71, 71 of its ticks on the lockstep timeout, "
+                             "median command 301.8 ms after the clock");
+}
+
 TEST(Results, JsonReadsBackAsWritten) {
   test::TempDir d;
   write(d.file("bridge.log"), kMatch1 + kMatch2);

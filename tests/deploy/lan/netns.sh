@@ -6,6 +6,8 @@
 #   machine's own namespace: the veths are created inside the namespaces.
 # lan_down: stops what lan_start started (by pid) and deletes every namespace (idempotent;
 #   the tests call it from their EXIT trap).
+# lan_attach NAME ADDRESS: one more namespace on the same switch that is not a host of the fleet
+#   (an intruder, a laptop), with `lo` and `eth0` as the hosts have; lan_ns NAME names it.
 # lan_start HOST ARGS...: `swarm launch --host HOST ARGS...` inside HOST's namespace, in the
 #   background; its pid is in LAN_PID[HOST].
 # lan_loss PERCENT: every host drops that share of the packets it receives on eth0
@@ -15,6 +17,7 @@
 
 LAN_PREFIX="swl-$$-"
 LAN_HOSTS=()
+LAN_EXTRA=()
 declare -A LAN_ADDR LAN_PID
 
 lan_skip() {
@@ -60,6 +63,18 @@ lan_up() {
 }
 
 lan_ns() { echo "${LAN_PREFIX}$1"; }
+
+lan_attach() {
+  local name=$1 addr=$2 ns="${LAN_PREFIX}$1" sw="${LAN_PREFIX}sw" port="x${#LAN_EXTRA[@]}"
+  ip netns add "$ns" || return 1
+  ip -n "$ns" link set lo up
+  ip link add eth0 netns "$ns" type veth peer name "$port" netns "$sw" || return 1
+  ip -n "$sw" link set "$port" master br0 up
+  ip -n "$ns" addr add "$addr/24" dev eth0
+  ip -n "$ns" link set eth0 up
+  LAN_EXTRA+=("$name")  # (lan_down removes it with the hosts)
+  LAN_ADDR[$name]=$addr
+}
 
 lan_start() {
   local h=$1
@@ -113,7 +128,7 @@ lan_down() {
     pid=${LAN_PID[$h]:-}
     [[ -n $pid ]] && kill -TERM "$pid" 2> /dev/null && wait "$pid" 2> /dev/null
   done
-  for h in "${LAN_HOSTS[@]}"; do
+  for h in "${LAN_HOSTS[@]}" "${LAN_EXTRA[@]}"; do
     # Anything still inside a namespace (a child that outlived its launch) dies with it.
     for pid in $(ip netns pids "$(lan_ns "$h")" 2> /dev/null); do kill -KILL "$pid" 2> /dev/null; done
     ip netns del "$(lan_ns "$h")" 2> /dev/null

@@ -73,6 +73,11 @@ struct CombatEvent {
   bool operator==(const CombatEvent&) const = default;
 };
 
+// Lockstep (SimClock::lockstep): how long an agent waits at a tick for what it needs (a
+// teammate's report, its sensors, the command center's P, the tick's combat events) before it
+// decides without it. A match whose commands come this late most of the time has stalled.
+inline constexpr double kLockstepWaitS = 0.3;
+
 struct SimClock {
   static constexpr std::string_view idl_name = "swarm_idl::SimClock";
   std::uint32_t match_id = 0;

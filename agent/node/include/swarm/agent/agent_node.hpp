@@ -32,6 +32,12 @@ struct AgentNodeOptions {
   double matrix_wait_ms = 50;   // pfsm-drl in real time: a decision's wait for P (lockstep: 300)
   double center_wait_s = 0;     // pfsm-drl: how long start-up waits for the command center
   PoseFusionConfig fusion;
+  // 0, or: with no clock writer matched this many seconds after start while the bridge's
+  // participant is known, run() gives up (returns false) so that the caller makes its
+  // participant again (a new GUID: discovery and DDS Security's key exchange anew). For Fast
+  // DDS 2.9 with security, whose secure discovery leaves one participant now and then
+  // without the bridge's endpoints for good (docs/lan.md).
+  double remake_without_clock_s = 0;
 };
 
 // Throws swarm::Error (naming --id) when the id is not one of the team's in the scenario.
@@ -45,7 +51,8 @@ class AgentNode {
   ~AgentNode();
   // Finds the teammates (and the command center, see center_wait_s), then answers the
   // clock until `stop` is set or `duration_s` wall seconds have passed (0: no limit).
-  void run(const std::atomic<bool>& stop, double duration_s = 0);
+  // Returns false only when it gave up for remake_without_clock_s.
+  bool run(const std::atomic<bool>& stop, double duration_s = 0);
 
  private:
   struct Impl;

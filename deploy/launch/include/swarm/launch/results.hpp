@@ -8,7 +8,7 @@
 //                 "decision_period_s", "red": {"decider", "model", "policy"}, "blue": {...}},
 //    "matches": [{"match", "seed", "outcome": "red_win" | "blue_win" | "draw", "ticks",
 //                 "sim_s", "red_alive", "blue_alive", "red_shots", "blue_shots",
-//                 "late_commands", "commands_due",
+//                 "late_commands", "commands_due", "late_ticks",
 //                 "agents": [{"id", "team": "red" | "blue", "decider", "alive_s",
 //                             "switches_per_min", "oscillations", "deadlock", "overridden",
 //                             "stalled", "rejected_p"}]}]}
@@ -38,7 +38,9 @@ struct MatchResult {
   std::uint32_t ticks = 0;
   double sim_s = 0;
   int red_alive = 0, blue_alive = 0, red_shots = 0, blue_shots = 0;
-  int late_commands = 0, commands_due = 0;
+  int late_commands = 0, commands_due = 0;  // real time: commands that missed their tick
+  int late_ticks = 0;                        // lockstep: ticks that ran on the timeout
+  double rtt_p50_ms = 0;                     // median clock -> command round trip (0: not reported)
   std::vector<AgentResult> agents;  // those that ran in this run (a fleet host: its own)
 };
 
@@ -46,6 +48,12 @@ struct RunResults {
   Manifest manifest;
   std::vector<MatchResult> matches;
   std::vector<std::string> skipped;  // gather_results: the log lines it could not read, and why (not in the JSON)
+  // gather_results: agents' figures for a match the bridge did not play (a clock of another
+  // run on the same domain, or forged), one line each (not in the JSON).
+  std::vector<std::string> foreign;
+  // gather_results: the bridge's matches that were stopped before their end (outcome none:
+  // launch's timeout, Ctrl-C), with how far they got (not in the JSON).
+  std::vector<std::string> unfinished;
 };
 
 // From the logs: `bridge_log`'s match lines, `agent_logs`' figures lines (other logs may be
@@ -53,9 +61,12 @@ struct RunResults {
 // writing it) is left out and named in `skipped` with the log, line and field; the rest is kept.
 RunResults gather_results(const Manifest& m, const std::string& bridge_log, const std::vector<std::string>& agent_logs);
 
-// The matches that stalled: more than half of their commands late (the bridge's
-// late_commands against commands_due), a run that cannot be reported as a normal result (forged
-// packets that froze the agents, an overloaded host). One line per such match, for the log.
+// The matches that stalled: more than half of their commands late (real time: the bridge's
+// late_commands against commands_due), or of their ticks run on the lockstep timeout
+// (late_ticks against ticks), or a median round trip of at least the agents' lockstep wait
+// (msg::kLockstepWaitS: they decided without a teammate's report or P on most ticks); a run
+// that cannot be reported as a normal result (forged packets that froze or fooled the agents,
+// an overloaded host). One line per such match, for the log.
 std::vector<std::string> stalled_matches(const RunResults& r);
 
 std::string to_json(const RunResults& r);
