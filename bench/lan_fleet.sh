@@ -21,8 +21,13 @@
 #   disc-sign   payloads encrypted, submessages unprotected, discovery signed
 #   rtps-sign   payloads encrypted, submessages unprotected, discovery encrypted, every
 #               RTPS message signed as a whole
+#  - "late": runs with a lockstep tick that waited out its timeout (some vehicle's command or
+#    a teammate's report missing: a pair that did not talk); "remade": agents that made their
+#    DDS participant again because the bridge's clock writer never matched (with security:
+#    AgentNodeOptions::remake_without_clock_s), summed over the runs.
 # Usage: bench/lan_fleet.sh [BIN_DIR] [RUNS] [CASES...]   (from the repository root;
-#        SWL_KEEP=DIR keeps every run's logs there)
+#        SWL_KEEP=DIR keeps every run's logs there; SWL_MAX_STEPS=N ends each match after N
+#        steps: a loop of starts, e.g. `SWL_MAX_STEPS=40 bench/lan_fleet.sh build/bin 100 fast:on`)
 #        default CASES: cyclone:off cyclone:on fast:off fast:on
 set -u
 LAN_BIN=${1:-build/bin}
@@ -57,11 +62,13 @@ sec_dir() {
   echo "$d"
 }
 
-printf "%-8s %-10s %4s  %-20s %-15s %-15s %-15s %-9s %-6s %s\n" vendor security runs "discovery s (max)" \
-  "rtt p50/p99" "red+P p50/p99" "blue p50/p99" "P served" "slow" "outcomes"
+printf "%-8s %-10s %4s  %-20s %-15s %-15s %-15s %-9s %-5s %-5s %-6s %s\n" vendor security runs "discovery s (max)" \
+  "rtt p50/p99" "red+P p50/p99" "blue p50/p99" "P served" "slow" "late" "remade" "outcomes"
 # The cases take turns (run 1 of every case, then run 2, ...), so that a change in the
 # machine's load (2 shared cores) falls on every case alike.
-declare -A slow outcomes
+declare -A slow late remade outcomes
+steps=()
+[[ -n ${SWL_MAX_STEPS:-} ]] && steps=(--max-steps "$SWL_MAX_STEPS")
 for c in "${cases[@]}"; do
   vendor=${c%%:*} security=${c#*:}
   f="$run/$vendor-$security.yaml"
@@ -71,7 +78,7 @@ for c in "${cases[@]}"; do
     sed -i "s|^security: none|security: $sd|" "$f"
   fi
   mkdir -p "$run/fig/$c"
-  slow[$c]=0 outcomes[$c]=""
+  slow[$c]=0 late[$c]=0 remade[$c]=0 outcomes[$c]=""
 done
 for ((k = 1; k <= runs; k++)); do
   for c in "${cases[@]}"; do
@@ -83,7 +90,7 @@ for ((k = 1; k <= runs; k++)); do
       [[ $h == sim ]] && continue
       lan_start "$h" "$f" --run-dir "$d/$h" --log-level info --timeout 120 > /dev/null 2>&1
     done
-    lan_start sim "$f" --run-dir "$d/sim" --matches 1 --seed 1 --log-level warn --timeout 100 > /dev/null 2>&1
+    lan_start sim "$f" --run-dir "$d/sim" --matches 1 --seed 1 "${steps[@]}" --log-level warn --timeout 100 > /dev/null 2>&1
     wait "${LAN_PID[sim]}"
     LAN_PID[sim]=
     lan_stop red1 red2 red3 blue1 blue2 blue3 base
@@ -98,6 +105,8 @@ for ((k = 1; k <= runs; k++)); do
     field blue_decision_rtt_p99_ms "$b" >> "$o/bp99"
     grep -ho "[0-9]* P served," "$d"/red[123]/agent-0[123].log 2> /dev/null | awk '{s += $1} END {print s + 0}' >> "$o/served"
     grep -q "tick 0 ran without every vehicle's command" "$b" 2> /dev/null && slow[$c]=$((slow[$c] + 1))
+    [[ $(field late_ticks "$b") =~ ^[1-9] ]] && late[$c]=$((late[$c] + 1))
+    remade[$c]=$((remade[$c] + $(cat "$d"/*/*.log 2> /dev/null | grep -c "making its DDS participant again")))
     outcomes[$c]+="$(field outcome "$b" | sed 's/OUTCOME_//') "
     [[ -n ${SWL_KEEP:-} ]] && mkdir -p "$SWL_KEEP" && cp -r "$d" "$SWL_KEEP/"
     rm -rf "$d"
@@ -106,9 +115,10 @@ done
 for c in "${cases[@]}"; do
   vendor=${c%%:*} security=${c#*:} o="$run/fig/$c"
   touch "$o"/{disc,p50,p99,rp50,rp99,bp50,bp99,served}
-  printf "%-8s %-10s %4s  %-20s %-15s %-15s %-15s %-9s %-6s %s\n" "$vendor" "$security" "$runs" \
+  printf "%-8s %-10s %4s  %-20s %-15s %-15s %-15s %-9s %-5s %-5s %-6s %s\n" "$vendor" "$security" "$runs" \
     "$(median < "$o/disc") ($(sort -g "$o/disc" | tail -1))" "$(median < "$o/p50")/$(median < "$o/p99")" \
     "$(median < "$o/rp50")/$(median < "$o/rp99")" "$(median < "$o/bp50")/$(median < "$o/bp99")" \
-    "$(median < "$o/served")" "${slow[$c]}" "${outcomes[$c]}"
+    "$(median < "$o/served")" "${slow[$c]}" "${late[$c]}" "${remade[$c]}" \
+    "$(tr ' ' '\n' <<< "${outcomes[$c]}" | grep . | sort | uniq -c | awk '{printf "%s%s x%s", NR > 1 ? ", " : "", $2, $1}')"
 done
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"

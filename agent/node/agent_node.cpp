@@ -205,25 +205,35 @@ struct AgentNode::Impl {
     in.cv.notify_all();
   }
 
-  void start_up(const std::atomic<bool>& stop) {
+  // Returns false when it gives up its participant (AgentNodeOptions::remake_without_clock_s):
+  // after 10 s some teammate's state writer has not matched though every teammate's
+  // participant is known.
+  bool start_up(const std::atomic<bool>& stop) {
     // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
     const int others = size - 1;  // teammates (states are in the team's partition)
     if (!wait_matched_or_stop(state_r, others, 10s, stop) || !wait_matched_or_stop(state_w, others, 10s, stop)) {
-      if (stop) return;
+      if (stop) return true;
       spdlog::warn("agent {}: not every teammate found after 10 s ({} writers, {} readers of agent states)", uid,
                    state_r.matched(), state_w.matched());
+      if (o.remake_without_clock_s > 0 && state_r.matched() < others && teammates_known()) {
+        spdlog::warn("agent {}: every teammate's participant is known but not every one's state writer matched: giving "
+                     "up this participant (DDS discovery left a pair unmatched)",
+                     uid);
+        return false;
+      }
     }
     if (o.center_wait_s > 0 && o.config.decider == DeciderKind::pfsm_drl) {
       auto wait = ms(o.center_wait_s * 1000);
       if (!wait_matched_or_stop(obs_w, 1, wait, stop) || !wait_matched_or_stop(matrix_r, 1, wait, stop)) {
-        if (stop) return;
+        if (stop) return true;
         spdlog::warn("agent {}: no command center for team {} after {} s: deciding on P^t until one serves", uid, team_name,
                      o.center_wait_s);
       } else {
         spdlog::info("agent {}: command center found", uid);
       }
     }
+    return true;
   }
 
   // One machine-readable line per match (swarm launch reads them), from the same
@@ -390,14 +400,26 @@ struct AgentNode::Impl {
     if (out.decided) state_w.write(step->report(out));
   }
 
-  // The bridge's participant is among those discovery has announced.
-  bool bridge_known() const {
+  // Whether discovery has announced a participant of each name.
+  bool known(const std::vector<std::string>& names) const {
     const auto peers = participant.peers();
-    return std::any_of(peers.begin(), peers.end(), [](const dds::Peer& p) { return p.name == "swarm-bridge"; });
+    return std::all_of(names.begin(), names.end(), [&](const std::string& n) {
+      return std::any_of(peers.begin(), peers.end(), [&](const dds::Peer& p) { return p.name == n; });
+    });
+  }
+  bool bridge_known() const { return known({"swarm-bridge"}); }
+  bool teammates_known() const {
+    std::vector<std::string> names;
+    for (int id = first; id < first + size; ++id)
+      if (id != uid) names.push_back(fmt::format("swarm-agent-{}", id));
+    return known(names);
   }
 
   bool run(const std::atomic<bool>& stop, double duration_s) {
-    start_up(stop);
+    if (!start_up(stop)) {
+      finish();
+      return false;
+    }
     const auto end = Clock::now() + ms(duration_s * 1000);
     // A start-up failure's trace: no clock at all after 10 s (what DDS matched by then).
     const auto started = Clock::now();

@@ -33,10 +33,11 @@ struct AgentNodeOptions {
   double center_wait_s = 0;     // pfsm-drl: how long start-up waits for the command center
   PoseFusionConfig fusion;
   // 0, or: with no clock writer matched this many seconds after start while the bridge's
-  // participant is known, run() gives up (returns false) so that the caller makes its
-  // participant again (a new GUID: discovery and DDS Security's key exchange anew). For Fast
-  // DDS 2.9 with security, whose secure discovery leaves one participant now and then
-  // without the bridge's endpoints for good (docs/lan.md).
+  // participant is known, or (after start-up's 10 s) a teammate's state writer unmatched while
+  // every teammate's participant is known, run() gives up (returns false) so that the caller
+  // makes its participant again (a new GUID: discovery and DDS Security's key exchange anew).
+  // For Fast DDS 2.9 with security, whose secure discovery now and then leaves a participant
+  // without another's endpoints for good (docs/lan.md).
   double remake_without_clock_s = 0;
 };
 
