@@ -119,6 +119,6 @@ for c in "${cases[@]}"; do
     "$(median < "$o/disc") ($(sort -g "$o/disc" | tail -1))" "$(median < "$o/p50")/$(median < "$o/p99")" \
     "$(median < "$o/rp50")/$(median < "$o/rp99")" "$(median < "$o/bp50")/$(median < "$o/bp99")" \
     "$(median < "$o/served")" "${slow[$c]}" "${late[$c]}" "${remade[$c]}" \
-    "$(tr ' ' '\n' <<< "${outcomes[$c]}" | grep . | sort | uniq -c | awk '{printf "%s%s x%s", NR > 1 ? ", " : "", $2, $1}')"
+    "$(tr ' ' '\n' <<< "${outcomes[$c]}" | grep . | sort | uniq -c | awk '{printf "%s%s x%s", (NR > 1 ? ", " : ""), $2, $1}')"
 done
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"

@@ -14,7 +14,8 @@
 #    (LAN matches are not always; see lan_test.sh).
 #  - With DDS Security and forged announcements (--target spdp or all) the run must not be
 #    silently wrong: either it ends as above, or launch names the stalled or unfinished match
-#    and exits non-zero. What happened is printed.
+#    (or a process that died: Fast DDS 2.9.1 can be crashed, docs/lan.md) and exits non-zero.
+#    What happened is printed.
 # Each case also checks that the intruder heard the swarm and sent its forgeries.
 # Usage: forge_test.sh BIN_DIR SOURCE_DIR [CASES]   CASES: VENDOR:off|on[:TARGET] words
 #        (TARGET: all, the default, spdp or no-spdp), default
@@ -77,9 +78,10 @@ for c in $cases; do
   [[ $rc -eq 0 ]] && grep -qE "^match 1 .* outcome OUTCOME_(RED_WIN|BLUE_WIN|DRAW) " "$run/$c/sim/bridge.log" &&
     awk '/^match/ {for (i = 1; i < NF; i++) if ($i == "late_ticks") exit !($(i + 1) == 0)}' "$run/$c/sim/bridge.log" &&
     ! grep -q "stalled" "$run/$c.out" || normal=1
-  named=1  # launch failed and said why: a stalled or unfinished match
-  [[ $rc -ne 0 ]] && grep -qE "launch: match 1 (stalled|did not finish)" "$run/$c.out" && named=0
-  grep -E "launch: match 1 (stalled|did not finish)" "$run/$c.out"
+  named=1  # launch failed and said why: a stalled or unfinished match, or a process that died
+  why="launch: (match 1 (stalled|did not finish)|[a-z0-9-]+ ended with signal)"
+  [[ $rc -ne 0 ]] && grep -qE "$why" "$run/$c.out" && named=0
+  grep -E "$why" "$run/$c.out"
   echo "$c: launch exit $rc, bridge: ${dds:-no match line}; in process: $local_outcome"
   if [[ $security == off ]]; then
     check "$c: without security the forgeries stall the match, and launch names it and exits non-zero" $named
