@@ -42,6 +42,18 @@ lan_read_fleet() {
   [[ ${#LAN_HOSTS[@]} -gt 0 ]] || { echo "FAIL: no hosts read from $1"; exit 1; }
 }
 
+# lan_plug NAME ADDRESS PORT: NAME's namespace with `lo` and an `eth0` holding ADDRESS/24, the
+# veth's other end PORT on the switch's bridge.
+lan_plug() {
+  local ns="${LAN_PREFIX}$1" sw="${LAN_PREFIX}sw"
+  ip netns add "$ns" || return 1
+  ip -n "$ns" link set lo up
+  ip link add eth0 netns "$ns" type veth peer name "$3" netns "$sw" || return 1
+  ip -n "$sw" link set "$3" master br0 up
+  ip -n "$ns" addr add "$2/24" dev eth0
+  ip -n "$ns" link set eth0 up
+}
+
 lan_up() {
   lan_check_tools
   lan_read_fleet "$1"
@@ -51,13 +63,7 @@ lan_up() {
   ip -n "$sw" link add br0 type bridge mcast_snooping 0 || return 1
   ip -n "$sw" link set br0 up
   for h in "${LAN_HOSTS[@]}"; do
-    local ns="${LAN_PREFIX}$h"
-    ip netns add "$ns" || return 1
-    ip -n "$ns" link set lo up
-    ip link add eth0 netns "$ns" type veth peer name "p$i" netns "$sw" || return 1
-    ip -n "$sw" link set "p$i" master br0 up
-    ip -n "$ns" addr add "${LAN_ADDR[$h]}/24" dev eth0
-    ip -n "$ns" link set eth0 up
+    lan_plug "$h" "${LAN_ADDR[$h]}" "p$i" || return 1
     i=$((i + 1))
   done
 }
@@ -65,15 +71,9 @@ lan_up() {
 lan_ns() { echo "${LAN_PREFIX}$1"; }
 
 lan_attach() {
-  local name=$1 addr=$2 ns="${LAN_PREFIX}$1" sw="${LAN_PREFIX}sw" port="x${#LAN_EXTRA[@]}"
-  ip netns add "$ns" || return 1
-  ip -n "$ns" link set lo up
-  ip link add eth0 netns "$ns" type veth peer name "$port" netns "$sw" || return 1
-  ip -n "$sw" link set "$port" master br0 up
-  ip -n "$ns" addr add "$addr/24" dev eth0
-  ip -n "$ns" link set eth0 up
-  LAN_EXTRA+=("$name")  # (lan_down removes it with the hosts)
-  LAN_ADDR[$name]=$addr
+  lan_plug "$1" "$2" "x${#LAN_EXTRA[@]}" || return 1
+  LAN_EXTRA+=("$1")  # (lan_down removes it with the hosts)
+  LAN_ADDR[$1]=$2
 }
 
 lan_start() {
