@@ -39,7 +39,9 @@ int main(int argc, char** argv) {
   swarm::cli::add_log_flag(app, log_level);
   return swarm::cli::run(app, argc, argv, [&] {
     swarm::cli::setup_logging(log_level);
-    auto p = swarm::dds::Participant::create(dds.options("swarm-alive"));
+    const auto options = dds.options("swarm-alive");
+    const bool secure = options.security.enabled();
+    auto p = swarm::dds::Participant::create(options);
     struct Seen {
       swarm::msg::AgentState state;
       Clock::time_point at;
@@ -80,9 +82,11 @@ int main(int argc, char** argv) {
       }
       int other_idl = 0;
       for (const auto& q : peers) other_idl += !q.compatible;
+      // (With DDS Security nothing is refused on an announcement: see dds/src/participant.cpp.)
       std::printf("alive %d of %zu vehicles seen; agent-state writers matched: red %d, blue %d; participants %zu, "
-                  "%d with another IDL (not read)\n---\n",
-                  up, seen.size(), readers[0].matched(), readers[1].matched(), peers.size(), other_idl);
+                  "%d with another IDL (%s)\n---\n",
+                  up, seen.size(), readers[0].matched(), readers[1].matched(), peers.size(), other_idl,
+                  secure ? "read: with security an announcement refuses nothing" : "not read");
       std::fflush(stdout);
     };
     while (!swarm::cli::g_stop && (duration_s <= 0 || Clock::now() < end)) {

@@ -13,7 +13,8 @@ namespace {
 
 // Listens for `wait_s` seconds, then prints every participant discovered, ours first.
 int list_peers(const swarm::cli::DdsFlags& dds, double wait_s) {
-  auto p = swarm::dds::Participant::create(dds.options("swarm-topics"));
+  const auto options = dds.options("swarm-topics");
+  auto p = swarm::dds::Participant::create(options);
   std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));  // discovery's time: no condition to wait on
   auto peers = p.peers();
   std::printf("%-22s %-12s %-8s %-17s %s\n", "participant", "host", "version", "IDL", "");
@@ -27,7 +28,9 @@ int list_peers(const swarm::cli::DdsFlags& dds, double wait_s) {
     }
     refused += !q.compatible;
     std::printf("%-22s %-12s %-8s %-17s %s\n", q.name.c_str(), q.host.c_str(), q.version.c_str(), q.idl_hash.c_str(),
-                q.compatible ? "" : "OTHER IDL: its samples are not read");
+                q.compatible                    ? ""
+                : options.security.enabled() ? "OTHER IDL: read (with security an announcement refuses nothing)"
+                                             : "OTHER IDL: its samples are not read");
   }
   std::printf("%zu other participant(s), %d with another IDL\n", peers.size(), refused);
   return refused ? swarm::cli::kExitFailed : swarm::cli::kExitOk;
