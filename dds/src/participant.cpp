@@ -143,12 +143,13 @@ class ParticipantCore final : public backend::PeerListener {
     }
     if (!fresh && !take_announcement(known->second, p)) {
       const bool say = ignored_.insert(e.prefix).second;
+      const std::string name = known->second.name;  // (copied: the map may change once unlocked)
       lock.unlock();
       if (say)
         spdlog::warn(
             "participant {} (GUID prefix {}): an announcement unlike its first ('{}'), ignored: forged or "
             "damaged discovery data (said once per participant)",
-            known->second.name, prefix_text(e.prefix), printable(e.user_data));
+            name, prefix_text(e.prefix), printable(e.user_data));
       return;
     }
     const bool now_readable = !fresh && !known->second.compatible && p.compatible;

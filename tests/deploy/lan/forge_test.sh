@@ -5,8 +5,9 @@
 # (the switch floods every frame, as a shared radio medium does) and sends mutated copies of it
 # back to where they went, 2,000 datagrams a second, sequence numbers moved ahead, bytes flipped,
 # datagrams cut short, each still claiming a real participant's GUID prefix.
-#  - Without DDS Security the forgeries are taken for the real traffic: the match stalls, and
-#    the sim host's `swarm launch` must say so and exit non-zero (not print a normal result).
+#  - Without DDS Security the forgeries are taken for the real traffic: the match is not the
+#    in-process one, and when it stalls (most ticks late, or the median command at the agents'
+#    300 ms wait) the sim host's `swarm launch` must say so and exit non-zero.
 #  - With DDS Security (payloads and submessages encrypted, and signed) forgeries of anything but
 #    the participant announcements (SPDP, which DDS Security 1.1 leaves unprotected: rtps_forge
 #    --target no-spdp) must change nothing: the match ends, no lockstep tick ran on the
@@ -84,7 +85,15 @@ for c in $cases; do
   grep -E "$why" "$run/$c.out"
   echo "$c: launch exit $rc, bridge: ${dds:-no match line}; in process: $local_outcome"
   if [[ $security == off ]]; then
-    check "$c: without security the forgeries stall the match, and launch names it and exits non-zero" $named
+    # The forgeries are taken for real traffic: the match is not the one played in process
+    # (the attack is real: a positive control), and when they stall it launch must say so.
+    # (They may also change the match without slowing it: without security nothing tells a
+    # forged sample from a real one, the exposure docs/lan.md describes.)
+    [[ $dds != "$local_outcome" || $rc -ne 0 ]]
+    check "$c: without security the forgeries change the match" $?
+    stalled=$(awk '/^match 1 / {for (i = 1; i < NF; i++) v[$i] = $(i + 1); print (v["rtt_p50_ms"] >= 300 || 2 * v["late_ticks"] > v["ticks"]) ? 1 : 0}' "$run/$c/sim/bridge.log")
+    [[ ${stalled:-1} -eq 0 || $named -eq 0 ]]
+    check "$c: a stalled match is named and launch exits non-zero ($([[ ${stalled:-1} -eq 1 ]] && echo stalled || echo "not stalled: changed without slowing"))" $?
   elif [[ $target == no-spdp ]]; then
     check "$c: with security, forgeries of all but the announcements change nothing ($([[ $dds == "$local_outcome" ]] && echo "as in process" || echo "NOT as in process"))" $normal
   else
