@@ -110,12 +110,6 @@ struct RemoteRollout::Impl {
   std::string hash;
   LearnerOptions options;
   std::uint64_t run = random_id();
-  dds::Participant participant;
-  dds::Writer<msg::ModelChunk> model_w;
-  dds::Writer<msg::RolloutOrder> order_w;
-  dds::Reader<msg::WorkerStatus> status_r;
-  dds::Reader<msg::Trajectory> traj_r;
-
   mutable std::mutex mu;
   std::condition_variable cv;
   std::map<std::uint64_t, WorkerView> workers;
@@ -124,6 +118,14 @@ struct RemoteRollout::Impl {
   std::int64_t published_version = -1;
   std::uint64_t next_order = 1, stale = 0, reassigned = 0;
   bool started = false;
+  // The DDS side last, so that it goes first: its callbacks (on_status, on_trajectory) use
+  // everything above. (Declared before, it outlived mu and workers: a heartbeat arriving while
+  // the learner was destroyed wrote into freed memory.)
+  dds::Participant participant;
+  dds::Writer<msg::ModelChunk> model_w;
+  dds::Writer<msg::RolloutOrder> order_w;
+  dds::Reader<msg::WorkerStatus> status_r;
+  dds::Reader<msg::Trajectory> traj_r;
 
   struct Order {
     std::uint64_t worker = 0;
@@ -402,12 +404,6 @@ struct RolloutWorker::Impl {
   WorkerOptions options;
   std::string hash;
   std::uint64_t id = random_id();
-  dds::Participant participant;
-  dds::Writer<msg::WorkerStatus> status_w;
-  dds::Writer<msg::Trajectory> traj_w;
-  dds::Reader<msg::ModelChunk> model_r;
-  dds::Reader<msg::RolloutOrder> order_r;
-
   std::mutex mu;
   std::condition_variable cv;
   msg::WorkerStatus status;
@@ -422,6 +418,12 @@ struct RolloutWorker::Impl {
   // Orders in arrival order: a learner may give a busy worker a second one (matches of a dead
   // worker) before it took the first.
   std::deque<msg::RolloutOrder> orders;
+  // The DDS side last, so that it goes first (its callbacks use everything above).
+  dds::Participant participant;
+  dds::Writer<msg::WorkerStatus> status_w;
+  dds::Writer<msg::Trajectory> traj_w;
+  dds::Reader<msg::ModelChunk> model_r;
+  dds::Reader<msg::RolloutOrder> order_r;
 
   void on_chunk(const msg::ModelChunk& c) {
     std::lock_guard lock(mu);
