@@ -59,22 +59,32 @@ constexpr std::size_t kRtpsHeader = 20;  // "RTPS", version, vendor, GUID prefix
 
 bool is_rtps(const std::uint8_t* p, std::size_t n) { return n >= kRtpsHeader && std::memcmp(p, "RTPS", 4) == 0; }
 
-// Whether the datagram carries participant discovery (SPDP): a DATA submessage of the
-// built-in participant writer (entity id 00 01 00 c2), the one thing DDS Security leaves
-// unprotected.
-bool is_spdp(const std::vector<std::uint8_t>& d) {
+// Calls f(id, little_endian, body_offset, body_length) for each whole submessage after the
+// header, until f returns false or one runs past the datagram's end.
+template <class F>
+void for_each_submessage(const std::vector<std::uint8_t>& d, F f) {
   std::size_t at = kRtpsHeader;
   while (at + 4 <= d.size()) {
     const bool little = d[at + 1] & 1;
     std::size_t len = little ? (d[at + 2] | d[at + 3] << 8) : (d[at + 2] << 8 | d[at + 3]);
     const std::size_t body = at + 4;
-    if (len == 0) len = d.size() - body;
-    if (body + len > d.size()) return false;
-    static const std::uint8_t kSpdpWriter[4] = {0x00, 0x01, 0x00, 0xc2};
-    if (d[at] == 0x15 && len >= 12 && std::memcmp(&d[body + 8], kSpdpWriter, 4) == 0) return true;
+    if (len == 0) len = d.size() - body;  // the last submessage may run to the end
+    if (body + len > d.size() || !f(d[at], little, body, len)) return;
     at = body + len;
   }
-  return false;
+}
+
+// Whether the datagram carries participant discovery (SPDP): a DATA submessage of the
+// built-in participant writer (entity id 00 01 00 c2), the one thing DDS Security leaves
+// unprotected.
+bool is_spdp(const std::vector<std::uint8_t>& d) {
+  static const std::uint8_t kSpdpWriter[4] = {0x00, 0x01, 0x00, 0xc2};
+  bool spdp = false;
+  for_each_submessage(d, [&](std::uint8_t id, bool, std::size_t body, std::size_t len) {
+    spdp = id == 0x15 && len >= 12 && std::memcmp(&d[body + 8], kSpdpWriter, 4) == 0;
+    return !spdp;
+  });
+  return spdp;
 }
 
 // The UDP payload of one captured IPv4 frame (SOCK_DGRAM packet socket: no Ethernet header).
@@ -118,14 +128,7 @@ void bump_sn(std::uint8_t* at, bool little, std::uint32_t by) {
 // Walks the submessages; returns how many it changed.
 int forge_sequence_numbers(std::vector<std::uint8_t>& d, std::mt19937& rng) {
   int changed = 0;
-  std::size_t at = kRtpsHeader;
-  while (at + 4 <= d.size()) {
-    const std::uint8_t id = d[at], flags = d[at + 1];
-    const bool little = flags & 1;
-    std::size_t len = little ? (d[at + 2] | d[at + 3] << 8) : (d[at + 2] << 8 | d[at + 3]);
-    const std::size_t body = at + 4;
-    if (len == 0) len = d.size() - body;  // the last submessage may run to the end
-    if (body + len > d.size()) break;
+  for_each_submessage(d, [&](std::uint8_t id, bool little, std::size_t body, std::size_t len) {
     if ((id == 0x15 || id == 0x16) && len >= 20) {  // DATA, DATA_FRAG: writerSN at body + 12
       bump_sn(&d[body + 12], little, 1 + rng() % 32);
       for (int k = 0; k < 3 && len > 24; ++k) d[body + 24 + rng() % (len - 24)] ^= std::uint8_t(1 + rng() % 255);
@@ -134,8 +137,8 @@ int forge_sequence_numbers(std::vector<std::uint8_t>& d, std::mt19937& rng) {
       bump_sn(&d[body + 16], little, 1 + rng() % 1000);
       ++changed;
     }
-    at = body + len;
-  }
+    return true;
+  });
   return changed;
 }
 
