@@ -272,6 +272,15 @@ std::string domain_config(const ParticipantOptions& o) {
   } else {
     for (const auto& a : p.peers) peers += fmt::format("<Peer Address=\"{}\"/>", a);
   }
+  // On one host, reliable writers' periodic heartbeats every 1 s instead of Cyclone's 100 ms.
+  // Without multicast every heartbeat goes to every matched reader, so discovery's built-in
+  // writers heartbeat each pair of participants: at 101 participants (50v50) that storm took
+  // the tev threads most of both cores, acknowledgements were dropped by full socket buffers
+  // (1.5 M in a minute), which kept the heartbeats going: no match ever started (25 of 100
+  // clock readers matched). With 1 s: 0 of 19,900 commands late; round trip and throughput
+  // unchanged (README, Benchmarks). Loss on one host is only overload; a LAN, where a medium
+  // loses packets and the repair time matters, keeps the vendor's 100 ms.
+  const bool same_host = p.kind == NetworkProfile::Kind::loopback;
   return fmt::format(
       "<CycloneDDS><Domain Id=\"any\">"
       "<General><Interfaces><NetworkInterface name=\"{}\"/></Interfaces>"
@@ -279,10 +288,12 @@ std::string domain_config(const ParticipantOptions& o) {
       "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
       "<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>"
       "{}</Discovery>"
+      "{}"
       "<Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>"
       "</Domain></CycloneDDS>",
       iface, multicast ? "true" : "false", p.max_participants_per_host - 1,
-      peers.empty() ? "" : "<Peers>" + peers + "</Peers>");
+      peers.empty() ? "" : "<Peers>" + peers + "</Peers>",
+      same_host ? "<Internal><HeartbeatInterval>1 s</HeartbeatInterval></Internal>" : "");
 }
 
 void set_security(dds_qos_t* q, const SecurityFiles& f) {
