@@ -213,7 +213,10 @@ class CycloneRaw {
     dds_delete_qos(q);
   }
   ~CycloneRaw() { dds_delete(domain_); }
-  void write(const swarm_idl_FireCommand& c) { dds_write(writer_, &c); }
+  void write(const swarm_idl_FireCommand& c) {
+    dds_write(writer_, &c);
+    dds_write_flush(writer_);  // the domain batches writes, as the layer's (cyclone_backend.cpp)
+  }
   bool matched() {
     dds_publication_matched_status_t a{};
     dds_subscription_matched_status_t b{};
@@ -523,9 +526,9 @@ struct Commands {
     throughput->add_option("--samples", throughput_samples, "samples per pair and size")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::limits::kSamples));
-    throughput->add_option("--domain", throughput_domain, "first DDS domain id used (one per pair, 10 in all)")
+    throughput->add_option("--domain", throughput_domain, "first DDS domain id used (one per pair, 18 in all)")
         ->capture_default_str()
-        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 10}));
+        ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 18}));
     frames = app.add_subcommand("frames", "camera frames (640x480, 1280x720) at 30 Hz per vendor and network profile: "
                                           "publication-to-callback latency, frames lost");
     frames->add_option("--frames", frame_count, "frames per row (30 a second)")

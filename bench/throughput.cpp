@@ -27,6 +27,7 @@ using namespace std::chrono_literals;
 namespace sd = swarm::dds;
 constexpr const char* kTopic = "bench/throughput";
 constexpr int kLarge = 1024;
+constexpr int kBurst = 100;  // samples per write_all() in the burst rows
 
 using swarm::bench::participant_options;
 
@@ -59,8 +60,10 @@ struct Result {
   long refused = 0;    // writes the vendor refused (history full past the blocking time)
 };
 
+// burst: samples per Writer::write_all() call (packed into few datagrams where the vendor
+// can), or 0: one write() per sample.
 template <class T>
-Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sample, int samples) {
+Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sample, int samples, int burst) {
   const auto file =
       (std::filesystem::temp_directory_path() / fmt::format("swarm-throughput-{}-{}", getpid(), domain)).string();
   std::error_code ec;
@@ -82,8 +85,16 @@ Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sa
     };
     if (w.wait_matched(1, 15s) && ready()) {
       auto m = sample;
+      const std::vector<T> batch(static_cast<std::size_t>(std::max(burst, 1)), sample);
       const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < samples; ++i) r.refused += w.write(m) ? 0 : 1;
+      if (burst > 0) {
+        for (int i = 0; i < samples; i += burst) {
+          const auto n = static_cast<std::size_t>(std::min(burst, samples - i));
+          r.refused += static_cast<long>(n - w.write_all(std::span<const T>(batch.data(), n)));
+        }
+      } else {
+        for (int i = 0; i < samples; ++i) r.refused += w.write(m) ? 0 : 1;
+      }
       r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       w.wait_acknowledged(30s);
     }
@@ -163,33 +174,37 @@ int run_throughput(int samples, int domain) {
   std::printf(
       "swarm bench throughput: %d samples written back to back per pair, reliable keep-all (the\n"
       "command QoS), loopback UDP, the sink in another process; rate = received / (last - first\n"
-      "receive). Beside it, Cyclone's own ddsperf (pub as fast as possible, 5 s) under the same\n"
-      "loopback configuration.\n\n",
-      samples);
+      "receive); the write_all rows write bursts of %d samples (packed into few datagrams where\n"
+      "the vendor can). Beside it, Cyclone's own ddsperf (pub as fast as possible, 5 s, its writes\n"
+      "batched: many samples a datagram) under the same loopback configuration.\n\n",
+      samples, kBurst);
   std::printf("%-36s %7s %11s %12s %9s %10s\n", "pair (source -> sink)", "bytes", "received", "samples/s", "MB/s",
               "write s");
   const msg::FireCommand small{};
   const auto large = large_sample();
   int d = domain;
   for (int size : {16, kLarge}) {
-    for (auto [from, to] : {std::pair{sd::Backend::fastdds, "fast"}, std::pair{sd::Backend::cyclonedds, "cyclone"},
-                            std::pair{sd::Backend::fastdds, "cyclone"}, std::pair{sd::Backend::cyclonedds, "fast"}}) {
-      const auto name = fmt::format("{} -> {}", from == sd::Backend::fastdds ? "fast" : "cyclone", to);
-      Result r = size < kLarge ? one_pair(from, to, d++, small, samples) : one_pair(from, to, d++, large, samples);
-      const std::size_t bytes = size < kLarge ? cdr_bytes(small) : cdr_bytes(large);
-      if (r.received < 0) {
-        std::printf("%-36s %7zu %s\n", name.c_str(), bytes, "no result (did not match?)");
-      } else {
-        const double rate = r.seconds > 0 ? static_cast<double>(r.received) / r.seconds : 0;
-        const long lost = samples - r.refused - r.received;
-        std::string note;
-        if (r.refused) note += fmt::format("  {} writes refused (history full)", r.refused);
-        if (lost) note += fmt::format("  {} written but lost", lost);
-        std::printf("%-36s %7zu %5ld/%-5d %12.0f %9.1f %10.2f%s\n", name.c_str(), bytes, r.received, samples, rate,
-                    rate * static_cast<double>(bytes) / 1e6, r.write_s, note.c_str());
+    for (int burst : {0, kBurst})
+      for (auto [from, to] : {std::pair{sd::Backend::fastdds, "fast"}, std::pair{sd::Backend::cyclonedds, "cyclone"},
+                              std::pair{sd::Backend::fastdds, "cyclone"}, std::pair{sd::Backend::cyclonedds, "fast"}}) {
+        const auto name = fmt::format("{} -> {}{}", from == sd::Backend::fastdds ? "fast" : "cyclone", to,
+                                      burst ? fmt::format(" (write_all {})", burst) : "");
+        Result r = size < kLarge ? one_pair(from, to, d++, small, samples, burst)
+                                 : one_pair(from, to, d++, large, samples, burst);
+        const std::size_t bytes = size < kLarge ? cdr_bytes(small) : cdr_bytes(large);
+        if (r.received < 0) {
+          std::printf("%-36s %7zu %s\n", name.c_str(), bytes, "no result (did not match?)");
+        } else {
+          const double rate = r.seconds > 0 ? static_cast<double>(r.received) / r.seconds : 0;
+          const long lost = samples - r.refused - r.received;
+          std::string note;
+          if (r.refused) note += fmt::format("  {} writes refused (history full)", r.refused);
+          if (lost) note += fmt::format("  {} written but lost", lost);
+          std::printf("%-36s %7zu %5ld/%-5d %12.0f %9.1f %10.2f%s\n", name.c_str(), bytes, r.received, samples, rate,
+                      rate * static_cast<double>(bytes) / 1e6, r.write_s, note.c_str());
+        }
+        std::fflush(stdout);
       }
-      std::fflush(stdout);
-    }
     std::printf("%-36s %7d %s\n", "ddsperf (Cyclone's own)", size, ddsperf_row(d++, size).c_str());
     std::fflush(stdout);
   }

@@ -54,6 +54,10 @@ class Writer {
   virtual ~Writer() = default;
   // Returns "" or the vendor's reason for not sending.
   virtual std::string write(std::span<const std::uint8_t> cdr) = 0;
+  // A sample of a burst: the vendor may hold it to pack it with the next ones into fewer
+  // datagrams (Cyclone DDS: its write batch) until flush(). A vendor that cannot just writes it.
+  virtual std::string write_held(std::span<const std::uint8_t> cdr) { return write(cdr); }
+  virtual void flush() {}
   virtual int matched() const = 0;
   // Reliable writers: true once every matched reader acknowledged everything written.
   virtual bool wait_acknowledged(std::chrono::milliseconds timeout) = 0;

@@ -357,10 +357,11 @@ class WriterCore final : public EndpointCore {
     return std::max(fewest, 0);
   }
 
-  bool write_cdr(std::span<const std::uint8_t> cdr) {
+  // held: one sample of a burst, which the vendor may keep until flush().
+  bool write_cdr(std::span<const std::uint8_t> cdr, bool held = false) {
     backend::Writer* w = impl ? impl.get() : route(cdr);
     if (!w) return false;
-    auto why = w->write(cdr);
+    auto why = held ? w->write_held(cdr) : w->write(cdr);
     if (!why.empty()) {
       spdlog::error("{}: write failed: {}", topic_, why);
       return false;
@@ -369,10 +370,17 @@ class WriterCore final : public EndpointCore {
     return true;
   }
 
-  bool write_message(const void* msg) {
+  bool write_message(const void* msg, bool held = false) {
     thread_local std::vector<std::uint8_t> buffer;
     if (!encode(msg, buffer)) return false;
-    return write_cdr(buffer);
+    return write_cdr(buffer, held);
+  }
+
+  // Sends what write_cdr(..., true) held, on every backend writer of the core (flushing one
+  // that holds nothing costs a lock).
+  void flush() {
+    if (impl) return impl->flush();
+    for (auto* w : writers()) w->flush();
   }
 
   // Creates the instance's writer now, so that readers match it before its first sample.
@@ -597,6 +605,14 @@ const msg::TypeSupport& Endpoint::type() const { return core_->type(); }
 RawWriter::RawWriter(std::shared_ptr<detail::WriterCore> c) : Endpoint(c), writer_(c.get()) {}
 bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return writer_->write_cdr(cdr); }
 bool RawWriter::write_message(const void* msg) { return writer_->write_message(msg); }
+std::size_t RawWriter::write_all_cdr(std::span<const std::span<const std::uint8_t>> samples) {
+  std::size_t n = 0;
+  for (auto cdr : samples) n += writer_->write_cdr(cdr, true) ? 1 : 0;
+  writer_->flush();
+  return n;
+}
+bool RawWriter::write_held(const void* msg) { return writer_->write_message(msg, true); }
+void RawWriter::flush() { writer_->flush(); }
 bool RawWriter::register_instance_cdr(std::span<const std::uint8_t> cdr) { return writer_->register_cdr(cdr); }
 bool RawWriter::register_message(const void* msg) { return writer_->register_message(msg); }
 bool RawWriter::wait_acknowledged(std::chrono::milliseconds timeout) { return writer_->wait_acknowledged(timeout); }

@@ -80,6 +80,51 @@ TEST_P(Contract, CallbackGetsEverySample) {
   EXPECT_TRUE(equal);
 }
 
+// A burst (write_all): every sample, in order; then a single write still goes out. (Within
+// one process Cyclone delivers locally; the flush across the network is Interop's test.)
+TEST_P(Contract, WriteAllSendsTheWholeBurstInOrder) {
+  std::atomic<int> n{0};
+  std::atomic<bool> in_order{true};
+  auto r = b_.reader<AgentState>("test/burst", with(reliable_keep_all()), [&](const AgentState& s, const SampleInfo&) {
+    in_order = in_order && s == filled<AgentState>(static_cast<unsigned>(n + 1));
+    ++n;
+  });
+  auto w = a_.writer<AgentState>("test/burst", with(reliable_keep_all()));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  ASSERT_TRUE(r.wait_matched(1, 10s));
+  std::vector<AgentState> burst;
+  for (unsigned i = 1; i <= 300; ++i) burst.push_back(filled<AgentState>(i));
+  EXPECT_EQ(w.write_all(burst), 300u);
+  EXPECT_TRUE(test::eventually([&] { return n == 300; })) << n << " of 300";
+  ASSERT_TRUE(w.write(filled<AgentState>(301)));
+  EXPECT_TRUE(test::eventually([&] { return n == 301; }));
+  EXPECT_TRUE(in_order);
+  EXPECT_EQ(w.stats().samples, 301u);
+}
+
+// A burst on a per-instance topic: each instance's writer holds its samples; all are sent.
+TEST_P(Contract, WriteAllSendsEveryInstancesPart) {
+  const auto q = reliable_keep_all();
+  auto all = b_.reader<VehiclePose>(topic::kMocapPose, with(q));
+  auto w = a_.writer<VehiclePose>(topic::kMocapPose, with(q));
+  std::vector<VehiclePose> burst;
+  for (std::uint16_t id : {4, 5, 6, 5, 4}) {
+    VehiclePose p;
+    p.vehicle_id = id;
+    burst.push_back(p);
+    ASSERT_TRUE(w.register_instance(p));
+  }
+  ASSERT_TRUE(all.wait_matched(3, 10s));
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  EXPECT_EQ(w.write_all(burst), 5u);
+  std::multiset<int> got;
+  EXPECT_TRUE(test::eventually([&] {
+    while (auto p = all.take()) got.insert(p->vehicle_id);
+    return got.size() == 5;
+  }));
+  EXPECT_EQ(got, (std::multiset<int>{4, 4, 5, 5, 6}));
+}
+
 // A reader destroyed while its data callback runs (swarm record stopping under load): the
 // vendor waits for that callback, and the drain it belongs to must not take from the reader
 // being destroyed. Before the fix this crashed in ReaderCore::drain on a null backend reader.

@@ -62,6 +62,40 @@ TEST(Interop, EveryTypeBothWaysWithEveryField) {
   });
 }
 
+// A Cyclone burst crosses the network when write_all returns: Cyclone holds a burst's
+// samples in its write batch, and best effort has no repair to bring a held sample later,
+// so a burst arrives whole within its own round only if write_all flushed it (a held one
+// goes out only when a later round's samples fill the datagram).
+TEST(Interop, ACycloneBurstLeavesWhenWriteAllReturns) {
+  int domain = test::fresh_domain(kDomainBase);
+  auto fast = Participant::create(test::options(Backend::fastdds, domain, "fast"));
+  auto cyclone = Participant::create(test::options(Backend::cyclonedds, domain, "cyclone"));
+  Qos q = qos::command();
+  q.reliability = Qos::Reliability::best_effort;
+  EndpointOptions o;
+  o.qos = q;
+  auto w = cyclone.writer<msg::FireCommand>("test/burst", o);
+  auto r = fast.reader<msg::FireCommand>("test/burst", o);
+  ASSERT_TRUE(w.wait_matched(1, 10s));
+  ASSERT_TRUE(r.wait_matched(1, 10s));
+  std::uint32_t round = 0;
+  int whole = 0;
+  test::eventually(
+      [&] {  // (a first burst may go before the reader has matched the writer: try again)
+        ++round;
+        std::vector<msg::FireCommand> burst(3);
+        for (auto& c : burst) c.tick = round;
+        if (w.write_all(burst) != burst.size()) return false;
+        int mine = 0;
+        const auto end = std::chrono::steady_clock::now() + 500ms;
+        while (mine < 3 && std::chrono::steady_clock::now() < end)
+          if (auto c = r.take_wait(50ms); c && c->tick == round) ++mine;
+        return (whole = mine) == 3;
+      },
+      10s);
+  EXPECT_EQ(whole, 3) << "round " << round;
+}
+
 TEST(Interop, TableTopicsWithTheirOwnQos) {
   int domain = test::fresh_domain(kDomainBase);
   auto fast = Participant::create(test::options(Backend::fastdds, domain, "fast"));
@@ -120,9 +154,11 @@ TEST(Interop, TableTopicsWithTheirOwnQos) {
 
 template <class T>
 const dds_topic_descriptor_t* descriptor();
-#define SWARM_GEN(T) \
-  template <>        \
-  const dds_topic_descriptor_t* descriptor<msg::T>() { return &swarm_idl_##T##_desc; }
+#define SWARM_GEN(T)                                   \
+  template <>                                          \
+  const dds_topic_descriptor_t* descriptor<msg::T>() { \
+    return &swarm_idl_##T##_desc;                      \
+  }
 SWARM_GEN(VehiclePose)
 SWARM_GEN(Detections)
 SWARM_GEN(VelocityCommand)
@@ -170,6 +206,7 @@ class GeneratedEcho {
       if (info[0].valid_data && dds_write(writer_, samples[0]) == 0) ++n;
       dds_return_loan(reader_, samples, 1);
     }
+    dds_write_flush(writer_);  // the domain (ours, joined) batches writes
     return n;
   }
 

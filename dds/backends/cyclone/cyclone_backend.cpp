@@ -281,6 +281,9 @@ std::string domain_config(const ParticipantOptions& o) {
   // unchanged (README, Benchmarks). Loss on one host is only overload; a LAN, where a medium
   // loses packets and the repair time matters, keeps the vendor's 100 ms.
   const bool same_host = p.kind == NetworkProfile::Kind::loopback;
+  // WriteBatch: every writer keeps what it writes in its packet until it is flushed (each
+  // write() does; a burst, Writer::write_all, once at its end), so that a burst goes out in
+  // few datagrams (what ddsperf does too).
   return fmt::format(
       "<CycloneDDS><Domain Id=\"any\">"
       "<General><Interfaces><NetworkInterface name=\"{}\"/></Interfaces>"
@@ -288,12 +291,12 @@ std::string domain_config(const ParticipantOptions& o) {
       "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
       "<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>"
       "{}</Discovery>"
-      "{}"
+      "<Internal><WriteBatch>true</WriteBatch>{}</Internal>"
       "<Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>"
       "</Domain></CycloneDDS>",
       iface, multicast ? "true" : "false", p.max_participants_per_host - 1,
       peers.empty() ? "" : "<Peers>" + peers + "</Peers>",
-      same_host ? "<Internal><HeartbeatInterval>1 s</HeartbeatInterval></Internal>" : "");
+      same_host ? "<HeartbeatInterval>1 s</HeartbeatInterval>" : "");
 }
 
 void set_security(dds_qos_t* q, const SecurityFiles& f) {
@@ -457,13 +460,21 @@ class CycloneWriter final : public Writer {
   }
   ~CycloneWriter() override { dds_delete(publisher_); }  // deletes the writer; waits for listeners
 
+  // The domain batches writes (WriteBatch, see domain_config): a sample waits in the writer's
+  // packet until dds_write_flush(), or until the packet is full.
   std::string write(std::span<const std::uint8_t> cdr) override {
+    auto why = write_held(cdr);
+    dds_write_flush(writer_);
+    return why;
+  }
+  std::string write_held(std::span<const std::uint8_t> cdr) override {
     ddsrt_iovec_t iov{const_cast<std::uint8_t*>(cdr.data()), static_cast<ddsrt_iov_len_t>(cdr.size())};
     ddsi_serdata* sd = sd_from_ser_iov(sertype_, SDK_DATA, 1, &iov, cdr.size());
     dds_return_t rc = dds_writecdr(writer_, sd);  // takes the reference
     if (rc < 0) return fmt::format("Cyclone: {}", dds_strretcode(rc));
     return {};
   }
+  void flush() override { dds_write_flush(writer_); }
   bool wait_acknowledged(std::chrono::milliseconds timeout) override {
     return dds_wait_for_acks(writer_, DDS_MSECS(timeout.count())) == DDS_RETCODE_OK;
   }

@@ -260,7 +260,7 @@ void pair_up(const std::shared_ptr<WriterState>& w, const std::shared_ptr<Reader
   }
 }
 
-void flush(Pending& events) {
+void notify_all(Pending& events) {
   for (auto& [e, ev] : events) e->notify(ev);
 }
 
@@ -281,7 +281,7 @@ void InprocWriter::unregister(const std::shared_ptr<Domain>& d, const std::share
     std::lock_guard lock(s->callback_m);
     s->alive = false;
   }
-  flush(events);
+  notify_all(events);
 }
 
 InprocReader::~InprocReader() {
@@ -300,7 +300,7 @@ InprocReader::~InprocReader() {
     std::lock_guard lock(state_->callback_m);  // waits for a callback in progress
     state_->alive = false;
   }
-  flush(events);
+  notify_all(events);
 }
 
 class InprocParticipant final : public Participant {
@@ -344,7 +344,7 @@ class InprocParticipant final : public Participant {
         else pair_up(o, s, events, history);
       }
     }
-    flush(events);
+    notify_all(events);
     for (auto& [r, samples] : history)
       for (auto& b : samples) r->push(key_of(*r->spec.type, b), b, SampleInfo{now_ns()});
   }

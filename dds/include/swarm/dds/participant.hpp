@@ -135,6 +135,10 @@ class RawWriter : public Endpoint {
   RawWriter() = default;
   // False (with a logged reason) when the sample cannot be sent.
   bool write_cdr(std::span<const std::uint8_t> cdr);
+  // A burst: every sample written in order and sent before it returns, packed into as few
+  // datagrams as the vendor can (Cyclone DDS: one per about 14 KB to each reader; Fast DDS
+  // 2.9: one per sample). Returns how many were sent (a sample that was not is logged).
+  std::size_t write_all_cdr(std::span<const std::span<const std::uint8_t>> samples);
   // Per-instance topics: creates the sample's instance writer now (DDS register_instance),
   // so that its readers have matched when the first sample goes out; else does nothing.
   // matched() of such a writer is the fewest readers any registered instance has.
@@ -147,6 +151,8 @@ class RawWriter : public Endpoint {
   friend class Participant;
   explicit RawWriter(std::shared_ptr<detail::WriterCore> c);
   bool write_message(const void* msg);
+  bool write_held(const void* msg);  // one sample of a burst, sent by flush()
+  void flush();
   bool register_message(const void* msg);
   detail::WriterCore* writer_ = nullptr;
 };
@@ -156,6 +162,13 @@ class Writer : public RawWriter {
  public:
   Writer() = default;
   bool write(const T& msg) { return write_message(&msg); }
+  // A burst (see write_all_cdr()): all of `msgs`, sent together before it returns.
+  std::size_t write_all(std::span<const T> msgs) {
+    std::size_t n = 0;
+    for (const T& m : msgs) n += write_held(&m) ? 1 : 0;
+    flush();
+    return n;
+  }
   // See register_instance_cdr(): only the key fields of `key` matter.
   bool register_instance(const T& key) { return register_message(&key); }
 
