@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 namespace sd = swarm::dds;
 constexpr const char* kTopic = "bench/throughput";
 constexpr int kLarge = 1024;
-constexpr int kBurst = 100;  // samples per write_all() in the burst rows
+constexpr int kBurst = 1000;  // samples per write_all() in the burst rows
 
 using swarm::bench::participant_options;
 
