@@ -277,8 +277,9 @@ std::string domain_config(const ParticipantOptions& o) {
   // writers heartbeat each pair of participants: at 101 participants (50v50) that storm took
   // the tev threads most of both cores, acknowledgements were dropped by full socket buffers
   // (1.5 M in a minute), which kept the heartbeats going: no match ever started (25 of 100
-  // clock readers matched). With 1 s: 0 of 19,900 commands late; round trip and throughput
-  // unchanged (README, Benchmarks). Loss on one host is only overload; a LAN, where a medium
+  // clock readers matched). With 1 s every run starts and keeps its 10 Hz (0 to 1,410 of
+  // 19,900 commands late, the rest is the team state's own traffic); round trip and
+  // throughput unchanged (README, Benchmarks). Loss on one host is only overload; a LAN, where a medium
   // loses packets and the repair time matters, keeps the vendor's 100 ms.
   const bool same_host = p.kind == NetworkProfile::Kind::loopback;
   // WriteBatch: every writer keeps what it writes in its packet until it is flushed (each
