@@ -606,9 +606,9 @@ RawWriter::RawWriter(std::shared_ptr<detail::WriterCore> c) : Endpoint(c), write
 bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return writer_->write_cdr(cdr); }
 bool RawWriter::write_message(const void* msg) { return writer_->write_message(msg); }
 std::size_t RawWriter::write_all_cdr(std::span<const std::span<const std::uint8_t>> samples) {
+  FlushAtEnd guard{this};
   std::size_t n = 0;
   for (auto cdr : samples) n += writer_->write_cdr(cdr, true) ? 1 : 0;
-  writer_->flush();
   return n;
 }
 bool RawWriter::write_held(const void* msg) { return writer_->write_message(msg, true); }

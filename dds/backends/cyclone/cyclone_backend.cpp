@@ -462,7 +462,10 @@ class CycloneWriter final : public Writer {
   ~CycloneWriter() override { dds_delete(publisher_); }  // deletes the writer; waits for listeners
 
   // The domain batches writes (WriteBatch, see domain_config): a sample waits in the writer's
-  // packet until dds_write_flush(), or until the packet is full.
+  // packet until dds_write_flush(), or until the packet is full. (One difference from an
+  // unbatched write: a reader of the same domain in this process now gets the sample, its
+  // listener run in this thread, before the packet leaves for remote readers; our processes'
+  // local readers take microseconds.)
   std::string write(std::span<const std::uint8_t> cdr) override {
     auto why = write_held(cdr);
     dds_write_flush(writer_);

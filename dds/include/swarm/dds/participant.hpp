@@ -153,6 +153,10 @@ class RawWriter : public Endpoint {
   bool write_message(const void* msg);
   bool write_held(const void* msg);  // one sample of a burst, sent by flush()
   void flush();
+  struct FlushAtEnd {  // a burst is sent even when a write throws
+    RawWriter* w;
+    ~FlushAtEnd() { w->flush(); }
+  };
   bool register_message(const void* msg);
   detail::WriterCore* writer_ = nullptr;
 };
@@ -164,9 +168,9 @@ class Writer : public RawWriter {
   bool write(const T& msg) { return write_message(&msg); }
   // A burst (see write_all_cdr()): all of `msgs`, sent together before it returns.
   std::size_t write_all(std::span<const T> msgs) {
+    FlushAtEnd guard{this};
     std::size_t n = 0;
     for (const T& m : msgs) n += write_held(&m) ? 1 : 0;
-    flush();
     return n;
   }
   // See register_instance_cdr(): only the key fields of `key` matter.
