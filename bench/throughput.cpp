@@ -84,7 +84,6 @@ Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sa
       return false;
     };
     if (w.wait_matched(1, 15s) && ready()) {
-      auto m = sample;
       const std::vector<T> batch(static_cast<std::size_t>(std::max(burst, 1)), sample);
       const auto t0 = std::chrono::steady_clock::now();
       if (burst > 0) {
@@ -93,7 +92,7 @@ Result one_pair(sd::Backend from, const std::string& to, int domain, const T& sa
           r.refused += static_cast<long>(n - w.write_all(std::span<const T>(batch.data(), n)));
         }
       } else {
-        for (int i = 0; i < samples; ++i) r.refused += w.write(m) ? 0 : 1;
+        for (int i = 0; i < samples; ++i) r.refused += w.write(batch[0]) ? 0 : 1;
       }
       r.write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       w.wait_acknowledged(30s);
