@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <shared_mutex>
 #include <sstream>
@@ -357,30 +358,25 @@ class WriterCore final : public EndpointCore {
     return std::max(fewest, 0);
   }
 
-  // held: one sample of a burst, which the vendor may keep until flush().
-  bool write_cdr(std::span<const std::uint8_t> cdr, bool held = false) {
-    backend::Writer* w = impl ? impl.get() : route(cdr);
-    if (!w) return false;
-    auto why = held ? w->write_held(cdr) : w->write(cdr);
-    if (!why.empty()) {
-      spdlog::error("{}: write failed: {}", topic_, why);
-      return false;
-    }
-    ++samples_;
-    return true;
-  }
+  bool write_cdr(std::span<const std::uint8_t> cdr) { return send(cdr, false); }
 
-  bool write_message(const void* msg, bool held = false) {
+  bool write_message(const void* msg) {
     thread_local std::vector<std::uint8_t> buffer;
     if (!encode(msg, buffer)) return false;
-    return write_cdr(buffer, held);
+    return send(buffer, false);
   }
 
-  // Sends what write_cdr(..., true) held, on every backend writer of the core (flushing one
-  // that holds nothing costs a lock).
-  void flush() {
-    if (impl) return impl->flush();
-    for (auto* w : writers()) w->flush();
+  // Bursts: every sample is held by the vendor and all leave together before the call
+  // returns (also when a write throws); the count sent.
+  std::size_t write_all_cdr(std::span<const std::span<const std::uint8_t>> samples) {
+    return burst(samples.size(), [&](std::size_t i) { return std::optional(samples[i]); });
+  }
+  std::size_t write_messages(const void* first, std::size_t count, std::size_t stride) {
+    thread_local std::vector<std::uint8_t> buffer;
+    return burst(count, [&](std::size_t i) -> std::optional<std::span<const std::uint8_t>> {
+      if (!encode(static_cast<const std::byte*>(first) + i * stride, buffer)) return std::nullopt;
+      return buffer;
+    });
   }
 
   // Creates the instance's writer now, so that readers match it before its first sample.
@@ -405,6 +401,39 @@ class WriterCore final : public EndpointCore {
   std::unique_ptr<backend::Writer> impl;
 
  private:
+  // held: one sample of a burst, which the vendor may keep until flush().
+  bool send(std::span<const std::uint8_t> cdr, bool held) {
+    backend::Writer* w = impl ? impl.get() : route(cdr);
+    if (!w) return false;
+    auto why = held ? w->write_held(cdr) : w->write(cdr);
+    if (!why.empty()) {
+      spdlog::error("{}: write failed: {}", topic_, why);
+      return false;
+    }
+    ++samples_;
+    return true;
+  }
+
+  // Sample i of a burst is cdr_of(i) (none: not sent).
+  template <class CdrOf>
+  std::size_t burst(std::size_t count, CdrOf cdr_of) {
+    struct FlushAtEnd {
+      WriterCore* core;
+      ~FlushAtEnd() { core->flush(); }
+    } guard{this};
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < count; ++i)
+      if (auto cdr = cdr_of(i)) n += send(*cdr, true) ? 1 : 0;
+    return n;
+  }
+
+  // Sends what send(..., true) held, on every backend writer of the core (flushing one that
+  // holds nothing costs a lock).
+  void flush() {
+    if (impl) return impl->flush();
+    for (auto* w : writers()) w->flush();
+  }
+
   bool encode(const void* msg, std::vector<std::uint8_t>& buffer) const {
     auto why = type_->encode(msg, buffer);
     if (why.empty()) return true;
@@ -606,13 +635,11 @@ RawWriter::RawWriter(std::shared_ptr<detail::WriterCore> c) : Endpoint(c), write
 bool RawWriter::write_cdr(std::span<const std::uint8_t> cdr) { return writer_->write_cdr(cdr); }
 bool RawWriter::write_message(const void* msg) { return writer_->write_message(msg); }
 std::size_t RawWriter::write_all_cdr(std::span<const std::span<const std::uint8_t>> samples) {
-  FlushAtEnd guard{this};
-  std::size_t n = 0;
-  for (auto cdr : samples) n += writer_->write_cdr(cdr, true) ? 1 : 0;
-  return n;
+  return writer_->write_all_cdr(samples);
 }
-bool RawWriter::write_held(const void* msg) { return writer_->write_message(msg, true); }
-void RawWriter::flush() { writer_->flush(); }
+std::size_t RawWriter::write_messages(const void* first, std::size_t count, std::size_t stride) {
+  return writer_->write_messages(first, count, stride);
+}
 bool RawWriter::register_instance_cdr(std::span<const std::uint8_t> cdr) { return writer_->register_cdr(cdr); }
 bool RawWriter::register_message(const void* msg) { return writer_->register_message(msg); }
 bool RawWriter::wait_acknowledged(std::chrono::milliseconds timeout) { return writer_->wait_acknowledged(timeout); }

@@ -151,12 +151,8 @@ class RawWriter : public Endpoint {
   friend class Participant;
   explicit RawWriter(std::shared_ptr<detail::WriterCore> c);
   bool write_message(const void* msg);
-  bool write_held(const void* msg);  // one sample of a burst, sent by flush()
-  void flush();
-  struct FlushAtEnd {  // a burst is sent even when a write throws
-    RawWriter* w;
-    ~FlushAtEnd() { w->flush(); }
-  };
+  // A burst of `count` messages, `stride` bytes apart from `first` (see write_all_cdr()).
+  std::size_t write_messages(const void* first, std::size_t count, std::size_t stride);
   bool register_message(const void* msg);
   detail::WriterCore* writer_ = nullptr;
 };
@@ -167,12 +163,7 @@ class Writer : public RawWriter {
   Writer() = default;
   bool write(const T& msg) { return write_message(&msg); }
   // A burst (see write_all_cdr()): all of `msgs`, sent together before it returns.
-  std::size_t write_all(std::span<const T> msgs) {
-    FlushAtEnd guard{this};
-    std::size_t n = 0;
-    for (const T& m : msgs) n += write_held(&m) ? 1 : 0;
-    return n;
-  }
+  std::size_t write_all(std::span<const T> msgs) { return write_messages(msgs.data(), msgs.size(), sizeof(T)); }
   // See register_instance_cdr(): only the key fields of `key` matter.
   bool register_instance(const T& key) { return register_message(&key); }
 
