@@ -8,13 +8,19 @@ namespace swarm::msg {
 namespace {
 
 template <class T>
+int key_count() {
+  detail::KeyCounter counter;
+  T probe{};
+  T::fields(probe, counter);
+  return counter.keys;
+}
+
+template <class T>
 TypeSupport make_support() {
   TypeSupport s;
   s.name = T::idl_name;
-  detail::KeyCounter kc;
   T probe{};
-  T::fields(probe, kc);
-  s.keyed = kc.keys > 0;
+  s.keyed = key_count<T>() > 0;
   detail::KeyHasher kh;
   T::fields(probe, kh);
   s.key_bytes = static_cast<std::uint32_t>(kh.pos);
@@ -28,13 +34,12 @@ TypeSupport make_support() {
     return cdr::decode(in, *static_cast<T*>(m));
   };
   s.key_hash = [](std::span<const std::uint8_t> in, KeyHash& out) -> std::string {
+    static const int keys = key_count<T>();  // once: this runs for every sample written or read
     out = {};
-    detail::KeyCounter counter;
+    if (keys == 0) return {};
     T t{};
-    T::fields(t, counter);
-    if (counter.keys == 0) return {};
     cdr::Reader r(in);
-    r.stop_after_keys(counter.keys);
+    r.stop_after_keys(keys);
     T::fields(t, r);
     if (!r.error().empty()) return r.error();
     detail::KeyHasher h;
