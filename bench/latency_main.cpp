@@ -495,6 +495,7 @@ struct Commands {
   int frame_count = 90, frames_domain = 213;
   std::string frame_size;
   int throughput_samples = 20000, throughput_domain = 212, sink_expected = 0;
+  std::vector<std::string> throughput_pairs{"fast:fast", "cyclone:cyclone", "fast:cyclone", "cyclone:fast"};
   std::string sink_result;
   int samples = 10000, warmup = 500, domain = 200;
   std::vector<std::string> profiles{"loopback", "shm"};
@@ -529,6 +530,10 @@ struct Commands {
     throughput->add_option("--domain", throughput_domain, "first DDS domain id used (one per pair, 18 in all)")
         ->capture_default_str()
         ->check(swarm::cli::in_range(swarm::Range<int>{0, swarm::limits::kDomainId.hi - 18}));
+    throughput->add_option("--pairs", throughput_pairs, "vendor pairs measured (SOURCE:SINK), in turn")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(CLI::IsMember({"fast:fast", "cyclone:cyclone", "fast:cyclone", "cyclone:fast"}));
     frames = app.add_subcommand("frames", "camera frames (640x480, 1280x720) at 30 Hz per vendor and network profile: "
                                           "publication-to-callback latency, frames lost");
     frames->add_option("--frames", frame_count, "frames per row (30 a second)")
@@ -570,7 +575,7 @@ struct Commands {
     if (*sim) return swarm::bench::run_sim_bench(swarm::data::find(scenario_file), sim_steps, lockstep_ticks);
     if (*perception) return swarm::bench::run_perception_bench(swarm::data::find(perception_config), perception_frames, perception_domain);
     if (*compare) return swarm::bench::run_replay_compare(recorded, replayed);
-    if (*throughput) return swarm::bench::run_throughput(throughput_samples, throughput_domain);
+    if (*throughput) return swarm::bench::run_throughput(throughput_samples, throughput_domain, throughput_pairs);
     if (*frames) return swarm::bench::run_frames(frame_count, frames_domain);
     if (*pong && kind == "frames") {
       int w = 0, h = 0;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -169,7 +170,7 @@ int run_sink(const std::string& backend, int domain, int size, int expected, con
   return 0;
 }
 
-int run_throughput(int samples, int domain) {
+int run_throughput(int samples, int domain, const std::vector<std::string>& pairs) {
   std::printf(
       "swarm bench throughput: %d samples written back to back per pair, reliable keep-all (the\n"
       "command QoS), loopback UDP, the sink in another process; rate = received / (last - first\n"
@@ -186,10 +187,12 @@ int run_throughput(int samples, int domain) {
     for (int burst : {0, kBurst})
       for (auto [from, to] : {std::pair{sd::Backend::fastdds, "fast"}, std::pair{sd::Backend::cyclonedds, "cyclone"},
                               std::pair{sd::Backend::fastdds, "cyclone"}, std::pair{sd::Backend::cyclonedds, "fast"}}) {
-        const auto name = fmt::format("{} -> {}{}", from == sd::Backend::fastdds ? "fast" : "cyclone", to,
-                                      burst ? fmt::format(" (write_all {})", burst) : "");
-        Result r = size < kLarge ? one_pair(from, to, d++, small, samples, burst)
-                                 : one_pair(from, to, d++, large, samples, burst);
+        const char* source = from == sd::Backend::fastdds ? "fast" : "cyclone";
+        const int pair_domain = d++;
+        if (std::find(pairs.begin(), pairs.end(), fmt::format("{}:{}", source, to)) == pairs.end()) continue;
+        const auto name = fmt::format("{} -> {}{}", source, to, burst ? fmt::format(" (write_all {})", burst) : "");
+        Result r = size < kLarge ? one_pair(from, to, pair_domain, small, samples, burst)
+                                 : one_pair(from, to, pair_domain, large, samples, burst);
         const std::size_t bytes = size < kLarge ? cdr_bytes(small) : cdr_bytes(large);
         if (r.received < 0) {
           std::printf("%-36s %7zu %s\n", name.c_str(), bytes, "no result (did not match?)");
