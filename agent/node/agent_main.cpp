@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--wait-center", o.center_wait_s, "pfsm-drl: seconds to wait at start for the team's command center")
       ->capture_default_str()
       ->check(swarm::cli::in_range(swarm::limits::kDurationS));
+  app.add_flag("--team-relay", o.team_relay,
+               "teammates' states from the team relay's batches (swarm relay), not from each teammate");
   app.add_option("--partition", o.partition, "DDS partition of the team's topics (default: the team's name)");
   app.add_option("--duration", run_s, "stop after this many seconds (0: until Ctrl-C)")
       ->check(swarm::cli::in_range(swarm::limits::kDurationS));

@@ -95,6 +95,7 @@ struct AgentNode::Impl {
   dds::Reader<msg::VehiclePose> mocap_r, camera_r;
   dds::Reader<msg::Detections> det_r;
   dds::Reader<msg::AgentState> state_r;
+  dds::Reader<msg::TeamStates> batch_r;  // with a team relay, instead of state_r
   dds::Reader<msg::TransitionMatrix> matrix_r;
   dds::Reader<msg::CombatEvent> event_r;
   dds::Reader<msg::SimClock> clock_r;
@@ -158,16 +159,16 @@ struct AgentNode::Impl {
     dds::EndpointOptions history = mine;
     history.qos = dds::find_topic(dds::topic::kAgentState)->qos;
     history.qos->depth = 4;
-    state_r = p.reader<msg::AgentState>(dds::topic::kAgentState, history, [this](const msg::AgentState& a, const dds::SampleInfo&) {
-      if (a.team != o.team || a.vehicle_id == uid) return;
-      std::lock_guard lock(in.m);
-      if (!a.alive) {
-        in.reports.drop(a.vehicle_id);
-        return;
-      }
-      in.reports.add(report_of(a));
-      if (in.waiting_for_reports) in.cv.notify_all();
-    });
+    if (o.team_relay)
+      batch_r = p.reader<msg::TeamStates>(dds::topic::kTeamStates, mine, [this](const msg::TeamStates& b, const dds::SampleInfo&) {
+        std::lock_guard lock(in.m);
+        for (const auto& a : b.states) add_report(a);
+      });
+    else
+      state_r = p.reader<msg::AgentState>(dds::topic::kAgentState, history, [this](const msg::AgentState& a, const dds::SampleInfo&) {
+        std::lock_guard lock(in.m);
+        add_report(a);
+      });
     matrix_r = p.reader<msg::TransitionMatrix>(dds::topic::kTransition, mine, [this](const msg::TransitionMatrix& m, const dds::SampleInfo&) {
       if (m.vehicle_id != uid) return;
       std::lock_guard lock(in.m);
@@ -193,6 +194,17 @@ struct AgentNode::Impl {
     });
   }
 
+  // A teammate's state (under the inbox lock).
+  void add_report(const msg::AgentState& a) {
+    if (a.team != o.team || a.vehicle_id == uid) return;
+    if (!a.alive) {
+      in.reports.drop(a.vehicle_id);
+      return;
+    }
+    in.reports.add(report_of(a));
+    if (in.waiting_for_reports) in.cv.notify_all();
+  }
+
   // A combat event of this match (under the inbox lock).
   void apply(const msg::CombatEvent& e) {
     ++in.events;
@@ -211,6 +223,15 @@ struct AgentNode::Impl {
   bool start_up(const std::atomic<bool>& stop) {
     // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
+    // With a team relay: until the relay reads our states and we read its batches.
+    if (o.team_relay) {
+      if (!wait_matched_or_stop(batch_r, 1, 10s, stop) || !wait_matched_or_stop(state_w, 1, 10s, stop)) {
+        if (stop) return true;
+        spdlog::warn("agent {}: no team relay after 10 s ({} batch writers, {} readers of agent states); is `swarm relay` "
+                     "running?", uid, batch_r.matched(), state_w.matched());
+      }
+      return wait_for_center(stop);
+    }
     const int others = size - 1;  // teammates (states are in the team's partition)
     if (!wait_matched_or_stop(state_r, others, 10s, stop) || !wait_matched_or_stop(state_w, others, 10s, stop)) {
       if (stop) return true;
@@ -223,6 +244,10 @@ struct AgentNode::Impl {
         return false;
       }
     }
+    return wait_for_center(stop);
+  }
+
+  bool wait_for_center(const std::atomic<bool>& stop) {
     if (o.center_wait_s > 0 && o.config.decider == DeciderKind::pfsm_drl) {
       auto wait = ms(o.center_wait_s * 1000);
       if (!wait_matched_or_stop(obs_w, 1, wait, stop) || !wait_matched_or_stop(matrix_r, 1, wait, stop)) {

@@ -22,7 +22,7 @@ const msg::TypeSupport* ts() { return &msg::type_support<T>(); }
 
 std::span<const TopicInfo> topics() {
   using namespace swarm::msg;
-  static const std::array<TopicInfo, 17> table{{
+  static const std::array<TopicInfo, 18> table{{
       {topic::kMocapPose, ts<VehiclePose>(), qos::telemetry(), false,
        "motion-capture pose of each vehicle", kPerVehicle},
       {topic::kPerceptionPose, ts<VehiclePose>(), qos::telemetry(), false,
@@ -33,6 +33,7 @@ std::span<const TopicInfo> topics() {
        false, "velocity set-point per vehicle", {}, true},
       {topic::kFireCmd, ts<FireCommand>(), qos::command(), false, "missile launches", {}, true},
       {topic::kAgentState, ts<AgentState>(), qos::state(), true, "each agent's PFSM state"},
+      {topic::kTeamStates, ts<TeamStates>(), qos::command(), true, "a team's agent states, gathered by the team relay"},
       {topic::kObservation, ts<Observation>(), qos::command(), true,
        "the network's input window per agent"},
       {topic::kTeamSignal, ts<TeamSignal>(), qos::command(), true, "help requests and answers"},

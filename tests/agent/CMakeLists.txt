@@ -16,6 +16,7 @@ swarm_script_test(dropout_test)
 swarm_script_test(onboard_dropout_test SCRIPT dropout_test ARGS deploy/manifests/3v3-onboard.yaml 153)
 swarm_test(teammate_reports_test SOURCES teammate_reports_test.cpp LIBS swarm::agent)
 swarm_test(agent_node_test SOURCES agent_node_test.cpp LIBS swarm::agent_node swarm::match swarm::bridge spdlog::spdlog)
+swarm_test(team_relay_test SOURCES team_relay_test.cpp LIBS swarm::agent_node)
 swarm_test(mirror_test SOURCES mirror_test.cpp LIBS swarm::match fmt::fmt)
 # Decider plugins: test libraries built as a user's would be (the interface header alone).
 foreach(kind stay=1 invalid=2 v99=3 decline=4)

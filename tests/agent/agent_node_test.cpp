@@ -2,7 +2,7 @@
 // 3v3 match set through one sim::Bridge and six AgentNodes (one participant each, as the
 // processes of `swarm launch`) on the in-process transport (no sockets) has, after every
 // tick, the world hash of play_match with the same seed and deciders, and the same outcome
-// and length.
+// and length; with the team relay (swarm relay) carrying the teammates' states, too.
 #include "swarm/agent/agent_node.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 
 #include "support/dds_helpers.hpp"
 #include "swarm/agent/match.hpp"
+#include "swarm/agent/team_relay.hpp"
 #include "swarm/sim/bridge.hpp"
 
 namespace swarm::agent {
@@ -60,10 +61,18 @@ std::vector<Played> in_process(const sim::Scenario& s, Sides sides, std::uint64_
 // Bounded: a bridge still running after `limit` is stopped (the test then fails on the
 // shorter match).
 std::vector<Played> over_dds(const sim::Scenario& s, Sides sides, std::uint64_t seed, int matches, int domain,
-                             std::chrono::seconds limit) {
+                             std::chrono::seconds limit, bool team_relay) {
   const int n = s.vehicle_count();
   std::vector<dds::Participant> participants;
-  participants.reserve(static_cast<std::size_t>(n) + 1);  // the nodes keep references
+  participants.reserve(static_cast<std::size_t>(n) + 2);  // the nodes keep references
+  std::atomic<bool> relay_stop{false};
+  std::unique_ptr<TeamRelay> relay;
+  std::thread relay_thread;
+  if (team_relay) {
+    participants.push_back(dds::Participant::create(test::options(dds::Backend::inproc, domain, "relay")));
+    relay = std::make_unique<TeamRelay>(participants.back(), TeamRelayOptions{});
+    relay_thread = std::thread([&] { relay->run(relay_stop); });
+  }
   std::vector<std::unique_ptr<AgentNode>> nodes;
   for (int id = 1; id <= n; ++id) {
     participants.push_back(dds::Participant::create(test::options(dds::Backend::inproc, domain, "agent")));
@@ -71,6 +80,7 @@ std::vector<Played> over_dds(const sim::Scenario& s, Sides sides, std::uint64_t 
     o.id = id;
     o.team = id <= s.red.count ? msg::Team::red : msg::Team::blue;
     o.config = config_of(o.team == msg::Team::red ? sides.red : sides.blue);
+    o.team_relay = team_relay;
     nodes.push_back(std::make_unique<AgentNode>(participants.back(), s, std::move(o)));
   }
   std::atomic<bool> agents_stop{false}, bridge_stop{false};
@@ -97,6 +107,16 @@ std::vector<Played> over_dds(const sim::Scenario& s, Sides sides, std::uint64_t 
   }
   agents_stop = true;
   for (auto& t : agents) t.join();
+  if (relay) {
+    relay_stop = true;
+    relay_thread.join();
+    // Every state went through it, gathered: fewer batches than states.
+    const auto st = relay->stats();
+    EXPECT_GT(st.states, 0u);
+    EXPECT_LT(st.batches, st.states);
+    std::printf("team relay: %llu states in %llu batches\n", static_cast<unsigned long long>(st.states),
+                static_cast<unsigned long long>(st.batches));
+  }
   std::vector<Played> out;
   for (const auto& m : summaries) {
     auto& p = by_match[m.match_id];
@@ -107,11 +127,11 @@ std::vector<Played> over_dds(const sim::Scenario& s, Sides sides, std::uint64_t 
   return out;
 }
 
-void expect_same_matches(Sides sides, std::uint64_t seed, int matches, int domain) {
+void expect_same_matches(Sides sides, std::uint64_t seed, int matches, int domain, bool team_relay = false) {
   spdlog::set_level(spdlog::level::warn);  // the warnings say why a tick went another way
   const auto s = scenario();
   auto local = in_process(s, sides, seed, matches);
-  auto dds = over_dds(s, sides, seed, matches, domain, 50s);
+  auto dds = over_dds(s, sides, seed, matches, domain, 50s, team_relay);
   ASSERT_EQ(dds.size(), local.size());
   for (std::size_t k = 0; k < local.size(); ++k) {
     SCOPED_TRACE("match " + std::to_string(k + 1));
@@ -136,6 +156,11 @@ TEST(AgentNode, PfsmVsFsmOverDdsIsPlayMatchTickByTick) {
   // pfsm-drl without a command center decides on P^t; pfsm-rl on the shipped linear policy.
   expect_same_matches({DeciderKind::pfsm_drl, DeciderKind::fsm}, 1, 1, test::fresh_domain(80));
   expect_same_matches({DeciderKind::pfsm_rl, DeciderKind::fsm}, 3, 1, test::fresh_domain(90));
+}
+
+TEST(AgentNode, WithTheTeamRelayOverDdsIsPlayMatchTickByTick) {
+  // The teammates' states come in the relay's batches instead of from each teammate.
+  expect_same_matches({DeciderKind::fsm, DeciderKind::ifelse}, 1, 1, test::fresh_domain(100), true);
 }
 
 }  // namespace

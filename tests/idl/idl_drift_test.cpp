@@ -109,6 +109,7 @@ TEST(IdlDrift, FastddsgenCodeReencodesOurBytesExactly) {
   same_bytes_through_fastddsgen_code<AgentState, swarm_idl::AgentState, swarm_idl::AgentStatePubSubType>();
   same_bytes_through_fastddsgen_code<Observation, swarm_idl::Observation, swarm_idl::ObservationPubSubType>();
   same_bytes_through_fastddsgen_code<TeamSignal, swarm_idl::TeamSignal, swarm_idl::TeamSignalPubSubType>();
+  same_bytes_through_fastddsgen_code<TeamStates, swarm_idl::TeamStates, swarm_idl::TeamStatesPubSubType>();
   same_bytes_through_fastddsgen_code<TransitionMatrix, swarm_idl::TransitionMatrix, swarm_idl::TransitionMatrixPubSubType>();
   same_bytes_through_fastddsgen_code<MatchStatus, swarm_idl::MatchStatus, swarm_idl::MatchStatusPubSubType>();
   same_bytes_through_fastddsgen_code<CombatEvent, swarm_idl::CombatEvent, swarm_idl::CombatEventPubSubType>();

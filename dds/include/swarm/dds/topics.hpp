@@ -34,6 +34,7 @@ inline constexpr std::string_view kDetections = "swarm/sensor/detections";
 inline constexpr std::string_view kVelocityCmd = "swarm/cmd/velocity";
 inline constexpr std::string_view kFireCmd = "swarm/cmd/fire";
 inline constexpr std::string_view kAgentState = "swarm/agent/state";
+inline constexpr std::string_view kTeamStates = "swarm/team/states";
 inline constexpr std::string_view kObservation = "swarm/agent/observation";
 inline constexpr std::string_view kTeamSignal = "swarm/team/signal";
 inline constexpr std::string_view kTransition = "swarm/decision/transition";

@@ -55,6 +55,22 @@ struct AgentState {
   bool operator==(const AgentState&) const = default;
 };
 
+struct TeamStates {
+  static constexpr std::string_view idl_name = "swarm_idl::TeamStates";
+  static constexpr std::uint32_t kMaxStates = 128;
+  Team team = Team::red;
+  std::uint32_t batch = 0;
+  std::vector<AgentState> states;
+
+  template <class Self, class V>
+  static void fields(Self& m, V& v) {
+    v.field("team", m.team);
+    v.field("batch", m.batch);
+    v.field("states", m.states, Bound{kMaxStates});
+  }
+  bool operator==(const TeamStates&) const = default;
+};
+
 struct ObservationStep {
   static constexpr std::string_view idl_name = "swarm_idl::ObservationStep";
   Motion2D motion;

@@ -13,7 +13,7 @@
 namespace swarm::msg {
 
 using AllMessages = std::tuple<VehiclePose, Detections, VelocityCommand, FireCommand, AgentState,
-                               Observation, TeamSignal, TransitionMatrix, MatchStatus,
+                               TeamStates, Observation, TeamSignal, TransitionMatrix, MatchStatus,
                                CombatEvent, SimClock, CameraFrame, ModelChunk, WorkerStatus,
                                RolloutOrder, Trajectory>;
 

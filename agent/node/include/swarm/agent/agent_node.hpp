@@ -32,6 +32,9 @@ struct AgentNodeOptions {
   double matrix_wait_ms = 50;   // pfsm-drl in real time: a decision's wait for P (lockstep: 300)
   double center_wait_s = 0;     // pfsm-drl: how long start-up waits for the command center
   PoseFusionConfig fusion;
+  // Teammates' states from the team relay's batches (`swarm relay`, TeamStates) instead of
+  // from each teammate (swarm/agent/team_relay.hpp): for large teams on one host.
+  bool team_relay = false;
   // 0, or: with no clock writer matched this many seconds after start while the bridge's
   // participant is known, or (after start-up's 10 s) a teammate's state writer unmatched while
   // every teammate's participant is known, run() gives up (returns false) so that the caller
