@@ -15,7 +15,9 @@
 # or of the stop is counted.
 # With VIEW=N: `swarm view` runs beside the match with N clients (view_probe, every channel):
 # its CPU over the same window, and the latency from publication to the socket it reports.
-# Usage: [VIEW=N] bench/agents_realtime.sh [BIN_DIR] [SIZES...]   (from the repository root; DDS on
+# With TEAM_RELAY=1: the team relay (`swarm launch --team-relay`) carries the agents' states,
+# and its CPU is shown beside the bridge's.
+# Usage: [VIEW=N] [TEAM_RELAY=1] bench/agents_realtime.sh [BIN_DIR] [SIZES...]   (from the repository root; DDS on
 # loopback: run it in a network namespace of your own when others use the machine)
 set -u
 bin=${1:-build/bin}
@@ -30,7 +32,7 @@ for n in $sizes; do
   load=$(cut -d' ' -f1-3 /proc/loadavg)
   "$bin/swarm-launch" deploy/manifests/3v3.yaml --realtime --team-size "$n" --decision-period 0.1 --matches 1 \
     --scenario tests/agent/no-hits.yaml --max-steps $steps --domain $domain --run-dir "$run" --log-level info \
-    --timeout 120 > "$run/launch.out" 2>&1 &
+    --timeout 120 ${TEAM_RELAY:+--team-relay} > "$run/launch.out" 2>&1 &
   launch=$!
   view_pid=""
   if [[ -n ${VIEW:-} ]]; then
@@ -48,8 +50,9 @@ for n in $sizes; do
   sleep 2
   agents=$(awk '$1 ~ /^agent/ {print $2}' "$run/pids.txt")
   bridge=$(awk '$1 == "bridge" {print $2}' "$run/pids.txt")
-  a0=$(ticks $agents); b0=$(ticks $bridge); v0=$(ticks $view_pid); sleep 10
-  a1=$(ticks $agents); b1=$(ticks $bridge); v1=$(ticks $view_pid)
+  relay=$(awk '$1 == "relay" {print $2}' "$run/pids.txt")
+  a0=$(ticks $agents); b0=$(ticks $bridge); v0=$(ticks $view_pid); r0=$(ticks $relay); sleep 10
+  a1=$(ticks $agents); b1=$(ticks $bridge); v1=$(ticks $view_pid); r1=$(ticks $relay)
   gone=0
   for p in $agents $bridge; do [ -e "/proc/$p" ] || gone=$((gone + 1)); done
   pss=$(for p in $agents; do awk '/^Pss:/ {print $2}' "/proc/$p/smaps_rollup" 2>/dev/null; done |
@@ -57,6 +60,7 @@ for n in $sizes; do
   cpu=$(awk -v a="$a0" -v b="$a1" -v c="$b0" -v d="$b1" -v n=$((2 * n)) -v hz="$hz" 'BEGIN {
         printf "CPU %.1f%% of a core per agent (%.0f%% all agents), bridge %.1f%%", 100 * (b - a) / hz / 10 / n,
                100 * (b - a) / hz / 10, 100 * (d - c) / hz / 10}')
+  [[ -n $relay ]] && cpu="$cpu, relay $(awk -v a="$r0" -v b="$r1" -v hz="$hz" 'BEGIN {printf "%.1f%%", 100 * (b - a) / hz / 10}')"
   wait $launch
   rc=$?
   match=$(grep "^match " "$run/bridge.log" | head -1)

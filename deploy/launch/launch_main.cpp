@@ -156,6 +156,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"loopback", "shm"}));
   app.add_option("--speed", overrides.speed, "real time: sim seconds per wall second (overrides the manifest)")
       ->check(swarm::cli::in_range(swarm::limits::kSpeed));
+  app.add_flag("--team-relay", overrides.team_relay,
+               "one host: the team relay (swarm relay) gathers each team's agent states, n datagrams a decision "
+               "instead of n(n-1) (for large teams; overrides the manifest)");
   app.add_flag("--record", overrides.record, "record every topic into the run folder (swarm record -a)");
   bool view = false;
   app.add_flag("--view", view, "watch live: swarm view beside the match, http://127.0.0.1:8765/ (docs/view.md)");

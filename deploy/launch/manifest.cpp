@@ -49,6 +49,7 @@ Manifest load_manifest(const std::string& path) {
   m.view_port = f.integer_or("view_port", m.view_port, limits::kPort);
   m.network = f.choice_or("network", m.network, {"loopback", "shm"});
   m.perception = f.boolean_or("perception", m.perception);
+  m.team_relay = f.boolean_or("team_relay", m.team_relay);
   if (auto list = f.find("onboard_perception"))
     for (const auto& v : list->items("a list of vehicle ids")) {
       const int id = static_cast<int>(v.integer(1, 2 * limits::kTeamSize.hi));

@@ -97,6 +97,13 @@ class Builder {
     }
   }
 
+  // The team relay (a manifest's team_relay), before the agents that read it.
+  void relay() {
+    if (!m_.team_relay) return;
+    add("relay", with({"relay", "--backend", m_.backend, "--domain", domain(), "--log-level", o_.log_level}, net_),
+        false);
+  }
+
   void agents() {
     for (int i = 1; i <= 2 * m_.team_size; ++i) {
       if (!runs_here(Kind::agent, i)) continue;
@@ -108,6 +115,7 @@ class Builder {
       if (!t.policy.empty()) args = with(args, {"--policy", t.policy});
       if (fleet_) args = with(args, {"--partition", partition(red)});
       if (!t.model.empty()) args = with(args, {"--wait-center", "20"});
+      if (m_.team_relay) args.push_back("--team-relay");
       add(fmt::format("agent-{:02d}", i), secure(with(args, common_), fmt::format("agent-{}", i)), false);
     }
   }
@@ -271,6 +279,7 @@ void apply_overrides(Manifest& m, const Overrides& o) {
   if (o.realtime) m.lockstep = false;
   if (o.speed > 0) m.speed = o.speed;
   if (!o.network.empty()) m.network = o.network;
+  if (o.team_relay) m.team_relay = true;
 }
 
 std::string run_name(const Manifest& m, const Fleet* fleet, const FleetHost* host) {
@@ -284,6 +293,11 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
                             "fleet's network",
                             fleet->source, m.network));
   if (fleet) check_fleet(m, *fleet, *host);
+  // (A LAN has multicast: one datagram a state reaches every teammate without a relay.)
+  if (fleet && m.team_relay)
+    throw Error(fmt::format("{}: its manifest asks for team_relay, which is for one host; a fleet's agents read each "
+                            "other's states (multicast on a LAN)",
+                            fleet->source));
   Plan plan;
   plan.manifest = m;
   plan.manifest.name = run_name(m, fleet, host);
@@ -296,6 +310,7 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
   Builder b(plan, fleet, host, o);
   b.discovery_server();
   b.centers();
+  b.relay();
   b.agents();
   b.recorder();
   b.viewer();

@@ -118,6 +118,26 @@ TEST(Plan, RecordRunsTheRecorderIntoTheRunFolderBeforeTheBridge) {
   EXPECT_EQ(p.processes[8].name, "bridge");
 }
 
+TEST(Plan, TheTeamRelayRunsBeforeTheAgentsThatReadIt) {
+  auto m = manifest("deploy/manifests/3v3.yaml");
+  EXPECT_FALSE(m.team_relay);
+  for (const auto& q : plan_of(m).processes) EXPECT_FALSE(has(q, "--team-relay")) << q.name;
+  Overrides o;
+  o.team_relay = true;
+  apply_overrides(m, o);
+  auto p = plan_of(m);
+  ASSERT_EQ(p.processes.size(), 8u);
+  EXPECT_EQ(p.processes[0].name, "relay");
+  EXPECT_EQ(p.processes[0].argv,
+            (Args{kBin + "/swarm-relay", "--backend", "cyclone", "--domain", "0", "--log-level", "info"}));
+  for (int i = 1; i <= 6; ++i) EXPECT_TRUE(has(p.processes[static_cast<std::size_t>(i)], "--team-relay")) << i;
+  swarm::test::TempDir d;
+  std::ofstream(d.file("m.yaml")) << "name: x\nteam_relay: true\n";
+  EXPECT_TRUE(load_manifest(d.file("m.yaml")).team_relay);
+  std::ofstream(d.file("bad.yaml")) << "name: x\nteam_relay: sometimes\n";
+  EXPECT_ERROR_HAS(load_manifest(d.file("bad.yaml")), "field 'team_relay'");
+}
+
 TEST(Plan, TheShmProfileReachesEveryProcess) {
   auto m = manifest("deploy/manifests/3v3-pfsm.yaml");
   EXPECT_EQ(m.network, "loopback");
@@ -305,6 +325,9 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
                    "runs the perception process: place it on a host ('perception topic' in its run list");
   EXPECT_ERROR_HAS(make_plan(manifest("deploy/manifests/3v3-onboard.yaml"), &fleet, fleet.host("sim"), options()),
                    "runs perception on vehicle 1's onboard camera: place it on a host ('perception topic vehicle=1' in its run list)");
+  auto relayed = m;
+  relayed.team_relay = true;
+  EXPECT_ERROR_HAS(make_plan(relayed, &fleet, fleet.host("sim"), options()), "asks for team_relay, which is for one host");
 }
 
 TEST(FleetPlanText, TheViewRunsOnTheBaseStationOnItsLanAddress) {

@@ -31,6 +31,9 @@ struct Manifest {
   int view_port = 0;        // > 0: `swarm view` on this port (127.0.0.1) beside the match (issue #20)
   std::string network = "loopback";  // every process's profile on this host: loopback or shm (issue #16)
   bool perception = false;  // `swarm perception` on the scenario's synthetic camera (issue #7)
+  // `swarm relay` beside the match, agents reading their teammates' states from its batches:
+  // n datagrams a decision instead of n(n-1) (large teams on one host; issue #16)
+  bool team_relay = false;
   // `swarm perception --vehicle N` for each: the scenario's onboard cameras (issue #18)
   std::vector<int> onboard_perception;
 };

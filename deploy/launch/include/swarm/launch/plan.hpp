@@ -28,6 +28,7 @@ struct Overrides {
   bool realtime = false;  // true: real time instead of lockstep
   double speed = 0;       // real time: sim seconds per wall second
   std::string network;    // loopback or shm (one host)
+  bool team_relay = false;  // true: the team relay (swarm relay)
 };
 
 // The one place where the flags change a manifest.
