@@ -32,7 +32,7 @@ for n in $sizes; do
   load=$(cut -d' ' -f1-3 /proc/loadavg)
   "$bin/swarm-launch" deploy/manifests/3v3.yaml --realtime --team-size "$n" --decision-period 0.1 --matches 1 \
     --scenario tests/agent/no-hits.yaml --max-steps $steps --domain $domain --run-dir "$run" --log-level info \
-    --timeout 120 ${TEAM_RELAY:+--team-relay} > "$run/launch.out" 2>&1 &
+    --timeout 120 $([[ ${TEAM_RELAY:-0} == 1 ]] && echo --team-relay) > "$run/launch.out" 2>&1 &
   launch=$!
   view_pid=""
   if [[ -n ${VIEW:-} ]]; then
@@ -54,7 +54,7 @@ for n in $sizes; do
   a0=$(ticks $agents); b0=$(ticks $bridge); v0=$(ticks $view_pid); r0=$(ticks $relay); sleep 10
   a1=$(ticks $agents); b1=$(ticks $bridge); v1=$(ticks $view_pid); r1=$(ticks $relay)
   gone=0
-  for p in $agents $bridge; do [ -e "/proc/$p" ] || gone=$((gone + 1)); done
+  for p in $agents $bridge $relay; do [ -e "/proc/$p" ] || gone=$((gone + 1)); done
   pss=$(for p in $agents; do awk '/^Pss:/ {print $2}' "/proc/$p/smaps_rollup" 2>/dev/null; done |
         awk '{s += $1; n++; if ($1 > m) m = $1} END {printf "%.1f MB per agent (max %.1f), %.0f MB total", s / n / 1024, m / 1024, s / 1024}')
   cpu=$(awk -v a="$a0" -v b="$a1" -v c="$b0" -v d="$b1" -v n=$((2 * n)) -v hz="$hz" 'BEGIN {

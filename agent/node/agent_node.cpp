@@ -161,13 +161,18 @@ struct AgentNode::Impl {
     history.qos->depth = 4;
     if (o.team_relay)
       batch_r = p.reader<msg::TeamStates>(dds::topic::kTeamStates, mine, [this](const msg::TeamStates& b, const dds::SampleInfo&) {
+        if (b.team != o.team) return;
         std::lock_guard lock(in.m);
-        for (const auto& a : b.states) add_report(a);
+        for (const auto& a : b.states)
+          if (teammates(a)) add_report(a);
+        if (in.waiting_for_reports) in.cv.notify_all();
       });
     else
       state_r = p.reader<msg::AgentState>(dds::topic::kAgentState, history, [this](const msg::AgentState& a, const dds::SampleInfo&) {
+        if (!teammates(a)) return;
         std::lock_guard lock(in.m);
         add_report(a);
+        if (in.waiting_for_reports) in.cv.notify_all();
       });
     matrix_r = p.reader<msg::TransitionMatrix>(dds::topic::kTransition, mine, [this](const msg::TransitionMatrix& m, const dds::SampleInfo&) {
       if (m.vehicle_id != uid) return;
@@ -194,15 +199,12 @@ struct AgentNode::Impl {
     });
   }
 
+  // Whether a state is a teammate's (not ours, not the other team's).
+  bool teammates(const msg::AgentState& a) const { return a.team == o.team && a.vehicle_id != uid; }
   // A teammate's state (under the inbox lock).
   void add_report(const msg::AgentState& a) {
-    if (a.team != o.team || a.vehicle_id == uid) return;
-    if (!a.alive) {
-      in.reports.drop(a.vehicle_id);
-      return;
-    }
+    if (!a.alive) return in.reports.drop(a.vehicle_id);
     in.reports.add(report_of(a));
-    if (in.waiting_for_reports) in.cv.notify_all();
   }
 
   // A combat event of this match (under the inbox lock).
@@ -223,7 +225,8 @@ struct AgentNode::Impl {
   bool start_up(const std::atomic<bool>& stop) {
     // Every teammate reads and writes agent states: wait (bounded) until all have found
     // each other, so that the first tick is decided on the same reports as in process.
-    // With a team relay: until the relay reads our states and we read its batches.
+    // With a team relay: until the relay reads our states and we read its batches (both
+    // transient local: a side that matches later still gets the last ones).
     if (o.team_relay) {
       if (!wait_matched_or_stop(batch_r, 1, 10s, stop) || !wait_matched_or_stop(state_w, 1, 10s, stop)) {
         if (stop) return true;

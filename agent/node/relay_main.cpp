@@ -2,11 +2,12 @@
 // each team's gathered into TeamStates batches out, until Ctrl-C or --duration.
 #include <spdlog/spdlog.h>
 
-#include <thread>
+#include <cstdio>
 
 #include "swarm/agent/team_relay.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/dds/topics.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"The team relay: each team's agent states gathered into one sample for every teammate (one host's "
@@ -40,18 +41,15 @@ int main(int argc, char** argv) {
     swarm::agent::TeamRelay relay(p, o);
     spdlog::info("relay: agent states of partitions {} and {} in, batches out ({} ms quiet, at most {} ms); {}",
                  o.red_partition, o.blue_partition, quiet_ms, max_wait_ms, p.describe());
-    std::atomic<bool> stop{false};
-    std::thread watch([&] {
-      const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(run_s * 1000));
-      while (!swarm::cli::g_stop && (run_s <= 0 || std::chrono::steady_clock::now() < end))
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      stop = true;
-    });
-    relay.run(stop);
-    watch.join();
+    relay.run(swarm::cli::g_stop, run_s > 0 ? std::chrono::steady_clock::now() +
+                                                  std::chrono::milliseconds(static_cast<long long>(run_s * 1000))
+                                            : std::chrono::steady_clock::time_point::max());
     const auto s = relay.stats();
     spdlog::info("relay: {} agent states in {} batches ({:.1f} a batch)", s.states, s.batches,
                  s.batches ? static_cast<double>(s.states) / static_cast<double>(s.batches) : 0.0);
+    // What it wrote, as the agents and the bridge say it (compare with a recorder's counts).
+    std::printf("published relay %s %llu\n", std::string(swarm::dds::topic::kTeamStates).c_str(),
+                static_cast<unsigned long long>(s.batches));
     return swarm::cli::kExitOk;
   });
 }

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <deque>
@@ -18,17 +19,18 @@ struct TeamRelay::Impl {
   // One team's side: its states in, its batches out.
   struct Side {
     msg::Team team;
-    msg::TeamStates pending;  // the batch being gathered
+    std::vector<msg::AgentState> pending;           // the batch being gathered
     std::deque<std::vector<msg::AgentState>> full;  // gathered batches of kMaxStates, to send
     Clock::time_point first{}, last{};
+    std::uint32_t batch = 0;  // batches numbered (a gap: one not written)
     dds::Writer<msg::TeamStates> out;
   };
 
   const TeamRelayOptions o;
   std::mutex m;
   std::condition_variable cv;
-  std::array<Side, 2> sides{Side{msg::Team::red, {}, {}, {}, {}, {}}, Side{msg::Team::blue, {}, {}, {}, {}, {}}};
-  std::atomic<std::uint64_t> states{0}, batches{0};
+  std::array<Side, 2> sides{Side{msg::Team::red, {}, {}, {}, {}, 0, {}}, Side{msg::Team::blue, {}, {}, {}, {}, 0, {}}};
+  std::atomic<std::uint64_t> states_in{0}, batches_out{0};
   // Readers last: they go first, so no callback outlives what it fills.
   std::array<dds::Reader<msg::AgentState>, 2> in;
 
@@ -36,7 +38,6 @@ struct TeamRelay::Impl {
     for (std::size_t i = 0; i < sides.size(); ++i) {
       dds::EndpointOptions where;
       where.partition = i == 0 ? o.red_partition : o.blue_partition;
-      sides[i].pending.team = sides[i].team;
       sides[i].out = p.writer<msg::TeamStates>(dds::topic::kTeamStates, where);
       // A few states per agent, as an agent's own reader keeps: none is replaced unseen.
       where.qos = dds::find_topic(dds::topic::kAgentState)->qos;
@@ -47,63 +48,83 @@ struct TeamRelay::Impl {
   }
 
   void add(Side& side, const msg::AgentState& a) {
-    ++states;
+    ++states_in;
     std::lock_guard lock(m);
     const auto now = Clock::now();
-    if (side.pending.states.empty()) side.first = now;
+    // Only a first state or a cut brings the next batch forward: only then wake the sender.
+    const bool wake = side.pending.empty();
+    if (wake) side.first = now;
     side.last = now;
-    side.pending.states.push_back(a);
-    if (side.pending.states.size() == msg::TeamStates::kMaxStates) {
-      side.full.push_back(std::move(side.pending.states));
-      side.pending.states.clear();
+    side.pending.push_back(a);
+    if (side.pending.size() == msg::TeamStates::kMaxStates) {
+      side.full.push_back(std::move(side.pending));
+      side.pending.clear();
+      return cv.notify_one();
     }
-    cv.notify_one();
+    if (wake) cv.notify_one();
   }
 
   // When the side's next batch is due (max() when it has none).
   Clock::time_point due(const Side& s) const {
     if (!s.full.empty()) return Clock::time_point::min();
-    if (s.pending.states.empty()) return Clock::time_point::max();
+    if (s.pending.empty()) return Clock::time_point::max();
     return std::min(s.first + o.max_wait, s.last + o.quiet);
   }
 
-  // Sends the side's next batch: a full one, else the one being gathered (called with `lock`
-  // held; writes without it).
-  void send(Side& s, std::unique_lock<std::mutex>& lock) {
-    msg::TeamStates batch;
-    batch.team = s.team;
-    batch.batch = ++s.pending.batch;
+  // The side's next batch: a full one, else the one being gathered (under the lock).
+  std::vector<msg::AgentState> take(Side& s) {
+    std::vector<msg::AgentState> states;
     if (!s.full.empty()) {
-      batch.states = std::move(s.full.front());
+      states = std::move(s.full.front());
       s.full.pop_front();
     } else {
-      batch.states.swap(s.pending.states);
+      states.swap(s.pending);
+      s.pending.reserve(states.size());
     }
-    lock.unlock();
-    if (s.out.write(batch)) ++batches;
-    lock.lock();
+    return states;
   }
 
-  void run(const std::atomic<bool>& stop) {
+  // Writes a batch (without the lock: a vendor may deliver to a reader of this process).
+  void send(Side& s, std::vector<msg::AgentState> states, std::uint32_t number) {
+    msg::TeamStates batch;
+    batch.team = s.team;
+    batch.batch = number;
+    batch.states = std::move(states);
+    if (s.out.write(batch)) ++batches_out;
+  }
+
+  void run(const std::atomic<bool>& stop, Clock::time_point until) {
     std::unique_lock lock(m);
-    while (!stop) {
+    while (!stop && Clock::now() < until) {
       const auto next = std::min(due(sides[0]), due(sides[1]));
       const auto now = Clock::now();
       if (next > now) {
-        cv.wait_until(lock, std::min(next, now + std::chrono::milliseconds(100)));
+        cv.wait_until(lock, std::min({next, now + std::chrono::milliseconds(100), until}));
         continue;
       }
       for (auto& s : sides)
-        if (due(s) <= now) send(s, lock);
+        if (due(s) <= now) {
+          auto states = take(s);
+          const auto number = ++s.batch;
+          lock.unlock();
+          send(s, std::move(states), number);
+          lock.lock();
+        }
     }
+    // What it holds now, and no more (states may go on coming).
+    std::vector<std::pair<Side*, std::vector<msg::AgentState>>> left;
     for (auto& s : sides)
-      while (!s.full.empty() || !s.pending.states.empty()) send(s, lock);
+      while (!s.full.empty() || !s.pending.empty()) left.emplace_back(&s, take(s));
+    std::vector<std::uint32_t> numbers;
+    for (auto& [s, states] : left) numbers.push_back(++s->batch);
+    lock.unlock();
+    for (std::size_t i = 0; i < left.size(); ++i) send(*left[i].first, std::move(left[i].second), numbers[i]);
   }
 };
 
 TeamRelay::TeamRelay(dds::Participant& p, TeamRelayOptions o) : impl_(std::make_unique<Impl>(p, std::move(o))) {}
 TeamRelay::~TeamRelay() = default;
-void TeamRelay::run(const std::atomic<bool>& stop) { impl_->run(stop); }
-TeamRelayStats TeamRelay::stats() const { return {impl_->states.load(), impl_->batches.load()}; }
+void TeamRelay::run(const std::atomic<bool>& stop, Clock::time_point until) { impl_->run(stop, until); }
+TeamRelayStats TeamRelay::stats() const { return {impl_->states_in.load(), impl_->batches_out.load()}; }
 
 }  // namespace swarm::agent

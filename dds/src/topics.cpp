@@ -33,7 +33,10 @@ std::span<const TopicInfo> topics() {
        false, "velocity set-point per vehicle", {}, true},
       {topic::kFireCmd, ts<FireCommand>(), qos::command(), false, "missile launches", {}, true},
       {topic::kAgentState, ts<AgentState>(), qos::state(), true, "each agent's PFSM state"},
-      {topic::kTeamStates, ts<TeamStates>(), qos::command(), true, "a team's agent states, gathered by the team relay"},
+      // Keep-last: a slow reader never holds the relay back (a teammate keeps the newest two
+      // reports of each); transient local: a reader that matches late gets the recent batches.
+      {topic::kTeamStates, ts<TeamStates>(), [] { auto q = qos::state(); q.depth = 8; return q; }(), true,
+       "a team's agent states, gathered by the team relay"},
       {topic::kObservation, ts<Observation>(), qos::command(), true,
        "the network's input window per agent"},
       {topic::kTeamSignal, ts<TeamSignal>(), qos::command(), true, "help requests and answers"},

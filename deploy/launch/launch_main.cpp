@@ -194,6 +194,11 @@ int main(int argc, char** argv) {
     if (plan.processes.empty()) throw swarm::Error(fmt::format("host {} runs nothing in {}", host_name, fleet->source));
     check_results_path(results_path);
     preflight(plan, plan_options.max_steps);
+    // (Measured at 50v50 in real time: 36-1,410 of 19,900 commands late without the relay, 0 with it.)
+    if (!fleet && !plan.manifest.team_relay && plan.manifest.team_size >= 25)
+      spdlog::info("launch: {} agents a team on one host: each state goes to each teammate as a datagram of its own; "
+                   "team_relay: true (or --team-relay) gathers them (README, 50v50)",
+                   plan.manifest.team_size);
     return run_plan(plan, run_dir, watch, results_path);
   });
 }

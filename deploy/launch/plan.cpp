@@ -97,11 +97,12 @@ class Builder {
     }
   }
 
-  // The team relay (a manifest's team_relay), before the agents that read it.
+  // The team relay (a manifest's team_relay), before the agents that read it. Essential:
+  // without it no agent hears its teammates, so the run ends when it does.
   void relay() {
     if (!m_.team_relay) return;
     add("relay", with({"relay", "--backend", m_.backend, "--domain", domain(), "--log-level", o_.log_level}, net_),
-        false);
+        true);
   }
 
   void agents() {
@@ -295,8 +296,8 @@ Plan make_plan(const Manifest& m, const Fleet* fleet, const FleetHost* host, con
   if (fleet) check_fleet(m, *fleet, *host);
   // (A LAN has multicast: one datagram a state reaches every teammate without a relay.)
   if (fleet && m.team_relay)
-    throw Error(fmt::format("{}: its manifest asks for team_relay, which is for one host; a fleet's agents read each "
-                            "other's states (multicast on a LAN)",
+    throw Error(fmt::format("{}: team_relay (the manifest's, or --team-relay) is for one host; a fleet's agents read "
+                            "each other's states (multicast on a LAN)",
                             fleet->source));
   Plan plan;
   plan.manifest = m;

@@ -110,10 +110,9 @@ std::vector<Played> over_dds(const sim::Scenario& s, Sides sides, std::uint64_t 
   if (relay) {
     relay_stop = true;
     relay_thread.join();
-    // Every state went through it, gathered: fewer batches than states.
+    // Every state went through it (team_relay_test checks the gathering).
     const auto st = relay->stats();
     EXPECT_GT(st.states, 0u);
-    EXPECT_LT(st.batches, st.states);
     std::printf("team relay: %llu states in %llu batches\n", static_cast<unsigned long long>(st.states),
                 static_cast<unsigned long long>(st.batches));
   }

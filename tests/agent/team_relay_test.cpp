@@ -32,7 +32,11 @@ class TeamRelayTest : public ::testing::Test {
  protected:
   void SetUp() override {
     relay_p = dds::Participant::create(test::options(dds::Backend::inproc, domain, "relay"));
-    relay = std::make_unique<TeamRelay>(relay_p, TeamRelayOptions{});
+    // Wide windows: a loaded machine's scheduling must not cut one test burst into many batches.
+    TeamRelayOptions o;
+    o.quiet = 50ms;
+    o.max_wait = 500ms;
+    relay = std::make_unique<TeamRelay>(relay_p, o);
     thread = std::thread([this] { relay->run(stop); });
     p = dds::Participant::create(test::options(dds::Backend::inproc, domain, "agents"));
     for (int i = 0; i < 2; ++i) {

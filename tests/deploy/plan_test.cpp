@@ -128,6 +128,7 @@ TEST(Plan, TheTeamRelayRunsBeforeTheAgentsThatReadIt) {
   auto p = plan_of(m);
   ASSERT_EQ(p.processes.size(), 8u);
   EXPECT_EQ(p.processes[0].name, "relay");
+  EXPECT_TRUE(p.processes[0].essential);  // no relay, no teammates' states: the run ends
   EXPECT_EQ(p.processes[0].argv,
             (Args{kBin + "/swarm-relay", "--backend", "cyclone", "--domain", "0", "--log-level", "info"}));
   for (int i = 1; i <= 6; ++i) EXPECT_TRUE(has(p.processes[static_cast<std::size_t>(i)], "--team-relay")) << i;
@@ -327,7 +328,7 @@ TEST_F(FleetPlan, DisagreementsWithTheManifestAreRefused) {
                    "runs perception on vehicle 1's onboard camera: place it on a host ('perception topic vehicle=1' in its run list)");
   auto relayed = m;
   relayed.team_relay = true;
-  EXPECT_ERROR_HAS(make_plan(relayed, &fleet, fleet.host("sim"), options()), "asks for team_relay, which is for one host");
+  EXPECT_ERROR_HAS(make_plan(relayed, &fleet, fleet.host("sim"), options()), "team_relay (the manifest's, or --team-relay) is for one host");
 }
 
 TEST(FleetPlanText, TheViewRunsOnTheBaseStationOnItsLanAddress) {

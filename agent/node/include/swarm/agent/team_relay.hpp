@@ -41,8 +41,9 @@ class TeamRelay {
   // Creates the readers and writers on `p` (which must outlive the relay).
   TeamRelay(dds::Participant& p, TeamRelayOptions o);
   ~TeamRelay();
-  // Sends batches until `stop` is set (and then what is left).
-  void run(const std::atomic<bool>& stop);
+  // Sends batches until `stop` is set or `until` has come (and then what it holds).
+  void run(const std::atomic<bool>& stop,
+           std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max());
   TeamRelayStats stats() const;
 
  private:
