@@ -40,7 +40,8 @@ struct AgentNodeOptions {
   // every teammate's participant is known, run() gives up (returns false) so that the caller
   // makes its participant again (a new GUID: discovery and DDS Security's key exchange anew).
   // For Fast DDS 2.9 with security, whose secure discovery now and then leaves a participant
-  // without another's endpoints for good (docs/lan.md).
+  // without another's endpoints for good (docs/lan.md). (With team_relay, which is for one
+  // host without security, only the clock rule applies.)
   double remake_without_clock_s = 0;
 };
 
