@@ -8,6 +8,7 @@
 #include "swarm/agent/player.hpp"
 #include "swarm/core/data.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/dds/participant_names.hpp"
 
 int main(int argc, char** argv) {
   namespace ag = swarm::agent;
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
       spdlog::info("decider plugin {} (decider interface version {})", o.config.decider_config.plugin->path(),
                    swarm::plugin::kDeciderAbiVersion);
     }
-    const auto options = dds.options(fmt::format("swarm-agent-{}", o.id));
+    const auto options = dds.options(swarm::dds::participant_name::agent(o.id));
     // With DDS Security, a participant that never gets the bridge's clock writer is made
     // again, twice at most (AgentNodeOptions::remake_without_clock_s).
     constexpr int kTries = 3;

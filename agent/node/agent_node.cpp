@@ -18,6 +18,7 @@
 #include "swarm/agent/agent_step.hpp"
 #include "swarm/agent/teammate_reports.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/dds/participant_names.hpp"
 #include "swarm/msg/agent.hpp"
 #include "swarm/msg/command.hpp"
 #include "swarm/msg/sensing.hpp"
@@ -435,11 +436,11 @@ struct AgentNode::Impl {
       return std::any_of(peers.begin(), peers.end(), [&](const dds::Peer& p) { return p.name == n; });
     });
   }
-  bool bridge_known() const { return known({"swarm-bridge"}); }
+  bool bridge_known() const { return known({std::string(dds::participant_name::kBridge)}); }
   bool teammates_known() const {
     std::vector<std::string> names;
     for (int id = first; id < first + size; ++id)
-      if (id != uid) names.push_back(fmt::format("swarm-agent-{}", id));
+      if (id != uid) names.push_back(dds::participant_name::agent(id));
     return known(names);
   }
 

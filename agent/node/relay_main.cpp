@@ -7,6 +7,7 @@
 #include "swarm/agent/team_relay.hpp"
 #include "swarm/cli/cli.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/dds/participant_names.hpp"
 #include "swarm/dds/topics.hpp"
 
 int main(int argc, char** argv) {
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
     auto us = [](double ms) { return std::chrono::microseconds(static_cast<long long>(ms * 1000)); };
     o.quiet = us(quiet_ms);
     o.max_wait = us(max_wait_ms);
-    auto p = swarm::dds::Participant::create(dds.options("swarm-relay"));
+    auto p = swarm::dds::Participant::create(dds.options(std::string(swarm::dds::participant_name::kRelay)));
     swarm::agent::TeamRelay relay(p, o);
     spdlog::info("relay: agent states of partitions {} and {} in, batches out ({} ms quiet, at most {} ms); {}",
                  o.red_partition, o.blue_partition, quiet_ms, max_wait_ms, p.describe());

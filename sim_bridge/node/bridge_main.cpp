@@ -6,6 +6,7 @@
 #include "swarm/sim/bridge.hpp"
 #include "swarm/cli/scenario_flags.hpp"
 #include "swarm/cli/cli.hpp"
+#include "swarm/dds/participant_names.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"The sim bridge: one simulated world on DDS in place of the hardware. Publishes mocap poses, "
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
   return swarm::cli::run(app, argc, argv, [&] {
     swarm::cli::setup_logging(log_level);
     auto s = scenario.load();
-    auto participant = swarm::dds::Participant::create(dds.options("swarm-bridge"));
+    auto participant = swarm::dds::Participant::create(dds.options(std::string(swarm::dds::participant_name::kBridge)));
     spdlog::info("bridge: scenario {} ({}v{}, {} obstacles), {} mode, {} match(es) from seed {}; {}", s.name,
                  s.red.count, s.blue.count, s.obstacles.size(), o.lockstep ? "lockstep" : "real-time", o.matches,
                  o.seed, participant.describe());
