@@ -154,12 +154,9 @@ struct AgentNode::Impl {
       in.detections = d;
       in.cv.notify_all();
     });
-    // Keep a few states per teammate: the one of the last decision must not be replaced by
-    // a newer one before the callback has seen it (keep-last 1 would do that). Agent states
-    // travel in the team's partition: the other team's never reach this agent.
+    // Agent states travel in the team's partition: the other team's never reach this agent.
     dds::EndpointOptions history = mine;
-    history.qos = dds::find_topic(dds::topic::kAgentState)->qos;
-    history.qos->depth = 4;
+    history.qos = teammate_state_qos();
     if (o.team_relay)
       batch_r = p.reader<msg::TeamStates>(dds::topic::kTeamStates, mine, [this](const msg::TeamStates& b, const dds::SampleInfo&) {
         if (b.team != o.team) return;
@@ -501,6 +498,12 @@ struct AgentNode::Impl {
                  step ? step->core().decider().rejected_matrices() : 0, fusion.switches(), served, missed);
   }
 };
+
+dds::Qos teammate_state_qos() {
+  auto q = dds::find_topic(dds::topic::kAgentState)->qos;
+  q.depth = 4;
+  return q;
+}
 
 void check_id(const sim::Scenario& s, const AgentNodeOptions& o) {
   auto [first, size] = team_ids(s, o.team);

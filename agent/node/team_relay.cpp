@@ -8,6 +8,7 @@
 #include <deque>
 #include <mutex>
 
+#include "swarm/agent/agent_node.hpp"
 #include "swarm/dds/topics.hpp"
 #include "swarm/msg/agent.hpp"
 
@@ -39,9 +40,7 @@ struct TeamRelay::Impl {
       dds::EndpointOptions where;
       where.partition = i == 0 ? o.red_partition : o.blue_partition;
       sides[i].out = p.writer<msg::TeamStates>(dds::topic::kTeamStates, where);
-      // A few states per agent, as an agent's own reader keeps: none is replaced unseen.
-      where.qos = dds::find_topic(dds::topic::kAgentState)->qos;
-      where.qos->depth = 4;
+      where.qos = teammate_state_qos();
       in[i] = p.reader<msg::AgentState>(dds::topic::kAgentState, where,
                                         [this, i](const msg::AgentState& a, const dds::SampleInfo&) { add(sides[i], a); });
     }
@@ -84,13 +83,18 @@ struct TeamRelay::Impl {
     return states;
   }
 
-  // Writes a batch (without the lock: a vendor may deliver to a reader of this process).
-  void send(Side& s, std::vector<msg::AgentState> states, std::uint32_t number) {
+  // The side's next batch, numbered (under the lock).
+  std::pair<Side*, msg::TeamStates> next_batch(Side& s) {
     msg::TeamStates batch;
     batch.team = s.team;
-    batch.batch = number;
-    batch.states = std::move(states);
-    if (s.out.write(batch)) ++batches_out;
+    batch.batch = ++s.batch;
+    batch.states = take(s);
+    return {&s, std::move(batch)};
+  }
+
+  // Writes a batch (without the lock: a vendor may deliver to a reader of this process).
+  void send(std::pair<Side*, msg::TeamStates>& b) {
+    if (b.first->out.write(b.second)) ++batches_out;
   }
 
   void run(const std::atomic<bool>& stop, Clock::time_point until) {
@@ -104,21 +108,18 @@ struct TeamRelay::Impl {
       }
       for (auto& s : sides)
         if (due(s) <= now) {
-          auto states = take(s);
-          const auto number = ++s.batch;
+          auto b = next_batch(s);
           lock.unlock();
-          send(s, std::move(states), number);
+          send(b);
           lock.lock();
         }
     }
     // What it holds now, and no more (states may go on coming).
-    std::vector<std::pair<Side*, std::vector<msg::AgentState>>> left;
+    std::vector<std::pair<Side*, msg::TeamStates>> left;
     for (auto& s : sides)
-      while (!s.full.empty() || !s.pending.empty()) left.emplace_back(&s, take(s));
-    std::vector<std::uint32_t> numbers;
-    for (auto& [s, states] : left) numbers.push_back(++s->batch);
+      while (!s.full.empty() || !s.pending.empty()) left.push_back(next_batch(s));
     lock.unlock();
-    for (std::size_t i = 0; i < left.size(); ++i) send(*left[i].first, std::move(left[i].second), numbers[i]);
+    for (auto& b : left) send(b);
   }
 };
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <condition_variable>
 #include <mutex>
 #include <thread>
 
@@ -19,12 +20,21 @@ using namespace std::chrono_literals;
 
 struct Received {
   std::mutex m;
+  std::condition_variable cv;
   std::vector<msg::TeamStates> batches;
-  std::size_t states() {
-    std::lock_guard lock(m);
+  std::size_t count() const {  // (under the lock)
     std::size_t n = 0;
     for (const auto& b : batches) n += b.states.size();
     return n;
+  }
+  std::size_t states() {
+    std::lock_guard lock(m);
+    return count();
+  }
+  // Waits (bounded) until `n` states came.
+  bool wait_for(std::size_t n) {
+    std::unique_lock lock(m);
+    return cv.wait_for(lock, 5s, [&] { return count() >= n; });
   }
 };
 
@@ -47,6 +57,7 @@ class TeamRelayTest : public ::testing::Test {
                                              [this, i](const msg::TeamStates& b, const dds::SampleInfo&) {
                                                std::lock_guard lock(got[i].m);
                                                got[i].batches.push_back(b);
+                                               got[i].cv.notify_all();
                                              });
       ASSERT_TRUE(writers[i].wait_matched(1, 5s));
       ASSERT_TRUE(readers[i].wait_matched(1, 5s));
@@ -67,14 +78,6 @@ class TeamRelayTest : public ::testing::Test {
     a.enemies_seen.push_back({static_cast<std::uint16_t>(id + 100), {1.0f, 2.0f, 0.5f, -0.5f}});
     return a;
   }
-  static bool wait_for(Received& r, std::size_t n) {
-    const auto end = std::chrono::steady_clock::now() + 5s;
-    while (std::chrono::steady_clock::now() < end) {
-      if (r.states() >= n) return true;
-      std::this_thread::sleep_for(1ms);
-    }
-    return false;
-  }
 
   int domain = test::fresh_domain(10);
   dds::Participant relay_p, p;
@@ -92,8 +95,8 @@ TEST_F(TeamRelayTest, EachTeamsStatesComeGatheredInItsOwnPartitionInOrder) {
   for (std::uint16_t id = 6; id <= 8; ++id) blue.push_back(state(msg::Team::blue, id, 7));
   for (const auto& a : red) ASSERT_TRUE(writers[0].write(a));
   for (const auto& a : blue) ASSERT_TRUE(writers[1].write(a));
-  ASSERT_TRUE(wait_for(got[0], red.size()));
-  ASSERT_TRUE(wait_for(got[1], blue.size()));
+  ASSERT_TRUE(got[0].wait_for(red.size()));
+  ASSERT_TRUE(got[1].wait_for(blue.size()));
   for (int i = 0; i < 2; ++i) {
     SCOPED_TRACE(i == 0 ? "red" : "blue");
     const auto& want = i == 0 ? red : blue;
@@ -116,7 +119,7 @@ TEST_F(TeamRelayTest, ABurstLargerThanABatchIsCut) {
   const std::size_t n = 2 * msg::TeamStates::kMaxStates + 10;
   for (std::size_t k = 0; k < n; ++k)
     ASSERT_TRUE(writers[0].write(state(msg::Team::red, static_cast<std::uint16_t>(1 + k % 50), static_cast<std::uint32_t>(k / 50))));
-  ASSERT_TRUE(wait_for(got[0], n));
+  ASSERT_TRUE(got[0].wait_for(n));
   std::lock_guard lock(got[0].m);
   EXPECT_GE(got[0].batches.size(), 3u);
   std::uint32_t k = 0;

@@ -45,6 +45,11 @@ struct AgentNodeOptions {
   double remake_without_clock_s = 0;
 };
 
+// The QoS of a reader of agent states (an agent's, the team relay's): the topic's, keeping a
+// few states per agent, so that the one of the last decision is not replaced by a newer one
+// before the callback has seen it (keep-last 1 would do that).
+dds::Qos teammate_state_qos();
+
 // Throws swarm::Error (naming --id) when the id is not one of the team's in the scenario.
 void check_id(const sim::Scenario& s, const AgentNodeOptions& o);
 
